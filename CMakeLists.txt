@@ -1,0 +1,43 @@
+# tpd: thermal particle dynamics. Every dependency is a Debian package found by its CMake config.
+cmake_minimum_required(VERSION 3.25)
+project(tpd VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TPD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(TPD_NATIVE "Tune for the build machine (-march=native)" ON)
+
+add_compile_options(-Wall -Wextra)
+if(TPD_NATIVE)
+  add_compile_options(-march=native)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(TPD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunlinsolklu sunmatrixsparse)
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(Boost 1.74 REQUIRED CONFIG)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(tomlplusplus REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(GTest REQUIRED CONFIG)
+find_package(benchmark REQUIRED CONFIG)
+
+add_subdirectory(mechanics)
+add_subdirectory(coupling)
+add_subdirectory(io)
+add_subdirectory(app)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,183 @@
+// The case runner. Everything that can be wrong with the input is found before the output folder is
+// touched; output files are flushed as they grow, and summary.json is written last (atomically).
+#include "app/run_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "coupling/interrupt.hpp"
+#include "coupling/scene.hpp"
+#include "coupling/stages.hpp"
+#include "io/case_error.hpp"
+#include "io/frames_writer.hpp"
+#include "io/series_writer.hpp"
+#include "mechanics/observables.hpp"
+
+namespace tpd::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using mechanics::MechanicsSystem;
+
+std::vector<std::string> series_columns(const MechanicsSystem& s) {
+  std::vector<std::string> cols = {"time [s]", "kinetic_energy [J]", "contacts [-]", "wall_contacts [-]",
+                                   "mean_coordination [-]"};
+  for (const auto& w : s.walls.planes) {
+    cols.push_back(w.name + "_normal_force [N]");
+    cols.push_back(w.name + "_offset [m]");
+  }
+  for (const auto& w : s.walls.cylinders) cols.push_back(w.name + "_vertical_force [N]");
+  return cols;
+}
+
+std::vector<std::string> wall_names(const MechanicsSystem& s) {
+  std::vector<std::string> names;
+  for (const auto& w : s.walls.planes) names.push_back(w.name);
+  for (const auto& w : s.walls.cylinders) names.push_back(w.name);
+  return names;
+}
+
+nlohmann::json vec_json(const mechanics::Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+
+void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& j) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << '\n';
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string format_seconds(double s) {
+  char buf[64];
+  if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+}  // namespace
+
+int check_case(const RunOptions& options) {
+  try {
+    const io::Case c = io::load_case(options.case_file, options.overrides);
+    const MechanicsSystem s = coupling::build_mechanics(c);
+    std::string effects;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(coupling::Effect::count_); ++k)
+      if (c.effects.test(k)) effects += (effects.empty() ? "" : ", ") + std::string(coupling::effect_name(static_cast<coupling::Effect>(k)));
+    std::cout << options.case_file << ": ok\n  case " << c.name << ", " << c.dimension << "D, effects: " << effects
+              << "\n  " << s.particles.size() << " particles, " << s.walls.count() << " walls, " << c.stages.size()
+              << " stages, dt = " << s.dt << " s\n";
+    return 0;
+  } catch (const io::CaseError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
+}
+
+int run_case(const RunOptions& options) {
+  io::Case c;
+  std::optional<MechanicsSystem> system;
+  try {
+    c = io::load_case(options.case_file, options.overrides);
+    system.emplace(coupling::build_mechanics(c));
+  } catch (const io::CaseError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
+  MechanicsSystem& s = *system;
+  const std::filesystem::path out = options.out_dir.empty() ? std::filesystem::path("runs") / c.name : std::filesystem::path(options.out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) {
+    std::cerr << "error: cannot create the output folder " << out << ": " << ec.message() << '\n';
+    return 2;
+  }
+
+  coupling::install_interrupt_handler();
+  io::SeriesWriter series((out / "series.csv").string(), series_columns(s));
+  io::FramesWriter frames((out / "frames.h5").string(), (out / "frames.xmf").string(), s, wall_names(s));
+  std::vector<mechanics::Vec3> wall_start;
+  for (const auto& w : s.walls.planes) wall_start.push_back(w.point);
+
+  const auto wall_clock_start = Clock::now();
+  auto last_print = wall_clock_start;
+  coupling::StageObserver observer;
+  observer.sample = [&](const MechanicsSystem& m) {
+    const auto counts = mechanics::count_contacts(mechanics::collect_contacts(m), m.particles.size());
+    std::vector<double> row = {m.time, mechanics::kinetic_energy(m), static_cast<double>(counts.particle_pairs),
+                               static_cast<double>(counts.wall_contacts), counts.mean_coordination};
+    for (std::size_t w = 0; w < m.walls.planes.size(); ++w) {
+      const auto& wall = m.walls.planes[w];
+      row.push_back(-dot(wall.force, wall.normal));
+      row.push_back(dot(wall.point - wall_start[w], wall.normal));
+    }
+    for (const auto& wall : m.walls.cylinders) row.push_back(wall.force.z);
+    series.write(row);
+  };
+  observer.frame = [&](const MechanicsSystem& m) { frames.write(m, mechanics::collect_contacts(m)); };
+  observer.progress = [&](const MechanicsSystem& m, const io::StageSpec& stage, double stage_start) {
+    if (options.quiet) return;
+    const auto now = Clock::now();
+    if (now - last_print < std::chrono::seconds(1)) return;
+    last_print = now;
+    const double wall = std::chrono::duration<double>(now - wall_clock_start).count();
+    const double rate = m.time / wall;  // simulated seconds per wall second
+    const double left = std::max(0.0, stage_start + stage.duration - m.time);
+    std::fprintf(stderr, "[%s] t = %.6g s  (%.3g sim-s per s)  stage ETA %s%s  E_k = %.3g J\n", stage.name.c_str(),
+                 m.time, rate, format_seconds(rate > 0 ? left / rate : 0.0).c_str(),
+                 stage.type == io::StageSpec::Type::settle ? " at most" : "", mechanics::kinetic_energy(m));
+  };
+
+  const std::vector<coupling::StageResult> results = coupling::run_stages(s, c, observer);
+  const double wall_seconds = std::chrono::duration<double>(Clock::now() - wall_clock_start).count();
+  const bool interrupted = !results.empty() && results.back().ended_by == "interrupted";
+
+  const auto contacts = mechanics::collect_contacts(s);
+  const auto counts = mechanics::count_contacts(contacts, s.particles.size());
+  nlohmann::json j;
+  j["case"] = c.name;
+  j["case_file"] = c.file;
+  j["overrides"] = c.overrides;
+  j["dimension"] = c.dimension;
+  std::vector<std::string> effects;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(coupling::Effect::count_); ++k)
+    if (c.effects.test(k)) effects.emplace_back(coupling::effect_name(static_cast<coupling::Effect>(k)));
+  j["effects"] = effects;
+  j["counts"] = {{"particles", s.particles.size()}, {"walls", s.walls.count()}, {"stages", c.stages.size()}};
+  j["time_step"] = s.dt;
+  j["simulated_time"] = s.time;
+  j["wall_time"] = wall_seconds;
+  j["steps"] = s.steps;
+  j["particle_steps_per_second"] = wall_seconds > 0 ? static_cast<double>(s.steps) * s.particles.size() / wall_seconds : 0.0;
+  j["neighbor_rebuilds"] = s.neighbors.rebuilds();
+  j["final_kinetic_energy"] = mechanics::kinetic_energy(s);
+  j["contacts"] = {{"particle_pairs", counts.particle_pairs}, {"wall_contacts", counts.wall_contacts}};
+  j["mean_coordination"] = counts.mean_coordination;
+  j["interrupted"] = interrupted;
+  nlohmann::json walls = nlohmann::json::object();
+  for (const auto& w : s.walls.planes)
+    walls[w.name] = {{"force", vec_json(w.force)}, {"normal_force", -dot(w.force, w.normal)}, {"point", vec_json(w.point)}};
+  for (const auto& w : s.walls.cylinders) walls[w.name] = {{"force", vec_json(w.force)}};
+  j["walls"] = walls;
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& r : results)
+    stages.push_back({{"name", r.name}, {"type", r.type}, {"ended_by", r.ended_by}, {"start_time", r.start_time},
+                      {"end_time", r.end_time}, {"steps", r.steps}, {"kinetic_energy", r.kinetic_energy}});
+  j["stages"] = stages;
+  j["outputs"] = {{"series", "series.csv"}, {"series_rows", series.rows()}, {"frames", "frames.h5"},
+                  {"frame_count", frames.frames()}, {"xdmf", "frames.xmf"}};
+  write_json_atomically(out / "summary.json", j);
+  if (!options.quiet)
+    std::fprintf(stderr, "%s: %s, %.4g s simulated in %s, %llu steps; output in %s\n", c.name.c_str(),
+                 interrupted ? "interrupted" : "done", s.time, format_seconds(wall_seconds).c_str(),
+                 static_cast<unsigned long long>(s.steps), out.string().c_str());
+  return interrupted ? 130 : 0;
+}
+
+}  // namespace tpd::app

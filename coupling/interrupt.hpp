@@ -1,0 +1,11 @@
+// Ctrl-C (SIGINT) and SIGTERM ask a run to stop: the stage loop ends at the next check, the last
+// frame and the summary are written, and the run exits with code 130.
+#pragma once
+
+namespace tpd::coupling {
+
+void install_interrupt_handler();
+bool stop_requested();
+void request_stop();  // for tests
+
+}  // namespace tpd::coupling

@@ -1,0 +1,76 @@
+// Case -> MechanicsSystem. Contact-table rows: 0 is the particle material, 1 + w is wall w (its own
+// row so every wall can carry its own friction and material; a wall without material is rigid).
+#include "coupling/scene.hpp"
+
+#include <algorithm>
+
+#include "mechanics/verlet_stepper.hpp"
+
+namespace tpd::coupling {
+
+mechanics::ForceModel force_model(const io::Case& c) {
+  mechanics::ForceModel m;
+  m.dimension = c.dimension;
+  m.friction = has(c.effects, Effect::friction);
+  m.gravity = has(c.effects, Effect::gravity);
+  return m;
+}
+
+mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
+  using namespace mechanics;
+  MechanicsSystem s(force_model(c), c.skin);
+  const Material& grain = c.materials.at(c.particles.material);
+  const bool friction = s.model.friction;
+
+  const std::size_t rows = 1 + c.walls.size();
+  std::vector<PairLaw> laws(rows * rows);
+  ContactTable table(rows, std::move(laws));
+  table.at(0, 0) = combine(&grain, &grain, c.restitution, friction ? grain.friction : 0.0);
+  for (std::size_t w = 0; w < c.walls.size(); ++w) {
+    const io::WallSpec& ws = c.walls[w];
+    const Material* wall_material = ws.material ? &c.materials.at(*ws.material) : nullptr;
+    const double mu = friction ? ws.friction.value_or(wall_material ? std::min(grain.friction, wall_material->friction)
+                                                                    : grain.friction)
+                               : 0.0;
+    table.at(0, 1 + w) = table.at(1 + w, 0) = combine(&grain, wall_material, c.restitution, mu);
+  }
+  s.laws = std::move(table);
+
+  for (std::size_t w = 0; w < c.walls.size(); ++w) {
+    const io::WallSpec& ws = c.walls[w];
+    const auto law_index = static_cast<std::uint16_t>(1 + w);
+    if (ws.type == io::WallSpec::Type::plane) {
+      PlaneWall p;
+      p.name = ws.name;
+      p.point = ws.point;
+      p.normal = ws.normal;
+      p.motion = ws.motion;
+      p.speed = ws.speed;
+      p.load = ws.load;
+      p.mass = ws.mass;
+      p.law_index = law_index;
+      s.walls.planes.push_back(p);
+    } else {
+      CylinderWall cyl;
+      cyl.name = ws.name;
+      cyl.axis_x = ws.axis_x;
+      cyl.axis_y = ws.axis_y;
+      cyl.radius = ws.radius;
+      cyl.law_index = law_index;
+      s.walls.cylinders.push_back(cyl);
+    }
+  }
+  // Planes come first in the wall numbering (history, contact records): keep the case's order within each kind.
+
+  const io::InitialPacking packing = io::initial_packing(c);
+  double r_min = packing.radii.front();
+  for (std::size_t i = 0; i < packing.positions.size(); ++i) {
+    s.particles.add(packing.positions[i], packing.radii[i], grain.density, 0);
+    r_min = std::min(r_min, packing.radii[i]);
+  }
+  s.gravity = s.model.gravity ? c.gravity : Vec3{};
+  s.dt = c.time_step_fraction * rayleigh_time(r_min, grain.density, grain.shear_modulus(), grain.poisson_ratio);
+  return s;
+}
+
+}  // namespace tpd::coupling

@@ -1,0 +1,285 @@
+// Case file reader: TOML (toml++) -> Case, strict about keys, types, ranges and effects.
+#include "io/case_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "io/toml_reader.hpp"
+
+namespace tpd::io {
+namespace {
+
+using coupling::Effect;
+using mechanics::Vec3;
+
+const Range positive{0.0, 1e300, true, false};
+const Range non_negative{0.0, 1e300, false, false};
+const Range fraction_open{0.0, 1.0, true, false};
+
+mechanics::Material read_material(TomlReader& t, const std::string& name) {
+  const auto& builtin = mechanics::builtin_materials();
+  const auto it = builtin.find(name);
+  const std::optional<mechanics::Material> base =
+      it == builtin.end() ? std::nullopt : std::optional<mechanics::Material>(it->second);
+  auto field = [&](const char* key, double mechanics::Material::*member, Range r) {
+    return t.number(key, base ? std::optional<double>((*base).*member) : std::nullopt, r);
+  };
+  mechanics::Material m;
+  m.name = name;
+  m.density = field("density", &mechanics::Material::density, positive);
+  m.youngs_modulus = field("youngs_modulus", &mechanics::Material::youngs_modulus, positive);
+  m.poisson_ratio = field("poisson_ratio", &mechanics::Material::poisson_ratio, Range{-1.0, 0.5, true, true});
+  m.conductivity = field("conductivity", &mechanics::Material::conductivity, non_negative);
+  m.heat_capacity = field("heat_capacity", &mechanics::Material::heat_capacity, positive);
+  m.thermal_expansion = field("thermal_expansion", &mechanics::Material::thermal_expansion, Range{});
+  m.friction = field("friction", &mechanics::Material::friction, non_negative);
+  t.finish();
+  return m;
+}
+
+mechanics::WallMotion read_motion(TomlReader& t, const std::string& fallback) {
+  const std::string m = t.choice("motion", fallback, {"fixed", "velocity", "load"});
+  if (m == "velocity") return mechanics::WallMotion::velocity;
+  if (m == "load") return mechanics::WallMotion::load;
+  return mechanics::WallMotion::fixed;
+}
+
+Vec3 unit_normal(TomlReader& t) {
+  Vec3 n = t.vec3("normal", std::nullopt);
+  const double len = mechanics::norm(n);
+  if (!(len > 0.0)) t.fail("normal", "must be a non-zero vector");
+  return (1.0 / len) * n;
+}
+
+}  // namespace
+
+Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  toml::table doc;
+  try {
+    doc = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw CaseError(where(e.source()) + ": not valid TOML: " + std::string(e.description()));
+  }
+  for (const std::string& o : overrides) apply_override(doc, o);
+
+  Case c;
+  c.file = file;
+  c.overrides = overrides;
+  TomlReader root(doc, "");
+  c.name = root.string("name", std::nullopt);
+  c.dimension = static_cast<int>(root.integer("dimension", std::nullopt, 2, 3));
+
+  const std::vector<std::string> effect_names = root.strings("effects");
+  if (!root.has("effects")) root.fail("effects", "missing; list the effects the scene needs, from: " +
+                                                   coupling::effect_names_allowed());
+  for (const std::string& e : effect_names) {
+    const auto effect = coupling::effect_from_name(e);
+    if (!effect) root.fail("effects", "unknown effect \"" + e + "\"; allowed: " + coupling::effect_names_allowed());
+    if (coupling::has(c.effects, *effect)) root.fail("effects", "effect \"" + e + "\" is listed twice");
+    coupling::add(c.effects, *effect);
+  }
+  if (const std::string problem = coupling::check_dependencies(c.effects); !problem.empty())
+    root.fail("effects", problem);
+  const bool contact = coupling::has(c.effects, Effect::contact);
+  const bool friction = coupling::has(c.effects, Effect::friction);
+  const bool gravity = coupling::has(c.effects, Effect::gravity);
+
+  // Sections that belong to an effect are errors when the effect is off.
+  auto section_for = [&](const std::string& key, bool enabled, const char* effect) {
+    if (root.has(key) && !enabled)
+      root.fail(key, std::string("this section belongs to effect '") + effect +
+                         "', which the scene does not enable (add it to 'effects' or remove the section)");
+    return enabled ? root.table(key) : std::nullopt;
+  };
+  if (auto g = section_for("gravity", gravity, "gravity")) {
+    c.gravity = g->vec3("acceleration", Vec3{0.0, 0.0, -9.81});
+    if (c.dimension == 2 && c.gravity.z != 0.0) g->fail("acceleration", "must lie in the plane (z = 0) in 2D");
+    g->finish();
+  } else if (gravity) {
+    c.gravity = c.dimension == 2 ? Vec3{0.0, -9.81, 0.0} : Vec3{0.0, 0.0, -9.81};
+  }
+  if (auto t = section_for("contact", contact, "contact")) {
+    c.restitution = t->number("restitution", 0.5, Range{0.0, 1.0, true, false});
+    c.time_step_fraction = t->number("time_step_fraction", 0.15, Range{0.0, 0.5, true, false});
+    c.skin = t->number("skin", 0.0, non_negative);  // 0: a tenth of the mean diameter (set below)
+    t->finish();
+  }
+
+  // Materials: the built-in ones, overridden or extended by [materials.NAME].
+  for (const auto& [name, m] : mechanics::builtin_materials()) c.materials[name] = m;
+  if (auto mats = root.table("materials")) {
+    for (const std::string& name : mats->keys()) {
+      auto t = mats->table(name);
+      c.materials[name] = read_material(*t, name);
+    }
+  }
+  std::string material_list;
+  for (const auto& [name, m] : c.materials) material_list += (material_list.empty() ? "" : ", ") + name;
+  auto check_material = [&](TomlReader& t, const std::string& key, const std::string& name) {
+    if (!c.materials.count(name)) t.fail(key, "unknown material \"" + name + "\"; known: " + material_list);
+  };
+
+  {
+    auto p = root.table("particles");
+    if (!p) root.fail_here("missing table [particles]");
+    ParticleSpec& ps = c.particles;
+    ps.material = p->string("material", std::nullopt);
+    check_material(*p, "material", ps.material);
+    ps.count = static_cast<std::size_t>(p->integer("count", std::nullopt, 1, 100000000));
+    ps.seed = static_cast<std::uint64_t>(p->integer("seed", 1, 0, std::numeric_limits<long>::max()));
+    ps.radii.mean_diameter = p->number("diameter", std::nullopt, positive);
+    const std::string dist = p->choice("distribution", "monodisperse", {"monodisperse", "uniform", "normal"});
+    ps.radii.distribution = dist == "uniform" ? mechanics::RadiusDistribution::uniform
+                            : dist == "normal" ? mechanics::RadiusDistribution::normal
+                                               : mechanics::RadiusDistribution::monodisperse;
+    ps.radii.spread = p->number("spread", 0.0, Range{0.0, dist == "normal" ? 0.45 : 0.9});
+    if (dist != "monodisperse" && !p->has("spread")) p->fail("spread", "missing; a " + dist + " distribution needs it");
+    auto l = p->table("lattice");
+    if (!l) p->fail_here("missing table [particles.lattice]");
+    ps.lattice.dimension = c.dimension;
+    const std::string kind = l->choice("type", c.dimension == 2 ? "hexagonal" : "hcp",
+                                       c.dimension == 2 ? std::vector<std::string>{"hexagonal"}
+                                                        : std::vector<std::string>{"cubic", "hcp"});
+    ps.lattice.kind = kind == "cubic" ? mechanics::LatticeKind::cubic
+                      : kind == "hcp" ? mechanics::LatticeKind::hcp
+                                      : mechanics::LatticeKind::hexagonal;
+    const double d_max = ps.radii.mean_diameter *
+                         (1.0 + (dist == "normal" ? 2.0 : 1.0) * (dist == "monodisperse" ? 0.0 : ps.radii.spread));
+    ps.lattice.spacing = l->number("spacing", std::nullopt, positive);
+    ps.lattice.perturbation = l->number("perturbation", 0.0, non_negative);
+    if (ps.lattice.spacing < d_max + 2.0 * ps.lattice.perturbation) {
+      std::ostringstream s;
+      s.precision(6);
+      s << "grains would overlap at the start: spacing must be >= the largest diameter (" << d_max
+        << " m) plus twice the perturbation";
+      l->fail("spacing", s.str());
+    }
+    ps.lattice.region_min = l->vec3("region_min", std::nullopt);
+    ps.lattice.region_max = l->vec3("region_max", std::nullopt);
+    if (c.dimension == 2) ps.lattice.region_min.z = ps.lattice.region_max.z = 0.0;
+    l->finish();
+    p->finish();
+  }
+  if (c.skin == 0.0) c.skin = 0.1 * c.particles.radii.mean_diameter;
+
+  std::set<std::string> wall_names;
+  for (TomlReader& w : root.tables("walls")) {
+    WallSpec ws;
+    ws.name = w.string("name", std::nullopt);
+    if (!wall_names.insert(ws.name).second) w.fail("name", "wall name \"" + ws.name + "\" is used twice");
+    const std::string type = w.choice("type", "plane", {"plane", "cylinder"});
+    if (type == "plane") {
+      ws.type = WallSpec::Type::plane;
+      ws.point = w.vec3("point", std::nullopt);
+      ws.normal = unit_normal(w);
+      if (c.dimension == 2 && ws.normal.z != 0.0) w.fail("normal", "must lie in the plane (z = 0) in 2D");
+      ws.motion = read_motion(w, "fixed");
+      if (ws.motion == mechanics::WallMotion::velocity) ws.speed = w.number("speed", std::nullopt);
+      if (ws.motion == mechanics::WallMotion::load) {
+        ws.load = w.number("load", std::nullopt);
+        ws.mass = w.number("mass", std::nullopt, positive);
+      }
+    } else {
+      if (c.dimension == 2) w.fail("type", "a cylinder wall needs dimension = 3");
+      ws.type = WallSpec::Type::cylinder;
+      const Vec3 axis = w.vec3("axis_point", Vec3{});
+      ws.axis_x = axis.x;
+      ws.axis_y = axis.y;
+      ws.radius = w.number("radius", std::nullopt, positive);
+    }
+    if (w.has("material")) {
+      ws.material = w.string("material", std::nullopt);
+      check_material(w, "material", *ws.material);
+    } else {
+      w.string("material", "");
+    }
+    if (w.has("friction")) {
+      if (!friction) w.fail("friction", "wall friction belongs to effect 'friction', which the scene does not enable");
+      ws.friction = w.number("friction", std::nullopt, non_negative);
+    }
+    w.finish();
+    c.walls.push_back(ws);
+  }
+
+  for (TomlReader& s : root.tables("stages")) {
+    StageSpec st;
+    st.name = s.string("name", std::nullopt);
+    const std::string type = s.choice("type", std::nullopt, {"settle", "run"});
+    st.type = type == "settle" ? StageSpec::Type::settle : StageSpec::Type::run;
+    if (st.type == StageSpec::Type::settle) {
+      st.duration = s.number("max_time", std::nullopt, positive);
+      st.ke_tolerance = s.number("ke_tolerance", std::nullopt, positive);
+      st.min_duration = s.number("min_time", 0.0, non_negative);
+    } else {
+      st.duration = s.number("duration", std::nullopt, positive);
+    }
+    st.local_damping = s.number("local_damping", 0.0, Range{0.0, 1.0, false, true});
+    for (TomlReader& w : s.tables("walls")) {
+      WallChange ch;
+      ch.wall = w.string("wall", std::nullopt);
+      bool is_plane = false;
+      for (const WallSpec& ws : c.walls) is_plane |= ws.name == ch.wall && ws.type == WallSpec::Type::plane;
+      if (!is_plane) w.fail("wall", "no plane wall is named \"" + ch.wall + "\"");
+      ch.motion = read_motion(w, "fixed");
+      if (ch.motion == mechanics::WallMotion::velocity) ch.speed = w.number("speed", std::nullopt);
+      if (ch.motion == mechanics::WallMotion::load) {
+        ch.load = w.number("load", std::nullopt);
+        if (w.has("mass")) ch.mass = w.number("mass", std::nullopt, positive);
+        else w.number("mass", 1.0);
+      }
+      ch.touch = w.boolean("touch", false);
+      w.finish();
+      st.wall_changes.push_back(ch);
+    }
+    s.finish();
+    c.stages.push_back(st);
+  }
+  try {
+    initial_packing(c);
+  } catch (const CaseError& e) {
+    TomlReader(*doc["particles"].as_table(), "particles").fail("count", e.what());
+  }
+  if (c.stages.empty()) root.fail_here("no [[stages]]: a case needs at least one stage (type \"settle\" or \"run\")");
+
+  if (auto o = root.table("output")) {
+    c.output.frame_interval = o->number("frame_interval", 0.0, non_negative);
+    c.output.series_interval = o->number("series_interval", 0.0, non_negative);
+    o->finish();
+  }
+  root.finish();
+  return c;
+}
+
+InitialPacking initial_packing(const Case& c) {
+  const ParticleSpec& ps = c.particles;
+  InitialPacking out;
+  out.radii = mechanics::draw_radii(ps.radii, ps.count, ps.seed);
+  double r_max = 0.0;
+  for (double r : out.radii) r_max = std::max(r_max, r);
+  auto accept = [&](const Vec3& x) {
+    for (const WallSpec& w : c.walls) {
+      if (w.type == WallSpec::Type::plane && mechanics::dot(x - w.point, w.normal) < r_max + ps.lattice.perturbation) return false;
+      if (w.type == WallSpec::Type::cylinder && std::hypot(x.x - w.axis_x, x.y - w.axis_y) + r_max + ps.lattice.perturbation > w.radius)
+        return false;
+    }
+    return true;
+  };
+  out.positions = mechanics::lattice_sites(ps.lattice, ps.count, ps.seed, accept);
+  if (out.positions.size() < ps.count)
+    throw CaseError("only " + std::to_string(out.positions.size()) + " lattice sites fit in the region and walls, " +
+                    std::to_string(ps.count) + " asked for: enlarge particles.lattice.region_max or reduce the count");
+  return out;
+}
+
+Case load_case(const std::string& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CaseError(file + ": cannot open the case file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_case(buffer.str(), file, overrides);
+}
+
+}  // namespace tpd::io

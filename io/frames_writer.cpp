@@ -1,0 +1,144 @@
+// HDF5 (C++ API, serial) frame output with an XDMF index for ParaView.
+#include "io/frames_writer.hpp"
+
+#include <H5Cpp.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace tpd::io {
+
+struct FramesWriter::Impl {
+  H5::H5File file;
+  H5::DataSet time, position, velocity, radius, offset, pair, normal_force;
+  hsize_t contact_total = 0;
+};
+
+namespace {
+
+H5::DataSet extendible(H5::Group& where, const std::string& name, const H5::PredType& type,
+                       std::vector<hsize_t> chunk) {
+  std::vector<hsize_t> dims(chunk.size(), 0), max(chunk.size(), H5S_UNLIMITED);
+  for (std::size_t k = 1; k < chunk.size(); ++k) dims[k] = max[k] = chunk[k];
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data(), max.data());
+  H5::DSetCreatPropList props;
+  props.setChunk(static_cast<int>(chunk.size()), chunk.data());
+  return where.createDataSet(name, type, space, props);
+}
+
+// Appends `rows` rows (each the dataset's trailing dimensions) to a dataset extendible along axis 0.
+void append(H5::DataSet& set, const void* data, const H5::PredType& type, hsize_t rows) {
+  if (rows == 0) return;
+  H5::DataSpace space = set.getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  std::vector<hsize_t> dims(rank);
+  space.getSimpleExtentDims(dims.data());
+  std::vector<hsize_t> grown = dims, start(rank, 0), count = dims;
+  grown[0] += rows;
+  set.extend(grown.data());
+  start[0] = dims[0];
+  count[0] = rows;
+  H5::DataSpace file_space = set.getSpace();
+  file_space.selectHyperslab(H5S_SELECT_SET, count.data(), start.data());
+  H5::DataSpace memory(rank, count.data());
+  set.write(data, type, memory, file_space);
+}
+
+}  // namespace
+
+FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_path,
+                           const mechanics::MechanicsSystem& s, const std::vector<std::string>& wall_names)
+    : impl_(std::make_unique<Impl>()),
+      xmf_path_(xmf_path),
+      h5_name_(std::filesystem::path(h5_path).filename().string()),
+      n_(s.particles.size()) {
+  H5::Exception::dontPrint();
+  impl_->file = H5::H5File(h5_path, H5F_ACC_TRUNC);
+  H5::Group root = impl_->file.openGroup("/");
+  const hsize_t n = std::max<hsize_t>(1, n_);
+  impl_->time = extendible(root, "time", H5::PredType::NATIVE_DOUBLE, {64});
+  impl_->position = extendible(root, "position", H5::PredType::NATIVE_DOUBLE, {1, n, 3});
+  impl_->velocity = extendible(root, "velocity", H5::PredType::NATIVE_DOUBLE, {1, n, 3});
+  impl_->radius = extendible(root, "radius", H5::PredType::NATIVE_DOUBLE, {1, n});
+  H5::Group contacts = impl_->file.createGroup("contacts");
+  impl_->offset = extendible(contacts, "offset", H5::PredType::NATIVE_UINT64, {64});
+  impl_->pair = extendible(contacts, "pair", H5::PredType::NATIVE_INT64, {4096, 2});
+  impl_->normal_force = extendible(contacts, "normal_force", H5::PredType::NATIVE_DOUBLE, {4096});
+  const std::uint64_t zero = 0;
+  append(impl_->offset, &zero, H5::PredType::NATIVE_UINT64, 1);
+  // Static per-particle data and the wall names, for analysis scripts.
+  hsize_t dims[1] = {n_};
+  H5::DataSet mass = root.createDataSet("mass", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims));
+  if (n_) mass.write(s.particles.mass.data(), H5::PredType::NATIVE_DOUBLE);
+  std::string names;
+  for (const std::string& w : wall_names) names += (names.empty() ? "" : ",") + w;
+  H5::StrType str(H5::PredType::C_S1, std::max<std::size_t>(1, names.size()));
+  H5::Attribute attr = root.createAttribute("walls", str, H5::DataSpace(H5S_SCALAR));
+  attr.write(str, names.empty() ? std::string(" ") : names);
+  H5::Attribute dim = root.createAttribute("dimension", H5::PredType::NATIVE_INT, H5::DataSpace(H5S_SCALAR));
+  dim.write(H5::PredType::NATIVE_INT, &s.model.dimension);
+  impl_->file.flush(H5F_SCOPE_GLOBAL);
+}
+
+FramesWriter::~FramesWriter() = default;
+
+void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts) {
+  const mechanics::Particles& p = s.particles;
+  append(impl_->time, &s.time, H5::PredType::NATIVE_DOUBLE, 1);
+  static_assert(sizeof(mechanics::Vec3) == 3 * sizeof(double));
+  append(impl_->position, p.position.data(), H5::PredType::NATIVE_DOUBLE, 1);
+  append(impl_->velocity, p.velocity.data(), H5::PredType::NATIVE_DOUBLE, 1);
+  append(impl_->radius, p.radius.data(), H5::PredType::NATIVE_DOUBLE, 1);
+  std::vector<std::int64_t> pairs(2 * contacts.size());
+  std::vector<double> forces(contacts.size());
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    pairs[2 * k] = contacts[k].i;
+    pairs[2 * k + 1] = contacts[k].j;
+    forces[k] = contacts[k].normal_force;
+  }
+  append(impl_->pair, pairs.data(), H5::PredType::NATIVE_INT64, contacts.size());
+  append(impl_->normal_force, forces.data(), H5::PredType::NATIVE_DOUBLE, contacts.size());
+  impl_->contact_total += contacts.size();
+  const std::uint64_t end = impl_->contact_total;
+  append(impl_->offset, &end, H5::PredType::NATIVE_UINT64, 1);
+  impl_->file.flush(H5F_SCOPE_GLOBAL);
+  times_.push_back(s.time);
+  write_xmf();
+}
+
+void FramesWriter::write_xmf() const {
+  const std::string tmp = xmf_path_ + ".tmp";
+  {
+    std::ofstream x(tmp);
+    x.precision(17);
+    const std::size_t f = times_.size();
+    x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+      << "<Grid Name=\"frames\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    auto slab = [&](std::size_t k, const char* set, std::size_t width) {
+      const std::string dims = width ? std::to_string(n_) + " " + std::to_string(width) : std::to_string(n_);
+      const std::string full = std::to_string(f) + " " + std::to_string(n_) + (width ? " " + std::to_string(width) : "");
+      const int rank = width ? 3 : 2;
+      x << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims << "\">\n"
+        << "<DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << k << " 0" << (width ? " 0" : "") << " 1 1"
+        << (width ? " 1" : "") << " 1 " << n_ << (width ? " " + std::to_string(width) : "") << "</DataItem>\n"
+        << "<DataItem Dimensions=\"" << full << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name_
+        << ":/" << set << "</DataItem>\n</DataItem>\n";
+    };
+    for (std::size_t k = 0; k < f; ++k) {
+      x << "<Grid Name=\"frame" << k << "\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n"
+        << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_ << "\" NodesPerElement=\"1\"/>\n"
+        << "<Geometry GeometryType=\"XYZ\">\n";
+      slab(k, "position", 3);
+      x << "</Geometry>\n<Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+      slab(k, "radius", 0);
+      x << "</Attribute>\n<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
+      slab(k, "velocity", 3);
+      x << "</Attribute>\n</Grid>\n";
+    }
+    x << "</Grid>\n</Domain>\n</Xdmf>\n";
+  }
+  std::filesystem::rename(tmp, xmf_path_);
+}
+
+}  // namespace tpd::io

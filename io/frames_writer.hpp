@@ -1,0 +1,36 @@
+// frames.h5: per frame the time, positions, velocities and radii of all N particles and the contact
+// list (pairs and elastic normal forces), in chunked, extendible datasets flushed each frame; and
+// frames.xmf beside it (XDMF 3, rewritten each frame) that ParaView opens as points with a radius.
+// Layout: /time (F), /position (F,N,3) [m], /velocity (F,N,3) [m/s], /radius (F,N) [m],
+// /contacts/offset (F+1), /contacts/pair (M,2) (j < 0: wall -(1+w)), /contacts/normal_force (M) [N].
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mechanics/mechanics_system.hpp"
+#include "mechanics/observables.hpp"
+
+namespace tpd::io {
+
+class FramesWriter {
+ public:
+  FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
+               const std::vector<std::string>& wall_names);
+  ~FramesWriter();
+  FramesWriter(const FramesWriter&) = delete;
+  FramesWriter& operator=(const FramesWriter&) = delete;
+
+  void write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts);
+  std::size_t frames() const { return times_.size(); }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string xmf_path_, h5_name_;
+  std::size_t n_;
+  std::vector<double> times_;
+  void write_xmf() const;
+};
+
+}  // namespace tpd::io

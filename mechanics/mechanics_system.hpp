@@ -1,0 +1,40 @@
+// The state one mechanics run advances: particles, walls, the neighbour list with its contact
+// history, the pair laws and the body force. Plain data; the operators and the stepper act on it.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "mechanics/contact_law.hpp"
+#include "mechanics/neighbor_list.hpp"
+#include "mechanics/particles.hpp"
+#include "mechanics/walls.hpp"
+
+namespace tpd::mechanics {
+
+// Which contact-force terms exist: chosen once per run by the schedule, never per pair.
+struct ForceModel {
+  int dimension = 3;     // 3, or 2: centres in the plane z = 0, rotation about z only
+  bool friction = true;  // Mindlin tangential spring with Coulomb cap (and its history)
+  bool gravity = true;   // uniform body force m g
+};
+
+struct MechanicsSystem {
+  MechanicsSystem(ForceModel model_in, double skin)
+      : model(model_in), neighbors(skin, model_in.friction) {}
+
+  ForceModel model;
+  Particles particles;
+  Walls walls;
+  ContactTable laws;    // rows 0..M-1 particle materials, then one row per wall (see Walls::law_index)
+  NeighborList neighbors;
+  std::vector<Vec3> wall_history;  // [m] tangential history, wall w and particle i at w N + i; friction only
+  Vec3 gravity;         // [m/s^2]
+  double dt = 1e-7;     // [s] mechanics time step
+  double time = 0.0;    // [s] simulated time
+  std::uint64_t steps = 0;
+  bool forces_valid = false;  // particles.force/torque hold the forces of the current state
+
+  std::size_t bytes() const;
+};
+
+}  // namespace tpd::mechanics

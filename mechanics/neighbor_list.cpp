@@ -1,0 +1,140 @@
+// Cell list -> Verlet half list. Cells have edge >= 2 r_max + skin, so every pair in reach lies in
+// the same or an adjacent cell; rows are sorted so the history merge on rebuild is one linear pass.
+#include "mechanics/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tpd::mechanics {
+
+bool NeighborList::update(const Particles& p) {
+  const std::size_t n = p.size();
+  if (position_at_build_.size() != n) {
+    rebuild(p);
+    return true;
+  }
+  double max_dx2 = 0.0, max_dr = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = p.position[i] - position_at_build_[i];
+    max_dx2 = std::max(max_dx2, dot(d, d));
+    max_dr = std::max(max_dr, p.radius[i] - radius_at_build_[i]);
+  }
+  if (2.0 * std::sqrt(max_dx2) + 2.0 * max_dr < skin_) return false;
+  rebuild(p);
+  return true;
+}
+
+void NeighborList::rebuild(const Particles& p) {
+  ++rebuilds_;
+  const std::size_t n = p.size();
+  position_at_build_ = p.position;
+  radius_at_build_ = p.radius;
+  if (n == 0) {
+    offset.assign(1, 0);
+    partner.clear();
+    history.clear();
+    return;
+  }
+  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+          std::numeric_limits<double>::max()};
+  Vec3 hi = -lo;
+  double r_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = p.position[i];
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+    r_max = std::max(r_max, p.radius[i]);
+  }
+  double h = 2.0 * r_max + skin_;  // [m] cell edge
+  auto cells_along = [&](double extent) { return std::max<long>(1, static_cast<long>(extent / h)); };
+  long nx = cells_along(hi.x - lo.x), ny = cells_along(hi.y - lo.y), nz = cells_along(hi.z - lo.z);
+  // A scattered few particles must not allocate a huge grid: cap the cell count at 8 N.
+  while (static_cast<double>(nx) * ny * nz > 8.0 * static_cast<double>(n) + 64.0) {
+    h *= 1.5;
+    nx = cells_along(hi.x - lo.x), ny = cells_along(hi.y - lo.y), nz = cells_along(hi.z - lo.z);
+  }
+  const double ex = (hi.x - lo.x) / nx, ey = (hi.y - lo.y) / ny, ez = (hi.z - lo.z) / nz;
+  auto index_along = [](double v, double lo_v, double edge, long count) {
+    if (edge <= 0.0) return 0L;
+    return std::clamp(static_cast<long>((v - lo_v) / edge), 0L, count - 1);
+  };
+  const std::size_t cells = static_cast<std::size_t>(nx * ny * nz);
+  cell_start_.assign(cells + 1, 0);
+  particle_cell_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& x = p.position[i];
+    const long c = (index_along(x.z, lo.z, ez, nz) * ny + index_along(x.y, lo.y, ey, ny)) * nx +
+                   index_along(x.x, lo.x, ex, nx);
+    particle_cell_[i] = static_cast<std::uint32_t>(c);
+    ++cell_start_[c + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_particles_.resize(n);
+  {
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[particle_cell_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  new_offset_.assign(n + 1, 0);
+  new_partner_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t c = particle_cell_[i];
+    const long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+    const std::size_t row_begin = new_partner_.size();
+    for (long dz = -1; dz <= 1; ++dz) {
+      const long z = cz + dz;
+      if (z < 0 || z >= nz) continue;
+      for (long dy = -1; dy <= 1; ++dy) {
+        const long y = cy + dy;
+        if (y < 0 || y >= ny) continue;
+        for (long dx = -1; dx <= 1; ++dx) {
+          const long x = cx + dx;
+          if (x < 0 || x >= nx) continue;
+          const std::size_t cell = static_cast<std::size_t>((z * ny + y) * nx + x);
+          for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+            const std::uint32_t j = cell_particles_[k];
+            if (j <= i) continue;
+            const Vec3 d = p.position[j] - p.position[i];
+            const double reach = p.radius[i] + p.radius[j] + skin_;
+            if (dot(d, d) < reach * reach) new_partner_.push_back(j);
+          }
+        }
+      }
+    }
+    std::sort(new_partner_.begin() + static_cast<long>(row_begin), new_partner_.end());
+    new_offset_[i + 1] = static_cast<std::uint32_t>(new_partner_.size());
+  }
+
+  if (keep_history_) {
+    new_history_.assign(new_partner_.size(), Vec3{});
+    if (offset.size() == n + 1) {
+      for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t a = offset[i], b = new_offset_[i];
+        const std::uint32_t a_end = offset[i + 1], b_end = new_offset_[i + 1];
+        while (a < a_end && b < b_end) {
+          if (partner[a] < new_partner_[b]) {
+            ++a;
+          } else if (partner[a] > new_partner_[b]) {
+            ++b;
+          } else {
+            new_history_[b++] = history[a++];
+          }
+        }
+      }
+    }
+    history.swap(new_history_);
+  }
+  offset.swap(new_offset_);
+  partner.swap(new_partner_);
+}
+
+std::size_t NeighborList::bytes() const {
+  return (offset.capacity() + partner.capacity() + cell_start_.capacity() + cell_particles_.capacity() +
+          particle_cell_.capacity() + new_offset_.capacity() + new_partner_.capacity()) *
+             sizeof(std::uint32_t) +
+         (history.capacity() + new_history_.capacity() + position_at_build_.capacity()) * sizeof(Vec3) +
+         radius_at_build_.capacity() * sizeof(double);
+}
+
+}  // namespace tpd::mechanics

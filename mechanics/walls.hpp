@@ -1,0 +1,43 @@
+// Walls: infinite planes (fixed, moving at a set normal speed, or load-driven) and the inside of a
+// vertical cylinder (fixed). A particle touches a plane when h = (x - p).n < r (overlap r - h) and the
+// cylinder when rho + r > R; the contact law is the particle-particle one with R* = r, m* = m.
+// A load-driven plane of mass M moves along its normal n: M ds/dt^2 = L + F_particles . n.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mechanics/vec3.hpp"
+
+namespace tpd::mechanics {
+
+enum class WallMotion { fixed, velocity, load };
+
+struct PlaneWall {
+  std::string name;
+  Vec3 point;                    // [m] a point of the plane; moves with the wall
+  Vec3 normal;                   // [-] unit normal pointing into the granular domain
+  WallMotion motion = WallMotion::fixed;
+  double speed = 0.0;            // [m/s] set speed along the normal (motion = velocity)
+  double load = 0.0;             // [N] force pushing the wall along its normal (motion = load)
+  double mass = 1.0;             // [kg] wall mass (motion = load)
+  double normal_velocity = 0.0;  // [m/s] current velocity along the normal
+  std::uint16_t law_index = 0;   // row of the ContactTable for this wall's material (or rigid)
+  Vec3 force;                    // [N] force of the particles on the wall, last evaluation
+};
+
+struct CylinderWall {
+  std::string name;
+  double axis_x = 0.0, axis_y = 0.0;  // [m] the vertical axis passes through (axis_x, axis_y)
+  double radius = 0.0;                // [m] inner radius
+  std::uint16_t law_index = 0;
+  Vec3 force;  // [N]
+};
+
+struct Walls {
+  std::vector<PlaneWall> planes;
+  std::vector<CylinderWall> cylinders;
+  std::size_t count() const { return planes.size() + cylinders.size(); }
+};
+
+}  // namespace tpd::mechanics
