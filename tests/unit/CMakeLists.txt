@@ -9,3 +9,7 @@ function(tpd_test name)
 endfunction()
 
 tpd_test(test_hertz_collision sanitize)
+tpd_test(test_wall_contact sanitize)
+tpd_test(test_energy sanitize)
+tpd_test(test_neighbor_list sanitize)
+tpd_test(test_two_d sanitize)
