@@ -16,5 +16,6 @@ void install_interrupt_handler() {
 }
 bool stop_requested() { return stop_flag != 0; }
 void request_stop() { stop_flag = 1; }
+void clear_stop_request() { stop_flag = 0; }
 
 }  // namespace tpd::coupling

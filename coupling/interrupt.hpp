@@ -6,6 +6,7 @@ namespace tpd::coupling {
 
 void install_interrupt_handler();
 bool stop_requested();
-void request_stop();  // for tests
+void request_stop();        // as if Ctrl-C were pressed (tests)
+void clear_stop_request();  // before a new run in the same process (tests)
 
 }  // namespace tpd::coupling

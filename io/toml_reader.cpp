@@ -183,7 +183,9 @@ void TomlReader::finish() const {
     if (known_.count(std::string(k.str()))) continue;
     std::string list;
     for (const std::string& a : known_) list += (list.empty() ? "" : ", ") + a;
-    throw CaseError(where(k.source()) + ": key '" + key_path(std::string(k.str())) + "': unknown key; allowed here: " +
+    // A key added by --set has no source of its own; its value carries "--set KEY".
+    const toml::source_region& src = k.source().path ? k.source() : v.source();
+    throw CaseError(where(src) + ": key '" + key_path(std::string(k.str())) + "': unknown key; allowed here: " +
                     (list.empty() ? "none" : list));
   }
 }

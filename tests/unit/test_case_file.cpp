@@ -1,0 +1,202 @@
+// The case parser's errors, one test per kind: each names the file and line, the key, and what is
+// allowed. Also: --set overrides, and a bad case makes `tpd run` exit with 2 and write nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app/run_command.hpp"
+#include "io/case_error.hpp"
+#include "io/case_file.hpp"
+
+namespace tpd::test {
+namespace {
+
+const std::string base = R"(name = "t"
+dimension = 2
+effects = ["contact", "friction", "gravity"]
+
+[gravity]
+acceleration = [0.0, -9.81, 0.0]
+
+[contact]
+restitution = 0.5
+
+[particles]
+material = "steel"
+count = 20
+diameter = 3.0e-3
+
+[particles.lattice]
+spacing = 3.2e-3
+region_min = [0.0, 0.0, 0.0]
+region_max = [0.03, 0.1, 0.0]
+
+[[walls]]
+name = "bottom"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 1.0, 0.0]
+
+[[stages]]
+name = "fall"
+type = "run"
+duration = 0.001
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// The error message of parsing `text`, or "" if it parsed.
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    io::parse_case(text, "case.toml", overrides);
+  } catch (const io::CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CaseFile, BaseCaseParses) {
+  const io::Case c = io::parse_case(base, "case.toml");
+  EXPECT_EQ(c.particles.count, 20u);
+  EXPECT_EQ(c.dimension, 2);
+  EXPECT_EQ(c.walls.size(), 1u);
+}
+
+TEST(CaseFile, UnknownKeyNamesFileLineAndAllowedKeys) {
+  const std::string e = error_of(replaced(base, "count = 20", "count = 20\ncolour = \"red\""));
+  EXPECT_NE(e.find("case.toml:14:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'particles.colour'"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("diameter"), std::string::npos) << e;  // lists what is allowed
+}
+
+TEST(CaseFile, WrongType) {
+  const std::string e = error_of(replaced(base, "count = 20", "count = \"many\""));
+  EXPECT_NE(e.find("case.toml:13:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'particles.count'"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected an integer"), std::string::npos) << e;
+}
+
+TEST(CaseFile, OutOfRange) {
+  const std::string e = error_of(replaced(base, "restitution = 0.5", "restitution = 1.5"));
+  EXPECT_NE(e.find("case.toml:9:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'contact.restitution'"), std::string::npos) << e;
+  EXPECT_NE(e.find("(0, 1]"), std::string::npos) << e;
+}
+
+TEST(CaseFile, UnknownEffect) {
+  const std::string e = error_of(replaced(base, "\"gravity\"]", "\"gravity\", \"magnetism\"]"));
+  EXPECT_NE(e.find("case.toml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("magnetism"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: contact, friction, gravity"), std::string::npos) << e;
+}
+
+TEST(CaseFile, EffectDependency) {
+  const std::string e = error_of(replaced(base, "[\"contact\", \"friction\", \"gravity\"]", "[\"friction\", \"gravity\"]"));
+  EXPECT_NE(e.find("'effects'"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs effect 'contact'"), std::string::npos) << e;
+}
+
+TEST(CaseFile, SectionOfDisabledEffect) {
+  const std::string e = error_of(replaced(base, ", \"gravity\"]", "]"));
+  EXPECT_NE(e.find("case.toml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'gravity'"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not enable"), std::string::npos) << e;
+}
+
+TEST(CaseFile, WallFrictionWithoutFrictionEffect) {
+  std::string text = replaced(base, "\"friction\", ", "");
+  text = replaced(text, "normal = [0.0, 1.0, 0.0]", "normal = [0.0, 1.0, 0.0]\nfriction = 0.2");
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("'walls.0.friction'"), std::string::npos) << e;
+  EXPECT_NE(e.find("effect 'friction'"), std::string::npos) << e;
+}
+
+TEST(CaseFile, MissingRequiredKey) {
+  const std::string e = error_of(replaced(base, "diameter = 3.0e-3\n", ""));
+  EXPECT_NE(e.find("case.toml:11:"), std::string::npos) << e;  // the table that lacks it
+  EXPECT_NE(e.find("'particles.diameter'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing"), std::string::npos) << e;
+}
+
+TEST(CaseFile, UnknownMaterial) {
+  const std::string e = error_of(replaced(base, "material = \"steel\"", "material = \"cheese\""));
+  EXPECT_NE(e.find("case.toml:12:"), std::string::npos) << e;
+  EXPECT_NE(e.find("known: glass, steel"), std::string::npos) << e;
+}
+
+TEST(CaseFile, InvalidToml) {
+  const std::string e = error_of(replaced(base, "count = 20", "count = = 20"));
+  EXPECT_NE(e.find("case.toml:13:"), std::string::npos) << e;
+  EXPECT_NE(e.find("not valid TOML"), std::string::npos) << e;
+}
+
+TEST(CaseFile, NotEnoughLatticeSites) {
+  const std::string e = error_of(replaced(base, "count = 20", "count = 5000"));
+  EXPECT_NE(e.find("'particles.count'"), std::string::npos) << e;
+  EXPECT_NE(e.find("lattice sites fit"), std::string::npos) << e;
+}
+
+TEST(CaseFile, OverlappingLattice) {
+  const std::string e = error_of(replaced(base, "spacing = 3.2e-3", "spacing = 2.0e-3"));
+  EXPECT_NE(e.find("'particles.lattice.spacing'"), std::string::npos) << e;
+  EXPECT_NE(e.find("overlap"), std::string::npos) << e;
+}
+
+TEST(CaseFile, StageChangesUnknownWall) {
+  const std::string e = error_of(base + "[[stages.walls]]\nwall = \"lid\"\nmotion = \"load\"\nload = 5.0\n");
+  EXPECT_NE(e.find("'stages.0.walls.0.wall'"), std::string::npos) << e;
+  EXPECT_NE(e.find("no plane wall"), std::string::npos) << e;
+}
+
+TEST(CaseFile, SetOverridesAnyKey) {
+  const io::Case c = io::parse_case(base, "case.toml",
+                                    {"particles.count=10", "stages.0.duration=0.5", "name=renamed",
+                                     "contact.time_step_fraction=0.1"});
+  EXPECT_EQ(c.particles.count, 10u);
+  EXPECT_DOUBLE_EQ(c.stages[0].duration, 0.5);
+  EXPECT_EQ(c.name, "renamed");
+  EXPECT_DOUBLE_EQ(c.time_step_fraction, 0.1);
+}
+
+TEST(CaseFile, BadSetValueNamesTheOption) {
+  std::string e = error_of(base, {"contact.restitution=2"});
+  EXPECT_NE(e.find("--set contact.restitution"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+  e = error_of(base, {"stages.3.duration=1"});
+  EXPECT_NE(e.find("past the end"), std::string::npos) << e;
+  e = error_of(base, {"contact.restitutoin=0.3"});
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("--set contact.restitutoin"), std::string::npos) << e;
+  e = error_of(base, {"novalue"});
+  EXPECT_NE(e.find("KEY.PATH=VALUE"), std::string::npos) << e;
+}
+
+TEST(CaseFile, BadCaseExitsWithTwoAndWritesNothing) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tpd_bad_case_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "bad.toml";
+  {
+    std::ofstream out(file);
+    out << replaced(base, "restitution = 0.5", "restitution = -1");
+  }
+  app::RunOptions options;
+  options.case_file = file.string();
+  options.out_dir = (dir / "out").string();
+  options.quiet = true;
+  EXPECT_EQ(app::run_case(options), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  EXPECT_EQ(app::check_case(options), 2);
+  options.case_file = (dir / "missing.toml").string();
+  EXPECT_EQ(app::run_case(options), 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tpd::test
