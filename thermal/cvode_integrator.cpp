@@ -1,0 +1,274 @@
+// CVODE wiring in SUNDIALS's order: context, vectors, CVodeCreate, CVodeInit, tolerances, user data,
+// linear solver (+ linsys / Jacobian / J v), quadrature; then CVode to each interval's end with a stop
+// time, and CVodeReInit when the operator or the state changed from outside.
+#include "thermal/cvode_integrator.hpp"
+
+#include <cvodes/cvodes_ls.h>
+#include <sundials/sundials_math.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <cmath>
+
+#include "thermal/spd_solver.hpp"
+#include "thermal/sundials_handles.hpp"
+
+namespace tpd::thermal {
+namespace {
+
+using namespace sundials;
+
+class CvodeIntegrator : public ThermalIntegrator {
+ public:
+  explicit CvodeIntegrator(const IntegratorSpec& spec) : spec_(spec), context_(make_context()) {}
+
+  void reset() override { needs_init_ = true; }
+
+  std::string describe() const override {
+    return "cvode/" + name_of(resolved_ == LinearSolverKind::automatic ? spec_.linear_solver : resolved_);
+  }
+
+  IntegratorStats stats() const override {
+    IntegratorStats s = finished_;
+    if (mem_) add_current(s);
+    return s;
+  }
+
+  void advance(const HeatOperator& op, double t0, double t1, Eigen::VectorXd& T,
+               std::vector<double>& wall_energy) override {
+    if (t1 <= t0) return;
+    const auto n = static_cast<sunindextype>(op.size());
+    if (!mem_ || op_ != &op || needs_init_ || t0 != t_ || static_cast<sunindextype>(N_VGetLength(y_.get())) != n ||
+        !same_state(T))
+      initialise(op, t0, T);
+    check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
+    double t = t0;
+    while (t < t1) {
+      const int flag = CVode(mem_.get(), t1, y_.get(), &t, CV_NORMAL);
+      if (flag < 0 && !error_.empty())
+        throw std::runtime_error("CVODE: CVode failed at t = " + std::to_string(t) + " s: " + error_);
+      check(flag, "CVode", t);
+      if (flag == CV_TSTOP_RETURN) break;
+    }
+    t_ = t1;
+    Eigen::Map<Eigen::VectorXd> y(N_VGetArrayPointer(y_.get()), n);
+    T = y;
+    double tq = t1;
+    check(CVodeGetQuad(mem_.get(), &tq, q_.get()), "CVodeGetQuad", t1);
+    const double* q = N_VGetArrayPointer(q_.get());
+    for (std::size_t w = 0; w < op.walls(); ++w) wall_energy[w] += q[w] - q_reported_[w];
+    q_reported_.assign(q, q + op.walls());
+  }
+
+ private:
+  bool same_state(const Eigen::VectorXd& T) const {
+    const double* y = N_VGetArrayPointer(y_.get());
+    for (Eigen::Index i = 0; i < T.size(); ++i)
+      if (y[i] != T[i]) return false;
+    return true;
+  }
+
+  void add_current(IntegratorStats& s) const {
+    long v = 0;
+    void* m = mem_.get();
+    CVodeGetNumSteps(m, &v), s.steps += v;
+    CVodeGetNumRhsEvals(m, &v), s.rhs_evaluations += v;
+    CVodeGetNumErrTestFails(m, &v), s.error_test_failures += v;
+    CVodeGetNumNonlinSolvConvFails(m, &v), s.nonlinear_failures += v;
+    if (resolved_ == LinearSolverKind::spgmr) {
+      CVodeGetNumLinIters(m, &v), s.linear_iterations += v;
+      CVodeGetNumLinRhsEvals(m, &v), s.rhs_evaluations += v;
+      s.linear_setups += 0;
+    } else {
+      CVodeGetNumLinSolvSetups(m, &v), s.linear_setups += v;
+    }
+    if (spd_) s.linear_iterations += spd_->iterations() - iterations_at_init_;
+  }
+
+  // CVodeReInit when only the operator's values or the state changed (same size, same solver, same
+  // sparse pattern for KLU); a fresh CVODE memory otherwise. The SPD solvers keep their symbolic
+  // analysis across both while the pattern is unchanged.
+  void initialise(const HeatOperator& op, double t0, const Eigen::VectorXd& T) {
+    const auto n = static_cast<sunindextype>(op.size());
+    const LinearSolverKind kind = resolve_linear_solver(spec_.linear_solver, op.size());
+    const bool reusable = mem_ && N_VGetLength(y_.get()) == n && kind == resolved_ && op.walls() == q_reported_.size() &&
+                          (kind != LinearSolverKind::klu ||
+                           SUNSparseMatrix_NNZ(matrix_.get()) == static_cast<sunindextype>(op.laplacian().nonZeros()));
+    if (mem_) {
+      add_current(finished_);
+      ++finished_.restarts;
+    }
+    op_ = &op;
+    if (reusable) {
+      std::copy(T.data(), T.data() + n, N_VGetArrayPointer(y_.get()));
+      N_VConst(0.0, q_.get());
+      q_reported_.assign(op.walls(), 0.0);
+      check(CVodeReInit(mem_.get(), t0, y_.get()), "CVodeReInit", t0);
+      check(CVodeQuadReInit(mem_.get(), q_.get()), "CVodeQuadReInit", t0);
+      if (spd_) iterations_at_init_ = spd_->iterations();
+      t_ = t0;
+      needs_init_ = false;
+      return;
+    }
+    resolved_ = kind;
+    SUNContext ctx = context_.get();
+    mem_.reset();
+    linear_solver_.reset();
+    matrix_.reset();
+    y_.reset(require(N_VNew_Serial(n, ctx), "state vector"));
+    std::copy(T.data(), T.data() + n, N_VGetArrayPointer(y_.get()));
+    const auto walls = static_cast<sunindextype>(std::max<std::size_t>(1, op.walls()));
+    q_.reset(require(N_VNew_Serial(walls, ctx), "quadrature vector"));
+    N_VConst(0.0, q_.get());
+    q_reported_.assign(op.walls(), 0.0);
+    mem_.reset(require(CVodeCreate(CV_BDF, ctx), "CVODE memory"));
+    void* m = mem_.get();
+    check(CVodeInit(m, &CvodeIntegrator::rhs, t0, y_.get()), "CVodeInit", t0);
+    check(CVodeSStolerances(m, spec_.rtol, spec_.atol), "CVodeSStolerances", t0);
+    check(CVodeSetUserData(m, this), "CVodeSetUserData", t0);
+    check(CVodeSetMaxNumSteps(m, 1000000), "CVodeSetMaxNumSteps", t0);
+    switch (resolved_) {
+      case LinearSolverKind::klu: {
+        const auto nnz = static_cast<sunindextype>(op.laplacian().nonZeros());
+        matrix_.reset(require(SUNSparseMatrix(n, n, nnz, CSR_MAT, ctx), "sparse matrix"));
+        linear_solver_.reset(require(SUNLinSol_KLU(y_.get(), matrix_.get(), ctx), "KLU solver"));
+        check(CVodeSetLinearSolver(m, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
+        check(CVodeSetJacFn(m, &CvodeIntegrator::sparse_jacobian), "CVodeSetJacFn", t0);
+        break;
+      }
+      case LinearSolverKind::spgmr: {
+        linear_solver_.reset(
+            require(SUNLinSol_SPGMR(y_.get(), SUN_PREC_NONE, spec_.krylov_dimension, ctx), "SPGMR solver"));
+        check(CVodeSetLinearSolver(m, linear_solver_.get(), nullptr), "CVodeSetLinearSolver", t0);
+        check(CVodeSetJacTimes(m, nullptr, &CvodeIntegrator::jacobian_times), "CVodeSetJacTimes", t0);
+        break;
+      }
+      default: {
+        if (!spd_ || spd_kind_ != resolved_) {
+          spd_ = make_spd_solver(resolved_, spec_.pcg_tolerance);
+          spd_kind_ = resolved_;
+          shifted_ = ShiftedLaplacian();
+        }
+        iterations_at_init_ = spd_->iterations();
+        matrix_.reset(require(SUNDenseMatrix(1, 1, ctx), "placeholder matrix"));
+        linear_solver_.reset(make_spd_linear_solver(ctx));
+        check(CVodeSetLinearSolver(m, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
+        check(CVodeSetLinSysFn(m, &CvodeIntegrator::linear_system), "CVodeSetLinSysFn", t0);
+        break;
+      }
+    }
+    check(CVodeQuadInit(m, &CvodeIntegrator::quadrature, q_.get()), "CVodeQuadInit", t0);
+    check(CVodeQuadSStolerances(m, spec_.rtol, spec_.atol * std::max(1.0, op.capacity().maxCoeff())),
+          "CVodeQuadSStolerances", t0);
+    check(CVodeSetQuadErrCon(m, SUNTRUE), "CVodeSetQuadErrCon", t0);
+    t_ = t0;
+    needs_init_ = false;
+  }
+
+  // ---- callbacks ----
+  static int rhs(realtype, N_Vector y, N_Vector ydot, void* self) {
+    auto* me = static_cast<CvodeIntegrator*>(self);
+    me->op_->rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+  static int quadrature(realtype, N_Vector y, N_Vector q, void* self) {
+    auto* me = static_cast<CvodeIntegrator*>(self);
+    if (me->op_->walls() == 0) {
+      N_VConst(0.0, q);
+      return 0;
+    }
+    me->op_->wall_heat(N_VGetArrayPointer(y), N_VGetArrayPointer(q));
+    return 0;
+  }
+  static int jacobian_times(N_Vector v, N_Vector Jv, realtype, N_Vector, N_Vector, void* self, N_Vector) {
+    static_cast<CvodeIntegrator*>(self)->op_->apply_jacobian(N_VGetArrayPointer(v), N_VGetArrayPointer(Jv));
+    return 0;
+  }
+  // J = -C^-1 L in CSR: L is symmetric, so its column-major arrays read as row-major ones.
+  static int sparse_jacobian(realtype, N_Vector, N_Vector, SUNMatrix J, void* self, N_Vector, N_Vector, N_Vector) {
+    const HeatOperator& op = *static_cast<CvodeIntegrator*>(self)->op_;
+    const Eigen::SparseMatrix<double>& L = op.laplacian();
+    sunindextype* ptr = SUNSparseMatrix_IndexPointers(J);
+    sunindextype* idx = SUNSparseMatrix_IndexValues(J);
+    double* val = SUNSparseMatrix_Data(J);
+    const Eigen::VectorXd& c = op.capacity();
+    for (Eigen::Index r = 0; r <= L.outerSize(); ++r) ptr[r] = L.outerIndexPtr()[r];
+    for (Eigen::Index r = 0; r < L.outerSize(); ++r)
+      for (Eigen::Index k = L.outerIndexPtr()[r]; k < L.outerIndexPtr()[r + 1]; ++k) {
+        idx[k] = L.innerIndexPtr()[k];
+        val[k] = -L.valuePtr()[k] / c[r];
+      }
+    return 0;
+  }
+  // Factorises C + gamma L for CVODE's current gamma; J is exact and constant, so it is always current.
+  static int linear_system(realtype t, N_Vector, N_Vector, SUNMatrix, booleantype, booleantype* jcur, realtype gamma,
+                           void* self, N_Vector, N_Vector, N_Vector) {
+    auto* me = static_cast<CvodeIntegrator*>(self);
+    try {
+      me->shifted_.assemble(*me->op_, gamma);
+      me->spd_->factorize(me->shifted_.matrix(), me->shifted_.same_pattern_as_before());
+    } catch (const std::exception& e) {
+      me->error_ = std::string(e.what()) + " at t = " + std::to_string(t) + " s";
+      return -1;
+    }
+    *jcur = SUNTRUE;
+    return 0;
+  }
+
+  // Our SUNLinearSolver: type DIRECT, setup done in linear_system, solve x = (C + gamma L)^-1 C b.
+  SUNLinearSolver make_spd_linear_solver(SUNContext ctx) {
+    SUNLinearSolver ls = require(SUNLinSolNewEmpty(ctx), "custom linear solver");
+    ls->content = this;
+    ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+    ls->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+    ls->ops->setup = [](SUNLinearSolver, SUNMatrix) { return 0; };
+    ls->ops->solve = [](SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+      auto* me = static_cast<CvodeIntegrator*>(s->content);
+      const auto n = me->op_->capacity().size();
+      Eigen::Map<const Eigen::VectorXd> rhs(N_VGetArrayPointer(b), n);
+      me->scratch_r_ = me->op_->capacity().cwiseProduct(rhs);
+      try {
+        me->spd_->solve(me->scratch_r_, me->scratch_x_);
+      } catch (const std::exception& e) {
+        me->error_ = e.what();
+        return SUNLS_PACKAGE_FAIL_UNREC;
+      }
+      std::copy(me->scratch_x_.data(), me->scratch_x_.data() + n, N_VGetArrayPointer(x));
+      return SUNLS_SUCCESS;
+    };
+    ls->ops->free = [](SUNLinearSolver s) {
+      SUNLinSolFreeEmpty(s);
+      return 0;
+    };
+    return ls;
+  }
+
+  IntegratorSpec spec_;
+  Context context_;
+  const HeatOperator* op_ = nullptr;
+  LinearSolverKind resolved_ = LinearSolverKind::automatic;
+  Vector y_, q_;
+  Matrix matrix_;
+  LinearSolver linear_solver_;
+  CvodeMemory mem_;
+  std::unique_ptr<SpdSolver> spd_;
+  LinearSolverKind spd_kind_ = LinearSolverKind::automatic;
+  ShiftedLaplacian shifted_;
+  Eigen::VectorXd scratch_r_, scratch_x_;
+  std::vector<double> q_reported_;
+  IntegratorStats finished_;
+  long iterations_at_init_ = 0;
+  double t_ = 0.0;
+  bool needs_init_ = true;
+  std::string error_;
+};
+
+}  // namespace
+
+std::unique_ptr<ThermalIntegrator> make_cvode_integrator(const IntegratorSpec& spec) {
+  return std::make_unique<CvodeIntegrator>(spec);
+}
+
+}  // namespace tpd::thermal

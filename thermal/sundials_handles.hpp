@@ -1,0 +1,59 @@
+// RAII owners for SUNDIALS handles (context, vectors, matrices, linear solvers, CVODE memory), and the
+// one place return codes are checked: a failure throws with what failed and at what simulated time.
+#pragma once
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace tpd::thermal::sundials {
+
+struct ContextDeleter {
+  void operator()(SUNContext c) const { SUNContext_Free(&c); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct LinearSolverDeleter {
+  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+
+using Context = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using Vector = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using Matrix = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+using LinearSolver = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
+using CvodeMemory = std::unique_ptr<void, CvodeDeleter>;
+
+inline Context make_context() {
+  SUNContext c = nullptr;
+  if (SUNContext_Create(nullptr, &c) != 0 || !c) throw std::runtime_error("SUNDIALS: SUNContext_Create failed");
+  return Context(c);
+}
+
+// Throws unless flag >= 0: "CVODE: <what> failed at t = <t> s: <flag name>".
+inline void check(int flag, const char* what, double t) {
+  if (flag >= 0) return;
+  char* name = CVodeGetReturnFlagName(flag);
+  const std::string text = name ? name : std::to_string(flag);
+  free(name);
+  throw std::runtime_error("CVODE: " + std::string(what) + " failed at t = " + std::to_string(t) + " s: " + text);
+}
+
+template <class T>
+T* require(T* handle, const char* what) {
+  if (!handle) throw std::runtime_error(std::string("SUNDIALS: could not create ") + what);
+  return handle;
+}
+
+}  // namespace tpd::thermal::sundials

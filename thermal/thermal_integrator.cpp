@@ -1,0 +1,48 @@
+// The integrator factory and the size rule for CVODE's linear solver: SimplicialLDLT is fastest on
+// small graphs, CHOLMOD's supernodal factorisation beyond a few thousand nodes (toolchain.md's probe
+// and bench/thermal_bench.cpp).
+#include "thermal/thermal_integrator.hpp"
+
+#include "thermal/cvode_integrator.hpp"
+#include "thermal/explicit_integrators.hpp"
+
+namespace tpd::thermal {
+
+LinearSolverKind resolve_linear_solver(LinearSolverKind kind, std::size_t nodes) {
+  if (kind != LinearSolverKind::automatic) return kind;
+  return nodes <= 5000 ? LinearSolverKind::ldlt : LinearSolverKind::cholmod;
+}
+
+std::unique_ptr<ThermalIntegrator> make_integrator(const IntegratorSpec& spec) {
+  switch (spec.kind) {
+    case IntegratorKind::cvode: return make_cvode_integrator(spec);
+    case IntegratorKind::dopri5: return make_dopri5(spec);
+    case IntegratorKind::rosenbrock4: return make_rosenbrock4(spec);
+    case IntegratorKind::explicit_euler: return make_explicit_euler(spec);
+  }
+  return nullptr;
+}
+
+std::string name_of(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::cvode: return "cvode";
+    case IntegratorKind::dopri5: return "dopri5";
+    case IntegratorKind::rosenbrock4: return "rosenbrock4";
+    case IntegratorKind::explicit_euler: return "euler";
+  }
+  return "?";
+}
+
+std::string name_of(LinearSolverKind kind) {
+  switch (kind) {
+    case LinearSolverKind::automatic: return "auto";
+    case LinearSolverKind::ldlt: return "ldlt";
+    case LinearSolverKind::cholmod: return "cholmod";
+    case LinearSolverKind::pcg: return "pcg";
+    case LinearSolverKind::klu: return "klu";
+    case LinearSolverKind::spgmr: return "spgmr";
+  }
+  return "?";
+}
+
+}  // namespace tpd::thermal

@@ -1,0 +1,56 @@
+// One interface for every way of advancing the network heat equation over an interval with the
+// operator fixed: CVODE (BDF + Newton with a choice of linear solver), Boost.Odeint's dopri5 and
+// rosenbrock4, and explicit Euler (the paper's and every peer's method). Each also integrates the
+// heat through every wall, W_w = int Q_w dt, so the energy balance sum C dT = sum W_w can be checked.
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "thermal/heat_operator.hpp"
+
+namespace tpd::thermal {
+
+enum class IntegratorKind { cvode, dopri5, rosenbrock4, explicit_euler };
+// The linear solver inside CVODE's Newton iteration. automatic: ldlt up to 5000 nodes, cholmod beyond.
+enum class LinearSolverKind { automatic, ldlt, cholmod, pcg, klu, spgmr };
+
+struct IntegratorSpec {
+  IntegratorKind kind = IntegratorKind::cvode;
+  LinearSolverKind linear_solver = LinearSolverKind::automatic;
+  double rtol = 1e-6;            // [-]
+  double atol = 1e-6;            // [K]
+  double euler_fraction = 0.5;   // [-] explicit Euler step as a fraction of min_i C_i / L_ii
+  int krylov_dimension = 30;     // SPGMR's maxl (the default 5 fails on these graphs; toolchain.md)
+  double pcg_tolerance = 1e-10;  // [-] relative residual of the inner conjugate-gradient solve
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long linear_setups = 0;        // factorisations of C + gamma L (or Jacobian evaluations)
+  long linear_iterations = 0;    // inner iterations of iterative linear solvers
+  long error_test_failures = 0;
+  long nonlinear_failures = 0;
+  long restarts = 0;             // (re)initialisations after the operator or state changed
+};
+
+class ThermalIntegrator {
+ public:
+  virtual ~ThermalIntegrator() = default;
+  // Advances T [K] from t0 to t1 [s] on the operator op; adds the heat through each wall to wall_energy [J].
+  virtual void advance(const HeatOperator& op, double t0, double t1, Eigen::VectorXd& T,
+                       std::vector<double>& wall_energy) = 0;
+  // The operator or the state changed from outside: the next advance starts afresh.
+  virtual void reset() = 0;
+  virtual IntegratorStats stats() const = 0;
+  virtual std::string describe() const = 0;
+};
+
+LinearSolverKind resolve_linear_solver(LinearSolverKind kind, std::size_t nodes);
+std::unique_ptr<ThermalIntegrator> make_integrator(const IntegratorSpec& spec);
+std::string name_of(IntegratorKind kind);
+std::string name_of(LinearSolverKind kind);
+
+}  // namespace tpd::thermal
