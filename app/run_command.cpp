@@ -24,7 +24,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using mechanics::MechanicsSystem;
 
-std::vector<std::string> series_columns(const MechanicsSystem& s) {
+std::vector<std::string> series_columns(const coupling::Scene& scene) {
+  const MechanicsSystem& s = scene.mechanics;
   std::vector<std::string> cols = {"time [s]", "kinetic_energy [J]", "contacts [-]", "wall_contacts [-]",
                                    "mean_coordination [-]"};
   for (const auto& w : s.walls.planes) {
@@ -32,14 +33,17 @@ std::vector<std::string> series_columns(const MechanicsSystem& s) {
     cols.push_back(w.name + "_offset [m]");
   }
   for (const auto& w : s.walls.cylinders) cols.push_back(w.name + "_vertical_force [N]");
+  if (scene.thermal) {
+    for (const char* c : {"mean_temperature [K]", "min_temperature [K]", "max_temperature [K]"}) cols.push_back(c);
+    const auto names = coupling::wall_names(s);
+    for (std::size_t w = 0; w < names.size(); ++w) {
+      if (!scene.thermal->program[w]) continue;
+      cols.push_back(names[w] + "_heat_rate [W]");
+      cols.push_back(names[w] + "_heat [J]");
+    }
+    cols.push_back("energy_balance_residual [J]");
+  }
   return cols;
-}
-
-std::vector<std::string> wall_names(const MechanicsSystem& s) {
-  std::vector<std::string> names;
-  for (const auto& w : s.walls.planes) names.push_back(w.name);
-  for (const auto& w : s.walls.cylinders) names.push_back(w.name);
-  return names;
 }
 
 nlohmann::json vec_json(const mechanics::Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
@@ -66,13 +70,17 @@ std::string format_seconds(double s) {
 int check_case(const RunOptions& options) {
   try {
     const io::Case c = io::load_case(options.case_file, options.overrides);
-    const MechanicsSystem s = coupling::build_mechanics(c);
+    const coupling::Scene scene = coupling::build_scene(c);
+    const MechanicsSystem& s = scene.mechanics;
     std::string effects;
     for (std::size_t k = 0; k < static_cast<std::size_t>(coupling::Effect::count_); ++k)
       if (c.effects.test(k)) effects += (effects.empty() ? "" : ", ") + std::string(coupling::effect_name(static_cast<coupling::Effect>(k)));
     std::cout << options.case_file << ": ok\n  case " << c.name << ", " << c.dimension << "D, effects: " << effects
               << "\n  " << s.particles.size() << " particles, " << s.walls.count() << " walls, " << c.stages.size()
               << " stages, dt = " << s.dt << " s\n";
+    if (scene.thermal)
+      std::cout << "  conduction: " << scene.thermal->integrator->describe() << ", "
+                << scene.thermal->make_operator(s, s.time).network().edges.size() << " conducting contacts now\n";
     return 0;
   } catch (const io::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
@@ -82,15 +90,16 @@ int check_case(const RunOptions& options) {
 
 int run_case(const RunOptions& options) {
   io::Case c;
-  std::optional<MechanicsSystem> system;
+  std::optional<coupling::Scene> system;
   try {
     c = io::load_case(options.case_file, options.overrides);
-    system.emplace(coupling::build_mechanics(c));
+    system.emplace(coupling::build_scene(c));
   } catch (const io::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
   }
-  MechanicsSystem& s = *system;
+  coupling::Scene& scene = *system;
+  MechanicsSystem& s = scene.mechanics;
   const std::filesystem::path out = options.out_dir.empty() ? std::filesystem::path("runs") / c.name : std::filesystem::path(options.out_dir);
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
@@ -100,15 +109,19 @@ int run_case(const RunOptions& options) {
   }
 
   coupling::install_interrupt_handler();
-  io::SeriesWriter series((out / "series.csv").string(), series_columns(s));
-  io::FramesWriter frames((out / "frames.h5").string(), (out / "frames.xmf").string(), s, wall_names(s));
+  io::SeriesWriter series((out / "series.csv").string(), series_columns(scene));
+  io::FramesWriter frames((out / "frames.h5").string(), (out / "frames.xmf").string(), s, coupling::wall_names(s),
+                          scene.thermal.has_value());
   std::vector<mechanics::Vec3> wall_start;
   for (const auto& w : s.walls.planes) wall_start.push_back(w.point);
 
   const auto wall_clock_start = Clock::now();
   auto last_print = wall_clock_start;
+  auto stage_clock = wall_clock_start;
+  std::string stage_running;
   coupling::StageObserver observer;
-  observer.sample = [&](const MechanicsSystem& m) {
+  observer.sample = [&](const coupling::Scene& sc) {
+    const MechanicsSystem& m = sc.mechanics;
     const auto counts = mechanics::count_contacts(mechanics::collect_contacts(m), m.particles.size());
     std::vector<double> row = {m.time, mechanics::kinetic_energy(m), static_cast<double>(counts.particle_pairs),
                                static_cast<double>(counts.wall_contacts), counts.mean_coordination};
@@ -118,23 +131,57 @@ int run_case(const RunOptions& options) {
       row.push_back(dot(wall.point - wall_start[w], wall.normal));
     }
     for (const auto& wall : m.walls.cylinders) row.push_back(wall.force.z);
+    if (sc.thermal) {
+      const coupling::ThermalState& th = *sc.thermal;
+      const coupling::ThermalSample t = coupling::sample_thermal(th, th.make_operator(m, m.time));
+      row.insert(row.end(), {t.mean, t.min, t.max});
+      for (std::size_t w = 0; w < th.program.size(); ++w) {
+        if (!th.program[w]) continue;
+        row.push_back(t.wall_heat[w]);
+        row.push_back(th.wall_energy[w]);
+      }
+      row.push_back(t.energy_residual);
+    }
     series.write(row);
   };
-  observer.frame = [&](const MechanicsSystem& m) { frames.write(m, mechanics::collect_contacts(m)); };
-  observer.progress = [&](const MechanicsSystem& m, const io::StageSpec& stage, double stage_start) {
-    if (options.quiet) return;
+  observer.frame = [&](const coupling::Scene& sc) {
+    frames.write(sc.mechanics, mechanics::collect_contacts(sc.mechanics),
+                 sc.thermal ? sc.thermal->temperature.data() : nullptr);
+  };
+  observer.progress = [&](const coupling::Scene& sc, const io::StageSpec& stage, double stage_start) {
+    const MechanicsSystem& m = sc.mechanics;
     const auto now = Clock::now();
+    if (stage.name != stage_running) {
+      stage_running = stage.name;
+      stage_clock = now;
+    }
+    if (options.quiet) return;
     if (now - last_print < std::chrono::seconds(1)) return;
     last_print = now;
     const double wall = std::chrono::duration<double>(now - wall_clock_start).count();
     const double rate = m.time / wall;  // simulated seconds per wall second
     const double left = std::max(0.0, stage_start + stage.duration - m.time);
+    const bool open_ended = stage.type == io::StageSpec::Type::settle || stage.until_steady;
+    if (stage.type == io::StageSpec::Type::heat) {
+      const double stage_rate = (m.time - stage_start) / std::max(1e-9, std::chrono::duration<double>(now - stage_clock).count());
+      std::fprintf(stderr, "[%s] t = %.6g s  (%.3g sim-s per s)  stage ETA %s%s  <T> = %.6g K\n", stage.name.c_str(),
+                   m.time, stage_rate, format_seconds(stage_rate > 0 ? left / stage_rate : 0.0).c_str(),
+                   open_ended ? " at most" : "", sc.thermal->temperature.mean());
+      return;
+    }
     std::fprintf(stderr, "[%s] t = %.6g s  (%.3g sim-s per s)  stage ETA %s%s  E_k = %.3g J\n", stage.name.c_str(),
-                 m.time, rate, format_seconds(rate > 0 ? left / rate : 0.0).c_str(),
-                 stage.type == io::StageSpec::Type::settle ? " at most" : "", mechanics::kinetic_energy(m));
+                 m.time, rate, format_seconds(rate > 0 ? left / rate : 0.0).c_str(), open_ended ? " at most" : "",
+                 mechanics::kinetic_energy(m));
   };
 
-  const std::vector<coupling::StageResult> results = coupling::run_stages(s, c, observer);
+  std::vector<coupling::StageResult> results;
+  try {
+    results = coupling::run_stages(scene, c, observer);
+  } catch (const std::runtime_error& e) {
+    // A solver failure: say what failed and when; what was written so far stays.
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
   const double wall_seconds = std::chrono::duration<double>(Clock::now() - wall_clock_start).count();
   const bool interrupted = !results.empty() && results.back().ended_by == "interrupted";
 
@@ -170,6 +217,26 @@ int run_case(const RunOptions& options) {
     stages.push_back({{"name", r.name}, {"type", r.type}, {"ended_by", r.ended_by}, {"start_time", r.start_time},
                       {"end_time", r.end_time}, {"steps", r.steps}, {"kinetic_energy", r.kinetic_energy}});
   j["stages"] = stages;
+  if (scene.thermal) {
+    const coupling::ThermalState& th = *scene.thermal;
+    const coupling::ThermalSample t = coupling::sample_thermal(th, th.make_operator(s, s.time));
+    const thermal::IntegratorStats st = th.integrator->stats();
+    nlohmann::json heat = nlohmann::json::object();
+    const auto names = coupling::wall_names(s);
+    for (std::size_t w = 0; w < names.size(); ++w)
+      if (th.program[w])
+        heat[names[w]] = {{"temperature", th.wall_temperatures(s.time)[w]}, {"heat_rate", t.wall_heat[w]},
+                          {"heat", th.wall_energy[w]}};
+    j["thermal"] = {{"integrator", th.integrator->describe()},
+                    {"temperature", {{"mean", t.mean}, {"min", t.min}, {"max", t.max}}},
+                    {"walls", heat},
+                    {"energy_balance_residual", t.energy_residual},
+                    {"steady_state_time", th.steady_time ? nlohmann::json(*th.steady_time) : nlohmann::json(nullptr)},
+                    {"solver", {{"steps", st.steps}, {"rhs_evaluations", st.rhs_evaluations},
+                                {"linear_setups", st.linear_setups}, {"linear_iterations", st.linear_iterations},
+                                {"error_test_failures", st.error_test_failures},
+                                {"nonlinear_failures", st.nonlinear_failures}, {"restarts", st.restarts}}}};
+  }
   j["outputs"] = {{"series", "series.csv"}, {"series_rows", series.rows()}, {"frames", "frames.h5"},
                   {"frame_count", frames.frames()}, {"xdmf", "frames.xmf"}};
   write_json_atomically(out / "summary.json", j);

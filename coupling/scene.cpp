@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "io/case_error.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::coupling {
@@ -63,6 +64,13 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
   // Planes come first in the wall numbering (history, contact records): keep the case's order within each kind.
 
   const io::InitialPacking packing = io::initial_packing(c);
+  if (!packing.plane_points.empty()) {
+    // A packing from an earlier run comes with its walls where that run left them (a load-driven lid).
+    if (packing.plane_points.size() != s.walls.planes.size())
+      throw io::CaseError(c.particles.from_frames + ": the frames have " + std::to_string(packing.plane_points.size()) +
+                          " plane walls, the case " + std::to_string(s.walls.planes.size()));
+    for (std::size_t w = 0; w < s.walls.planes.size(); ++w) s.walls.planes[w].point = packing.plane_points[w];
+  }
   double r_min = packing.radii.front();
   for (std::size_t i = 0; i < packing.positions.size(); ++i) {
     s.particles.add(packing.positions[i], packing.radii[i], grain.density, 0);
@@ -71,6 +79,15 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
   s.gravity = s.model.gravity ? c.gravity : Vec3{};
   s.dt = c.time_step_fraction * rayleigh_time(r_min, grain.density, grain.shear_modulus(), grain.poisson_ratio);
   return s;
+}
+
+Scene build_scene(const io::Case& c) {
+  Scene scene{build_mechanics(c), std::nullopt};
+  if (has(c.effects, Effect::conduction)) {
+    mechanics::advance(scene.mechanics, 0);  // contact list of the initial state
+    scene.thermal = make_thermal_state(c, scene.mechanics);
+  }
+  return scene;
 }
 
 }  // namespace tpd::coupling

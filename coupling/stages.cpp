@@ -34,8 +34,12 @@ void apply_wall_changes(MechanicsSystem& s, const std::vector<io::WallChange>& c
   s.forces_valid = false;
 }
 
-std::vector<StageResult> run_stages(MechanicsSystem& s, const io::Case& c, const StageObserver& observer) {
-  std::vector<StageResult> results;
+namespace {
+
+// Mechanics stages: velocity Verlet in chunks that end on samples, frames and checks.
+void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
+                         StageResult& r) {
+  MechanicsSystem& s = scene.mechanics;
   auto every = [&](double interval) {
     return interval > 0.0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / s.dt)))
                           : std::numeric_limits<std::uint64_t>::max();
@@ -43,52 +47,134 @@ std::vector<StageResult> run_stages(MechanicsSystem& s, const io::Case& c, const
   const std::uint64_t sample_every = every(c.output.series_interval);
   const std::uint64_t frame_every = every(c.output.frame_interval);
   constexpr std::uint64_t check_every = 100;
-  bool first = true;
-  for (const io::StageSpec& stage : c.stages) {
-    StageResult r;
-    r.name = stage.name;
-    r.type = stage.type == io::StageSpec::Type::settle ? "settle" : "run";
-    r.start_time = s.time;
-    apply_wall_changes(s, stage.wall_changes);
-    StepOptions options;
-    options.local_damping = stage.local_damping;
-    const std::uint64_t total = static_cast<std::uint64_t>(std::llround(stage.duration / s.dt));
-    const std::uint64_t min_steps = static_cast<std::uint64_t>(std::llround(stage.min_duration / s.dt));
-    if (first) {
-      advance(s, 0, options);  // forces of the initial state
-      if (observer.sample) observer.sample(s);
-      if (observer.frame) observer.frame(s);
-      first = false;
+  StepOptions options;
+  options.local_damping = stage.local_damping;
+  const std::uint64_t total = static_cast<std::uint64_t>(std::llround(stage.duration / s.dt));
+  const std::uint64_t min_steps = static_cast<std::uint64_t>(std::llround(stage.min_duration / s.dt));
+  std::uint64_t done = 0;
+  r.ended_by = stage.type == io::StageSpec::Type::settle ? "time_limit" : "duration";
+  while (done < total) {
+    const std::uint64_t global = s.steps;
+    std::uint64_t chunk = std::min<std::uint64_t>(total - done, check_every - global % check_every);
+    chunk = std::min(chunk, sample_every - global % sample_every);
+    chunk = std::min(chunk, frame_every - global % frame_every);
+    advance(s, chunk, options);
+    done += chunk;
+    if (s.steps % sample_every == 0 && observer.sample) observer.sample(scene);
+    if (s.steps % frame_every == 0 && observer.frame) observer.frame(scene);
+    if (s.steps % check_every == 0 || done == total) {
+      if (observer.progress) observer.progress(scene, stage, r.start_time);
+      if (stop_requested()) {
+        r.ended_by = "interrupted";
+        break;
+      }
+      if (stage.type == io::StageSpec::Type::settle && done >= min_steps && kinetic_energy(s) < stage.ke_tolerance) {
+        r.ended_by = "ke_tolerance";
+        break;
+      }
     }
-    std::uint64_t done = 0;
-    r.ended_by = stage.type == io::StageSpec::Type::settle ? "time_limit" : "duration";
-    while (done < total) {
-      const std::uint64_t global = s.steps;
-      std::uint64_t chunk = std::min<std::uint64_t>(total - done, check_every - global % check_every);
-      chunk = std::min(chunk, sample_every - global % sample_every);
-      chunk = std::min(chunk, frame_every - global % frame_every);
-      advance(s, chunk, options);
-      done += chunk;
-      if (s.steps % sample_every == 0 && observer.sample) observer.sample(s);
-      if (s.steps % frame_every == 0 && observer.frame) observer.frame(s);
-      if (s.steps % check_every == 0 || done == total) {
-        if (observer.progress) observer.progress(s, stage, r.start_time);
-        if (stop_requested()) {
-          r.ended_by = "interrupted";
-          break;
-        }
-        if (stage.type == io::StageSpec::Type::settle && done >= min_steps &&
-            kinetic_energy(s) < stage.ke_tolerance) {
-          r.ended_by = "ke_tolerance";
+  }
+  r.steps = done;
+}
+
+// The next multiple of `interval` after t (infinity for interval 0).
+double next_multiple(double t, double interval) {
+  if (interval <= 0.0) return std::numeric_limits<double>::infinity();
+  double k = std::floor(t / interval + 1e-9) + 1.0;
+  return k * interval;
+}
+
+// Heat stage: the graph is frozen (the mechanics does not move), so one operator serves the stage;
+// the integrator restarts after each wall-temperature step, a discontinuity of the right-hand side.
+void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
+                    StageResult& r) {
+  MechanicsSystem& s = scene.mechanics;
+  ThermalState& th = *scene.thermal;
+  thermal::HeatOperator op = th.make_operator(s, s.time);
+  th.integrator->reset();
+  const double end = r.start_time + stage.duration;
+  const double check = stage.check_interval > 0.0 ? stage.check_interval
+                       : c.output.series_interval > 0.0 ? c.output.series_interval
+                                                        : stage.duration / 1000.0;
+  r.ended_by = stage.until_steady ? "time_limit" : "duration";
+  std::vector<double> q(op.walls());
+  while (s.time < end * (1.0 - 1e-15)) {
+    const double t = s.time;
+    double next = std::min({end, next_multiple(t, c.output.series_interval), next_multiple(t, c.output.frame_interval),
+                            next_multiple(t, check)});
+    double step_time = std::numeric_limits<double>::infinity();
+    for (const auto& p : th.program)
+      if (p)
+        for (const auto& st : p->steps)
+          if (st.first > t) step_time = std::min(step_time, st.first);
+    next = std::min(next, step_time);
+    th.integrator->advance(op, t, next, th.temperature, th.wall_energy);
+    s.time = next;
+    if (next == step_time) {
+      op.set_wall_temperatures(th.wall_temperatures(next));
+      th.integrator->reset();
+    }
+    auto on_grid = [&](double interval) {
+      return interval > 0.0 && std::abs(next - std::round(next / interval) * interval) <= 1e-9 * std::max(1.0, next);
+    };
+    if (on_grid(c.output.series_interval) && observer.sample) observer.sample(scene);
+    if (on_grid(c.output.frame_interval) && observer.frame) observer.frame(scene);
+    if (on_grid(check) || next >= end) {
+      if (observer.progress) observer.progress(scene, stage, r.start_time);
+      if (stop_requested()) {
+        r.ended_by = "interrupted";
+        break;
+      }
+      if (stage.until_steady && s.time - r.start_time >= stage.min_duration) {
+        op.wall_heat(th.temperature.data(), q.data());
+        double in = 0.0, out = 0.0;
+        for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
+        if (in > 0.0 && std::abs(in - out) <= stage.steady_tolerance * in) {
+          r.ended_by = "steady_state";
+          th.steady_time = s.time;
           break;
         }
       }
     }
+  }
+  r.steps = static_cast<std::uint64_t>(th.integrator->stats().steps);
+}
+
+}  // namespace
+
+std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const StageObserver& given) {
+  MechanicsSystem& s = scene.mechanics;
+  // Remember when the last sample and frame were taken, so the end of a stage is recorded once.
+  double last_sample = -1.0, last_frame = -1.0;
+  StageObserver observer = given;
+  observer.sample = [&](const Scene& sc) {
+    last_sample = sc.mechanics.time;
+    if (given.sample) given.sample(sc);
+  };
+  observer.frame = [&](const Scene& sc) {
+    last_frame = sc.mechanics.time;
+    if (given.frame) given.frame(sc);
+  };
+  std::vector<StageResult> results;
+  bool first = true;
+  for (const io::StageSpec& stage : c.stages) {
+    StageResult r;
+    r.name = stage.name;
+    r.type = stage.type == io::StageSpec::Type::settle ? "settle" : stage.type == io::StageSpec::Type::run ? "run" : "heat";
+    r.start_time = s.time;
+    apply_wall_changes(s, stage.wall_changes);
+    if (first) {
+      advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state
+      observer.sample(scene);
+      observer.frame(scene);
+      first = false;
+    }
+    if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r);
+    else run_mechanics_stage(scene, c, stage, observer, r);
     r.end_time = s.time;
-    r.steps = done;
     r.kinetic_energy = kinetic_energy(s);
-    if (s.steps % sample_every != 0 && observer.sample) observer.sample(s);
-    if (s.steps % frame_every != 0 && observer.frame) observer.frame(s);
+    if (last_sample != s.time) observer.sample(scene);
+    if (last_frame != s.time) observer.frame(scene);
     results.push_back(r);
     if (r.ended_by == "interrupted") break;
   }

@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
+#include "io/frames_reader.hpp"
 #include "io/toml_reader.hpp"
 
 namespace tpd::io {
@@ -86,6 +89,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   const bool contact = coupling::has(c.effects, Effect::contact);
   const bool friction = coupling::has(c.effects, Effect::friction);
   const bool gravity = coupling::has(c.effects, Effect::gravity);
+  const bool conduction = coupling::has(c.effects, Effect::conduction);
 
   // Sections that belong to an effect are errors when the effect is off.
   auto section_for = [&](const std::string& key, bool enabled, const char* effect) {
@@ -128,40 +132,69 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     ParticleSpec& ps = c.particles;
     ps.material = p->string("material", std::nullopt);
     check_material(*p, "material", ps.material);
-    ps.count = static_cast<std::size_t>(p->integer("count", std::nullopt, 1, 100000000));
-    ps.seed = static_cast<std::uint64_t>(p->integer("seed", 1, 0, std::numeric_limits<long>::max()));
-    ps.radii.mean_diameter = p->number("diameter", std::nullopt, positive);
-    const std::string dist = p->choice("distribution", "monodisperse", {"monodisperse", "uniform", "normal"});
-    ps.radii.distribution = dist == "uniform" ? mechanics::RadiusDistribution::uniform
-                            : dist == "normal" ? mechanics::RadiusDistribution::normal
-                                               : mechanics::RadiusDistribution::monodisperse;
-    ps.radii.spread = p->number("spread", 0.0, Range{0.0, dist == "normal" ? 0.45 : 0.9});
-    if (dist != "monodisperse" && !p->has("spread")) p->fail("spread", "missing; a " + dist + " distribution needs it");
-    auto l = p->table("lattice");
-    if (!l) p->fail_here("missing table [particles.lattice]");
-    ps.lattice.dimension = c.dimension;
-    const std::string kind = l->choice("type", c.dimension == 2 ? "hexagonal" : "hcp",
-                                       c.dimension == 2 ? std::vector<std::string>{"hexagonal"}
-                                                        : std::vector<std::string>{"cubic", "hcp"});
-    ps.lattice.kind = kind == "cubic" ? mechanics::LatticeKind::cubic
-                      : kind == "hcp" ? mechanics::LatticeKind::hcp
-                                      : mechanics::LatticeKind::hexagonal;
-    const double d_max = ps.radii.mean_diameter *
-                         (1.0 + (dist == "normal" ? 2.0 : 1.0) * (dist == "monodisperse" ? 0.0 : ps.radii.spread));
-    ps.lattice.spacing = l->number("spacing", std::nullopt, positive);
-    ps.lattice.perturbation = l->number("perturbation", 0.0, non_negative);
-    if (ps.lattice.spacing < d_max + 2.0 * ps.lattice.perturbation) {
-      std::ostringstream s;
-      s.precision(6);
-      s << "grains would overlap at the start: spacing must be >= the largest diameter (" << d_max
-        << " m) plus twice the perturbation";
-      l->fail("spacing", s.str());
+    if (p->has("from_frames")) {
+      // The packing of an earlier run: every lattice and size key would be ignored, so none is allowed.
+      for (const char* key : {"lattice", "diameter", "distribution", "spread", "seed"})
+        if (p->has(key)) p->fail(key, "not used with particles.from_frames (the packing comes from the file)");
+      std::string path = p->string("from_frames", std::nullopt);
+      if (!path.empty() && path[0] != '/') {
+        const auto dir = std::filesystem::path(file).parent_path();
+        if (!dir.empty() && !std::filesystem::exists(path)) path = (dir / path).string();
+      }
+      ps.from_frames = path;
+      ps.frame = p->integer("frame", -1, std::numeric_limits<long>::min(), std::numeric_limits<long>::max());
+      Frame f;
+      try {
+        f = read_frame(ps.from_frames, ps.frame);
+      } catch (const CaseError& e) {
+        p->fail("from_frames", e.what());
+      }
+      ps.count = f.position.size();
+      if (p->has("count") && static_cast<std::size_t>(p->integer("count", std::nullopt, 1, 100000000)) != ps.count)
+        p->fail("count", "the frame holds " + std::to_string(ps.count) + " particles");
+      p->integer("count", 0, 0, 0);
+      double mean = 0.0;
+      for (double r : f.radius) mean += 2.0 * r / static_cast<double>(f.radius.size());
+      ps.radii.mean_diameter = mean;
+      p->finish();
+    } else {
+      p->string("from_frames", "");
+      p->integer("frame", 0, 0, 0);
+      ps.count = static_cast<std::size_t>(p->integer("count", std::nullopt, 1, 100000000));
+      ps.seed = static_cast<std::uint64_t>(p->integer("seed", 1, 0, std::numeric_limits<long>::max()));
+      ps.radii.mean_diameter = p->number("diameter", std::nullopt, positive);
+      const std::string dist = p->choice("distribution", "monodisperse", {"monodisperse", "uniform", "normal"});
+      ps.radii.distribution = dist == "uniform" ? mechanics::RadiusDistribution::uniform
+                              : dist == "normal" ? mechanics::RadiusDistribution::normal
+                                                 : mechanics::RadiusDistribution::monodisperse;
+      ps.radii.spread = p->number("spread", 0.0, Range{0.0, dist == "normal" ? 0.45 : 0.9});
+      if (dist != "monodisperse" && !p->has("spread")) p->fail("spread", "missing; a " + dist + " distribution needs it");
+      auto l = p->table("lattice");
+      if (!l) p->fail_here("missing table [particles.lattice] (or give particles.from_frames)");
+      ps.lattice.dimension = c.dimension;
+      const std::string kind = l->choice("type", c.dimension == 2 ? "hexagonal" : "hcp",
+                                         c.dimension == 2 ? std::vector<std::string>{"hexagonal"}
+                                                          : std::vector<std::string>{"cubic", "hcp"});
+      ps.lattice.kind = kind == "cubic" ? mechanics::LatticeKind::cubic
+                        : kind == "hcp" ? mechanics::LatticeKind::hcp
+                                        : mechanics::LatticeKind::hexagonal;
+      const double d_max = ps.radii.mean_diameter *
+                           (1.0 + (dist == "normal" ? 2.0 : 1.0) * (dist == "monodisperse" ? 0.0 : ps.radii.spread));
+      ps.lattice.spacing = l->number("spacing", std::nullopt, positive);
+      ps.lattice.perturbation = l->number("perturbation", 0.0, non_negative);
+      if (ps.lattice.spacing < d_max + 2.0 * ps.lattice.perturbation) {
+        std::ostringstream s;
+        s.precision(6);
+        s << "grains would overlap at the start: spacing must be >= the largest diameter (" << d_max
+          << " m) plus twice the perturbation";
+        l->fail("spacing", s.str());
+      }
+      ps.lattice.region_min = l->vec3("region_min", std::nullopt);
+      ps.lattice.region_max = l->vec3("region_max", std::nullopt);
+      if (c.dimension == 2) ps.lattice.region_min.z = ps.lattice.region_max.z = 0.0;
+      l->finish();
+      p->finish();
     }
-    ps.lattice.region_min = l->vec3("region_min", std::nullopt);
-    ps.lattice.region_max = l->vec3("region_max", std::nullopt);
-    if (c.dimension == 2) ps.lattice.region_min.z = ps.lattice.region_max.z = 0.0;
-    l->finish();
-    p->finish();
   }
   if (c.skin == 0.0) c.skin = 0.1 * c.particles.radii.mean_diameter;
 
@@ -204,19 +237,74 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     c.walls.push_back(ws);
   }
 
+  if (auto t = section_for("conduction", conduction, "conduction")) {
+    ConductionSpec cs;
+    cs.initial_temperature = t->number("initial_temperature", 293.15, positive);
+    cs.integrator = t->choice("integrator", "cvode", {"cvode", "dopri5", "rosenbrock4", "euler"});
+    cs.linear_solver = t->choice("linear_solver", "auto", {"auto", "ldlt", "cholmod", "pcg", "klu", "spgmr"});
+    if (cs.integrator != "cvode" && t->has("linear_solver"))
+      t->fail("linear_solver", "only the cvode integrator takes a linear solver");
+    cs.rtol = t->number("rtol", 1e-6, Range{1e-14, 1.0, false, true});
+    cs.atol = t->number("atol", 1e-6, positive);
+    cs.euler_fraction = t->number("euler_fraction", 0.5, Range{0.0, 1.0, true, false});
+    if (auto walls = t->table("walls")) {
+      for (const std::string& name : walls->keys()) {
+        auto w = walls->table(name);
+        bool known = false;
+        for (const WallSpec& ws : c.walls) known |= ws.name == name;
+        if (!known) walls->fail(name, "no wall is named \"" + name + "\"");
+        WallTemperature wt;
+        wt.wall = name;
+        wt.temperature = w->number("temperature", std::nullopt, positive);
+        if (w->has("conductivity")) wt.conductivity = w->number("conductivity", std::nullopt, positive);
+        else w->number("conductivity", 1.0);
+        if (const toml::node* steps = w->raw("steps")) {
+          const toml::array* a = steps->as_array();
+          double last = -1e300;
+          if (!a) w->fail("steps", "expected an array of [time, temperature] pairs, e.g. [[0.0, 400.0]]");
+          for (const toml::node& e : *a) {
+            const toml::array* pair = e.as_array();
+            if (!pair || pair->size() != 2 || !pair->get(0)->is_number() || !pair->get(1)->is_number())
+              w->fail("steps", "expected an array of [time, temperature] pairs, e.g. [[0.0, 400.0]]");
+            const double time = pair->get(0)->value<double>().value();
+            const double temp = pair->get(1)->value<double>().value();
+            if (time <= last) w->fail("steps", "step times must increase");
+            if (!(temp > 0.0)) w->fail("steps", "temperatures must be > 0 K");
+            last = time;
+            wt.steps.emplace_back(time, temp);
+          }
+        }
+        w->finish();
+        cs.walls.push_back(wt);
+      }
+    }
+    t->finish();
+    c.conduction = cs;
+  }
+
   for (TomlReader& s : root.tables("stages")) {
     StageSpec st;
     st.name = s.string("name", std::nullopt);
-    const std::string type = s.choice("type", std::nullopt, {"settle", "run"});
-    st.type = type == "settle" ? StageSpec::Type::settle : StageSpec::Type::run;
+    const std::string type = s.choice("type", std::nullopt, {"settle", "run", "heat"});
+    st.type = type == "settle" ? StageSpec::Type::settle : type == "run" ? StageSpec::Type::run : StageSpec::Type::heat;
     if (st.type == StageSpec::Type::settle) {
       st.duration = s.number("max_time", std::nullopt, positive);
       st.ke_tolerance = s.number("ke_tolerance", std::nullopt, positive);
       st.min_duration = s.number("min_time", 0.0, non_negative);
-    } else {
+    } else if (st.type == StageSpec::Type::run) {
       st.duration = s.number("duration", std::nullopt, positive);
+    } else {
+      if (!conduction) s.fail("type", "a heat stage needs effect 'conduction'");
+      const std::string until = s.choice("until", "duration", {"duration", "steady"});
+      st.until_steady = until == "steady";
+      st.duration = st.until_steady ? s.number("max_time", std::nullopt, positive) : s.number("duration", std::nullopt, positive);
+      if (st.until_steady) {
+        st.steady_tolerance = s.number("steady_tolerance", 1e-3, Range{0.0, 1.0, true, true});
+        st.min_duration = s.number("min_time", 0.0, non_negative);
+      }
+      st.check_interval = s.number("check_interval", 0.0, non_negative);
     }
-    st.local_damping = s.number("local_damping", 0.0, Range{0.0, 1.0, false, true});
+    if (st.type != StageSpec::Type::heat) st.local_damping = s.number("local_damping", 0.0, Range{0.0, 1.0, false, true});
     for (TomlReader& w : s.tables("walls")) {
       WallChange ch;
       ch.wall = w.string("wall", std::nullopt);
@@ -253,9 +341,23 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   return c;
 }
 
+double WallTemperature::at(double t) const {
+  double value = temperature;
+  for (const auto& [time, temp] : steps)
+    if (t >= time) value = temp;
+  return value;
+}
+
 InitialPacking initial_packing(const Case& c) {
   const ParticleSpec& ps = c.particles;
   InitialPacking out;
+  if (!ps.from_frames.empty()) {
+    const Frame f = read_frame(ps.from_frames, ps.frame);
+    out.positions = f.position;
+    out.radii = f.radius;
+    out.plane_points = f.wall_point;
+    return out;
+  }
   out.radii = mechanics::draw_radii(ps.radii, ps.count, ps.seed);
   double r_max = 0.0;
   for (double r : out.radii) r_max = std::max(r_max, r);

@@ -36,21 +36,47 @@ struct WallChange {
 };
 
 struct StageSpec {
-  enum class Type { settle, run } type = Type::settle;
+  // settle, run: mechanics only. heat: the network heat equation on the frozen packing.
+  enum class Type { settle, run, heat } type = Type::settle;
   std::string name;
   double duration = 0.0;      // [s] run: the time to advance; settle: the time limit
   double ke_tolerance = 0.0;  // [J] settle: stop when the kinetic energy falls below this
   double min_duration = 0.0;  // [s] settle: never stop before this
   double local_damping = 0.0; // [-] Cundall alpha
+  bool until_steady = false;     // heat: stop when |Q_in - Q_out| <= steady_tolerance Q_in (after min_time)
+  double steady_tolerance = 1e-3;  // [-]
+  double check_interval = 0.0;   // [s] heat: how often the steady state is tested (0: every series sample)
   std::vector<WallChange> wall_changes;
 };
 
 struct ParticleSpec {
   std::string material;
+  std::string from_frames;  // frames.h5 of an earlier run to take positions and radii from ("" : lattice)
+  long frame = -1;          // which frame of it (negative: from the end)
   std::size_t count = 0;
   mechanics::LatticeSpec lattice;
   mechanics::RadiusSpec radii;
   std::uint64_t seed = 1;
+};
+
+// A wall's temperature program: isothermal at `temperature`, then at each step's temperature from its
+// time on (run time, the clock of summary.json's simulated_time).
+struct WallTemperature {
+  std::string wall;
+  double temperature = 0.0;                          // [K]
+  std::vector<std::pair<double, double>> steps;      // ([s], [K]) in increasing time
+  std::optional<double> conductivity;                // [W/(m K)]; default: the wall material's, else none
+  double at(double t) const;                         // [K] the temperature in force at time t
+};
+
+struct ConductionSpec {
+  double initial_temperature = 293.15;  // [K]
+  std::string integrator = "cvode";     // cvode | dopri5 | rosenbrock4 | euler
+  std::string linear_solver = "auto";   // auto | ldlt | cholmod | pcg | klu | spgmr
+  double rtol = 1e-6;                   // [-]
+  double atol = 1e-6;                   // [K]
+  double euler_fraction = 0.5;          // [-]
+  std::vector<WallTemperature> walls;   // isothermal walls; the others are insulated
 };
 
 struct OutputSpec {
@@ -71,16 +97,18 @@ struct Case {
   double time_step_fraction = 0.15; // [-] of the Rayleigh time
   double skin = 0.0;                // [m] neighbour-list skin
   std::vector<StageSpec> stages;
+  std::optional<ConductionSpec> conduction;  // present exactly when the effect is on
   OutputSpec output;
   std::vector<std::string> overrides;  // the --set assignments applied
 };
 
-// The initial packing the case describes: lattice sites inside the region and inside every wall
+// The initial packing the case describes: the chosen frame of an earlier run's frames.h5, or lattice sites inside the region and inside every wall
 // (with room for the largest grain), lowest first, and the seeded radii. Fewer sites than
 // particles.count is a CaseError.
 struct InitialPacking {
   std::vector<mechanics::Vec3> positions;  // [m]
   std::vector<double> radii;               // [m]
+  std::vector<mechanics::Vec3> plane_points;  // [m] from frames: where each plane wall was (empty: the case's)
 };
 InitialPacking initial_packing(const Case& c);
 

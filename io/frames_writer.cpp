@@ -6,12 +6,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 namespace tpd::io {
 
 struct FramesWriter::Impl {
   H5::H5File file;
-  H5::DataSet time, position, velocity, radius, offset, pair, normal_force;
+  H5::DataSet time, position, velocity, radius, offset, pair, normal_force, wall_point, temperature;
   hsize_t contact_total = 0;
 };
 
@@ -48,11 +49,13 @@ void append(H5::DataSet& set, const void* data, const H5::PredType& type, hsize_
 }  // namespace
 
 FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_path,
-                           const mechanics::MechanicsSystem& s, const std::vector<std::string>& wall_names)
+                           const mechanics::MechanicsSystem& s, const std::vector<std::string>& wall_names,
+                           bool with_temperature)
     : impl_(std::make_unique<Impl>()),
       xmf_path_(xmf_path),
       h5_name_(std::filesystem::path(h5_path).filename().string()),
-      n_(s.particles.size()) {
+      n_(s.particles.size()),
+      with_temperature_(with_temperature) {
   H5::Exception::dontPrint();
   impl_->file = H5::H5File(h5_path, H5F_ACC_TRUNC);
   H5::Group root = impl_->file.openGroup("/");
@@ -61,6 +64,9 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
   impl_->position = extendible(root, "position", H5::PredType::NATIVE_DOUBLE, {1, n, 3});
   impl_->velocity = extendible(root, "velocity", H5::PredType::NATIVE_DOUBLE, {1, n, 3});
   impl_->radius = extendible(root, "radius", H5::PredType::NATIVE_DOUBLE, {1, n});
+  const hsize_t planes = std::max<hsize_t>(1, s.walls.planes.size());
+  impl_->wall_point = extendible(root, "wall_point", H5::PredType::NATIVE_DOUBLE, {16, planes, 3});
+  if (with_temperature_) impl_->temperature = extendible(root, "temperature", H5::PredType::NATIVE_DOUBLE, {1, n});
   H5::Group contacts = impl_->file.createGroup("contacts");
   impl_->offset = extendible(contacts, "offset", H5::PredType::NATIVE_UINT64, {64});
   impl_->pair = extendible(contacts, "pair", H5::PredType::NATIVE_INT64, {4096, 2});
@@ -83,13 +89,20 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
 
 FramesWriter::~FramesWriter() = default;
 
-void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts) {
+void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
+                         const double* temperature) {
+  if (with_temperature_ != (temperature != nullptr))
+    throw std::logic_error("FramesWriter: temperature given for a run without conduction, or missing with it");
   const mechanics::Particles& p = s.particles;
   append(impl_->time, &s.time, H5::PredType::NATIVE_DOUBLE, 1);
   static_assert(sizeof(mechanics::Vec3) == 3 * sizeof(double));
   append(impl_->position, p.position.data(), H5::PredType::NATIVE_DOUBLE, 1);
   append(impl_->velocity, p.velocity.data(), H5::PredType::NATIVE_DOUBLE, 1);
   append(impl_->radius, p.radius.data(), H5::PredType::NATIVE_DOUBLE, 1);
+  std::vector<mechanics::Vec3> points(std::max<std::size_t>(1, s.walls.planes.size()));
+  for (std::size_t w = 0; w < s.walls.planes.size(); ++w) points[w] = s.walls.planes[w].point;
+  append(impl_->wall_point, points.data(), H5::PredType::NATIVE_DOUBLE, 1);
+  if (temperature) append(impl_->temperature, temperature, H5::PredType::NATIVE_DOUBLE, 1);
   std::vector<std::int64_t> pairs(2 * contacts.size());
   std::vector<double> forces(contacts.size());
   for (std::size_t k = 0; k < contacts.size(); ++k) {
@@ -134,7 +147,13 @@ void FramesWriter::write_xmf() const {
       slab(k, "radius", 0);
       x << "</Attribute>\n<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
       slab(k, "velocity", 3);
-      x << "</Attribute>\n</Grid>\n";
+      x << "</Attribute>\n";
+      if (with_temperature_) {
+        x << "<Attribute Name=\"temperature\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+        slab(k, "temperature", 0);
+        x << "</Attribute>\n";
+      }
+      x << "</Grid>\n";
     }
     x << "</Grid>\n</Domain>\n</Xdmf>\n";
   }

@@ -2,6 +2,7 @@
 // list (pairs and elastic normal forces), in chunked, extendible datasets flushed each frame; and
 // frames.xmf beside it (XDMF 3, rewritten each frame) that ParaView opens as points with a radius.
 // Layout: /time (F), /position (F,N,3) [m], /velocity (F,N,3) [m/s], /radius (F,N) [m],
+// /wall_point (F,P,3) [m] (plane walls), /temperature (F,N) [K] (only with conduction),
 // /contacts/offset (F+1), /contacts/pair (M,2) (j < 0: wall -(1+w)), /contacts/normal_force (M) [N].
 #pragma once
 #include <memory>
@@ -16,12 +17,14 @@ namespace tpd::io {
 class FramesWriter {
  public:
   FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
-               const std::vector<std::string>& wall_names);
+               const std::vector<std::string>& wall_names, bool with_temperature);
   ~FramesWriter();
   FramesWriter(const FramesWriter&) = delete;
   FramesWriter& operator=(const FramesWriter&) = delete;
 
-  void write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts);
+  // temperature: [K] per particle, required exactly when the writer was made with_temperature.
+  void write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
+             const double* temperature = nullptr);
   std::size_t frames() const { return times_.size(); }
 
  private:
@@ -29,6 +32,7 @@ class FramesWriter {
   std::unique_ptr<Impl> impl_;
   std::string xmf_path_, h5_name_;
   std::size_t n_;
+  bool with_temperature_;
   std::vector<double> times_;
   void write_xmf() const;
 };

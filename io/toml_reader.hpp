@@ -37,6 +37,7 @@ class TomlReader {
   std::vector<TomlReader> tables(const std::string& key);  // an array of tables, or absent
   std::vector<std::string> keys() const;                   // keys present, in order of the file
   bool has(const std::string& key) const;
+  const toml::node* raw(const std::string& key) { return node(key); }  // for shapes the accessors lack
 
   // Rejects keys that no accessor named.
   void finish() const;

@@ -12,8 +12,9 @@ namespace {
 
 TEST(SettledBed, BottomWallCarriesWeightPlusLoad) {
   const io::Case c = io::load_case(TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml");
-  mechanics::MechanicsSystem s = coupling::build_mechanics(c);
-  const auto results = coupling::run_stages(s, c, {});
+  coupling::Scene scene = coupling::build_scene(c);
+  const auto results = coupling::run_stages(scene, c, {});
+  const mechanics::MechanicsSystem& s = scene.mechanics;
   ASSERT_EQ(results.size(), 2u);
   EXPECT_EQ(results[0].ended_by, "ke_tolerance");
   EXPECT_EQ(results[1].ended_by, "ke_tolerance");

@@ -1,0 +1,90 @@
+// The thermal state of a run: capacities C = m c, wall programs T_w(t), and the operator of the moment.
+#include "coupling/thermal_state.hpp"
+
+#include <algorithm>
+
+#include "thermal/conductance_network.hpp"
+
+namespace tpd::coupling {
+
+std::vector<std::string> wall_names(const mechanics::MechanicsSystem& s) {
+  std::vector<std::string> names;
+  for (const auto& w : s.walls.planes) names.push_back(w.name);
+  for (const auto& w : s.walls.cylinders) names.push_back(w.name);
+  return names;
+}
+
+namespace {
+thermal::IntegratorSpec integrator_spec(const io::ConductionSpec& cs) {
+  thermal::IntegratorSpec spec;
+  spec.kind = cs.integrator == "dopri5"        ? thermal::IntegratorKind::dopri5
+              : cs.integrator == "rosenbrock4" ? thermal::IntegratorKind::rosenbrock4
+              : cs.integrator == "euler"       ? thermal::IntegratorKind::explicit_euler
+                                               : thermal::IntegratorKind::cvode;
+  using L = thermal::LinearSolverKind;
+  spec.linear_solver = cs.linear_solver == "ldlt"      ? L::ldlt
+                       : cs.linear_solver == "cholmod" ? L::cholmod
+                       : cs.linear_solver == "pcg"     ? L::pcg
+                       : cs.linear_solver == "klu"     ? L::klu
+                       : cs.linear_solver == "spgmr"   ? L::spgmr
+                                                       : L::automatic;
+  spec.rtol = cs.rtol;
+  spec.atol = cs.atol;
+  spec.euler_fraction = cs.euler_fraction;
+  return spec;
+}
+}  // namespace
+
+ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSystem& s) {
+  const io::ConductionSpec& cs = *c.conduction;
+  const mechanics::Material& grain = c.materials.at(c.particles.material);
+  ThermalState th;
+  const auto n = static_cast<Eigen::Index>(s.particles.size());
+  th.temperature = Eigen::VectorXd::Constant(n, cs.initial_temperature);
+  th.capacity.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) th.capacity[i] = s.particles.mass[static_cast<std::size_t>(i)] * grain.heat_capacity;
+  th.conductivity = {grain.conductivity};
+  const std::vector<std::string> names = wall_names(s);
+  th.wall_conduction.resize(names.size());
+  th.program.resize(names.size());
+  for (std::size_t w = 0; w < names.size(); ++w) {
+    const auto spec = std::find_if(c.walls.begin(), c.walls.end(), [&](const io::WallSpec& ws) { return ws.name == names[w]; });
+    const auto prog = std::find_if(cs.walls.begin(), cs.walls.end(), [&](const io::WallTemperature& t) { return t.wall == names[w]; });
+    if (prog == cs.walls.end()) continue;  // insulated
+    th.program[w] = *prog;
+    th.wall_conduction[w].isothermal = true;
+    th.wall_conduction[w].conductivity =
+        prog->conductivity ? *prog->conductivity : (spec->material ? c.materials.at(*spec->material).conductivity : 0.0);
+  }
+  th.integrator = thermal::make_integrator(integrator_spec(cs));
+  th.wall_energy.assign(names.size(), 0.0);
+  th.initial_energy = th.capacity.dot(th.temperature);
+  return th;
+}
+
+std::vector<double> ThermalState::wall_temperatures(double t) const {
+  std::vector<double> out(program.size(), 0.0);
+  for (std::size_t w = 0; w < program.size(); ++w)
+    if (program[w]) out[w] = program[w]->at(t);
+  return out;
+}
+
+thermal::HeatOperator ThermalState::make_operator(const mechanics::MechanicsSystem& s, double t) const {
+  return thermal::HeatOperator(thermal::build_network(s, conductivity, wall_conduction), capacity, wall_temperatures(t));
+}
+
+ThermalSample sample_thermal(const ThermalState& th, const thermal::HeatOperator& op) {
+  ThermalSample out;
+  const Eigen::VectorXd& T = th.temperature;
+  out.mean = T.size() ? T.mean() : 0.0;
+  out.min = T.size() ? T.minCoeff() : 0.0;
+  out.max = T.size() ? T.maxCoeff() : 0.0;
+  out.wall_heat.assign(op.walls(), 0.0);
+  op.wall_heat(T.data(), out.wall_heat.data());
+  double in = 0.0;
+  for (double w : th.wall_energy) in += w;
+  out.energy_residual = (op.energy(T.data()) - th.initial_energy) - in;
+  return out;
+}
+
+}  // namespace tpd::coupling

@@ -1,0 +1,47 @@
+// What a run with effect `conduction` carries and a run without it does not have at all: the
+// temperatures, capacities C_i = m_i c_i, the walls' temperature programs, the chosen integrator and
+// the heat that has passed through each wall. Built by coupling/scene.cpp only when conduction is on.
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/case_file.hpp"
+#include "mechanics/mechanics_system.hpp"
+#include "thermal/heat_operator.hpp"
+#include "thermal/thermal_integrator.hpp"
+
+namespace tpd::coupling {
+
+struct ThermalState {
+  Eigen::VectorXd temperature;       // [K] per particle
+  Eigen::VectorXd capacity;          // [J/K] per particle
+  std::vector<double> conductivity;  // [W/(m K)] per particle material index
+  std::vector<thermal::WallConduction> wall_conduction;     // per wall, planes first then cylinders
+  std::vector<std::optional<io::WallTemperature>> program;  // per wall; none: insulated
+  std::unique_ptr<thermal::ThermalIntegrator> integrator;
+  std::vector<double> wall_energy;   // [J] heat that has entered through each wall since the start
+  double initial_energy = 0.0;       // [J] sum C T at the start
+  std::optional<double> steady_time; // [s] when a heat stage last found the steady state
+
+  std::vector<double> wall_temperatures(double t) const;  // [K] per wall at run time t
+  // The heat operator of the current contacts with the wall temperatures in force at time t.
+  thermal::HeatOperator make_operator(const mechanics::MechanicsSystem& s, double t) const;
+};
+
+ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSystem& s);
+
+// What series.csv and summary.json report of the heat side.
+struct ThermalSample {
+  double mean = 0.0, min = 0.0, max = 0.0;  // [K]
+  std::vector<double> wall_heat;            // [W] per wall, positive into the bed
+  double energy_residual = 0.0;             // [J] (sum C T - E0) - sum_w W_w
+};
+ThermalSample sample_thermal(const ThermalState& th, const thermal::HeatOperator& op);
+
+// The wall names in the system's numbering (planes first, then cylinders).
+std::vector<std::string> wall_names(const mechanics::MechanicsSystem& s);
+
+}  // namespace tpd::coupling

@@ -1,0 +1,67 @@
+// HDF5 hyperslab reads of one frame.
+#include "io/frames_reader.hpp"
+
+#include <H5Cpp.h>
+
+#include "io/case_error.hpp"
+
+namespace tpd::io {
+namespace {
+
+// Reads row `frame` of a dataset shaped (F, ...) into out (resized to the row's size).
+void read_row(H5::DataSet set, hsize_t frame, std::vector<double>& out) {
+  H5::DataSpace space = set.getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  std::vector<hsize_t> dims(rank), start(rank, 0), count(rank);
+  space.getSimpleExtentDims(dims.data());
+  count = dims;
+  count[0] = 1;
+  start[0] = frame;
+  hsize_t size = 1;
+  for (int k = 1; k < rank; ++k) size *= dims[k];
+  out.resize(size);
+  space.selectHyperslab(H5S_SELECT_SET, count.data(), start.data());
+  H5::DataSpace memory(rank, count.data());
+  set.read(out.data(), H5::PredType::NATIVE_DOUBLE, memory, space);
+}
+
+std::vector<mechanics::Vec3> as_vectors(const std::vector<double>& flat) {
+  std::vector<mechanics::Vec3> v(flat.size() / 3);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
+  return v;
+}
+
+}  // namespace
+
+Frame read_frame(const std::string& path, long frame) {
+  Frame f;
+  try {
+    H5::Exception::dontPrint();
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    H5::DataSet time = file.openDataSet("time");
+    hsize_t frames = 0;
+    time.getSpace().getSimpleExtentDims(&frames);
+    f.frame_count = static_cast<long>(frames);
+    const long index = frame < 0 ? static_cast<long>(frames) + frame : frame;
+    if (index < 0 || index >= static_cast<long>(frames))
+      throw CaseError(path + ": frame " + std::to_string(frame) + " does not exist; the file has " +
+                      std::to_string(frames) + " frames");
+    std::vector<double> row;
+    std::vector<double> times(frames);
+    time.read(times.data(), H5::PredType::NATIVE_DOUBLE);
+    f.time = times[static_cast<std::size_t>(index)];
+    read_row(file.openDataSet("position"), static_cast<hsize_t>(index), row);
+    f.position = as_vectors(row);
+    read_row(file.openDataSet("radius"), static_cast<hsize_t>(index), f.radius);
+    if (file.nameExists("wall_point")) {
+      read_row(file.openDataSet("wall_point"), static_cast<hsize_t>(index), row);
+      f.wall_point = as_vectors(row);
+    }
+    if (file.nameExists("temperature")) read_row(file.openDataSet("temperature"), static_cast<hsize_t>(index), f.temperature);
+  } catch (const H5::Exception& e) {
+    throw CaseError(path + ": cannot read frames (" + e.getDetailMsg() + ")");
+  }
+  return f;
+}
+
+}  // namespace tpd::io

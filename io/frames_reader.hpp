@@ -1,0 +1,23 @@
+// Reads one frame of a frames.h5 written by FramesWriter: positions, radii, the plane walls' points
+// and, if the run had conduction, temperatures. Used to start a run from an earlier run's packing.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "mechanics/vec3.hpp"
+
+namespace tpd::io {
+
+struct Frame {
+  double time = 0.0;                        // [s]
+  std::vector<mechanics::Vec3> position;    // [m]
+  std::vector<double> radius;               // [m]
+  std::vector<mechanics::Vec3> wall_point;  // [m] per plane wall
+  std::vector<double> temperature;          // [K]; empty if the run had no conduction
+  long frame_count = 0;
+};
+
+// frame: index from 0, or negative from the end (-1: the last). Throws CaseError naming the file.
+Frame read_frame(const std::string& path, long frame);
+
+}  // namespace tpd::io
