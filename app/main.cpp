@@ -3,6 +3,7 @@
 
 #include "app/run_command.hpp"
 #include "bench/mechanics_bench.hpp"
+#include "bench/thermal_bench.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"tpd: thermal particle dynamics (Vargas & McCarthy 2007), a DEM of heated, expanding grains"};
@@ -19,11 +20,18 @@ int main(int argc, char** argv) {
   check->add_option("case", options.case_file, "case file (TOML)")->required();
   check->add_option("--set", options.overrides, "override a key of the case");
 
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks: tpd bench mechanics | tpd bench thermal");
+  bench->require_subcommand(1);
   std::vector<std::size_t> sizes = {1000, 10000, 100000};
   double target = 2e7;
-  CLI::App* bench = app.add_subcommand("bench", "benchmarks: particle-steps per second of the mechanics");
-  bench->add_option("--sizes", sizes, "particle counts")->delimiter(',');
-  bench->add_option("--particle-steps", target, "particle-steps to time per size (at least 200 steps)");
+  CLI::App* bench_mechanics = bench->add_subcommand("mechanics", "particle-steps per second of the DEM on a settled bed");
+  bench_mechanics->add_option("--sizes", sizes, "particle counts")->delimiter(',');
+  bench_mechanics->add_option("--particle-steps", target, "particle-steps to time per size (at least 200 steps)");
+  tpd::bench::ThermalBenchOptions thermal_options;
+  CLI::App* bench_thermal = bench->add_subcommand("thermal", "work-precision of the thermal integrators");
+  bench_thermal->add_option("--sizes", thermal_options.sizes, "settled-bed sizes")->delimiter(',');
+  bench_thermal->add_option("--stiff-sizes", thermal_options.stiff_sizes, "coarse grains of the stiff beds")->delimiter(',');
+  bench_thermal->add_option("--rtols", thermal_options.rtols, "CVODE relative tolerances")->delimiter(',');
 
   try {
     app.parse(argc, argv);
@@ -32,6 +40,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return tpd::app::run_case(options);
   if (*check) return tpd::app::check_case(options);
-  if (*bench) return tpd::bench::run_mechanics_bench(sizes, target);
+  if (*bench_mechanics) return tpd::bench::run_mechanics_bench(sizes, target);
+  if (*bench_thermal) return tpd::bench::run_thermal_bench(thermal_options);
   return 2;
 }

@@ -1,6 +1,4 @@
-// The bed: a monodisperse hcp stack (spacing = d, every grain touching its 12 neighbours) in a square
-// box of rigid walls under gravity, relaxed for 500 steps with local damping, then timed. A random
-// settled bed has about 6 contacts per grain; this one has up to 12, so the figure is conservative.
+// The bed of bench/settled_bed.hpp, relaxed for 500 steps, then timed without damping.
 #include "bench/mechanics_bench.hpp"
 
 #include <chrono>
@@ -9,7 +7,7 @@
 
 #include "mechanics/mechanics_system.hpp"
 #include "mechanics/observables.hpp"
-#include "mechanics/packing.hpp"
+#include "bench/settled_bed.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::bench {
@@ -17,37 +15,7 @@ namespace tpd::bench {
 using namespace mechanics;
 
 MechanicsBenchRow bench_settled_bed(std::size_t n, double target_particle_steps) {
-  const Material glass = builtin_materials().at("glass");
-  const double d = 2e-3;  // [m]
-  ForceModel model{3, true, true};
-  MechanicsSystem s(model, 0.1 * d);
-  const double side = d * std::ceil(std::cbrt(static_cast<double>(n)) * 1.0) + d;  // [m] box edge
-  LatticeSpec lat;
-  lat.kind = LatticeKind::hcp;
-  lat.dimension = 3;
-  lat.spacing = d;
-  lat.region_min = {0.5 * d, 0.5 * d, 0.5 * d};
-  lat.region_max = {side - 0.5 * d, side - 0.5 * d, 1e3};
-  for (const Vec3& x : lattice_sites(lat, n, 1, [](const Vec3&) { return true; }))
-    s.particles.add(x, 0.5 * d, glass.density, 0);
-  const PairLaw law = combine(&glass, &glass, 0.5, glass.friction);
-  s.laws = ContactTable(2, {law, law, law, law});
-  auto plane = [&](const char* name, Vec3 point, Vec3 normal) {
-    PlaneWall w;
-    w.name = name;
-    w.point = point;
-    w.normal = normal;
-    w.law_index = 1;
-    s.walls.planes.push_back(w);
-  };
-  plane("bottom", {0, 0, 0}, {0, 0, 1});
-  plane("x0", {0, 0, 0}, {1, 0, 0});
-  plane("x1", {side, 0, 0}, {-1, 0, 0});
-  plane("y0", {0, 0, 0}, {0, 1, 0});
-  plane("y1", {0, side, 0}, {0, -1, 0});
-  s.gravity = {0, 0, -9.81};
-  s.dt = 1e-7;
-  advance(s, 500, StepOptions{0.7});
+  MechanicsSystem s = settled_glass_bed(n);
   const std::size_t rebuilds_before = s.neighbors.rebuilds();
 
   MechanicsBenchRow row;

@@ -1,0 +1,183 @@
+// The work-precision study. Problem: the bed at 300 K, its bottom wall stepped to 400 K, the other
+// walls insulated, integrated over 50 median time constants C_i / L_ii; error = max_i |T_i - T_ref,i|
+// at the end, T_ref from CVODE at rtol 1e-10. Explicit runs whose step count would pass
+// max_explicit_steps are timed on a shortened horizon and their time scaled up (marked "extrapolated").
+#include "bench/thermal_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "bench/settled_bed.hpp"
+#include "mechanics/verlet_stepper.hpp"
+#include "thermal/conductance_network.hpp"
+#include "thermal/heat_operator.hpp"
+#include "thermal/thermal_integrator.hpp"
+
+namespace tpd::bench {
+namespace {
+
+using namespace thermal;
+
+struct Run {
+  std::string method;
+  double setting = 0.0;  // rtol, or the Euler fraction
+  double error = NAN;    // [K]
+  double seconds = 0.0;
+  IntegratorStats stats;
+  bool extrapolated = false;
+};
+
+HeatOperator bed_operator(const mechanics::MechanicsSystem& s) {
+  const mechanics::Material glass = mechanics::builtin_materials().at("glass");
+  std::vector<WallConduction> walls(s.walls.count());
+  walls[0] = {true, 0.0};  // the bottom wall, rigid and perfectly conducting: k_iw = 2 k_i
+  ConductanceNetwork net = build_network(s, {glass.conductivity}, walls);
+  Eigen::VectorXd c(static_cast<Eigen::Index>(s.particles.size()));
+  for (Eigen::Index i = 0; i < c.size(); ++i) c[i] = s.particles.mass[static_cast<std::size_t>(i)] * glass.heat_capacity;
+  std::vector<double> wall_t(s.walls.count(), 300.0);
+  wall_t[0] = 400.0;
+  return HeatOperator(std::move(net), std::move(c), wall_t);
+}
+
+double median_time_constant(const HeatOperator& op) {
+  std::vector<double> tau;
+  const auto& L = op.laplacian();
+  for (Eigen::Index i = 0; i < L.rows(); ++i)
+    if (L.coeff(i, i) > 0.0) tau.push_back(op.capacity()[i] / L.coeff(i, i));
+  std::nth_element(tau.begin(), tau.begin() + static_cast<long>(tau.size() / 2), tau.end());
+  return tau[tau.size() / 2];
+}
+
+Run integrate(const HeatOperator& op, IntegratorSpec spec, double horizon, const Eigen::VectorXd* reference,
+              const std::string& method, double setting, double max_explicit_steps) {
+  Run run;
+  run.method = method;
+  run.setting = setting;
+  double span = horizon;
+  const bool explicit_method = spec.kind == IntegratorKind::explicit_euler || spec.kind == IntegratorKind::dopri5;
+  if (explicit_method) {
+    const double steps = horizon / (op.stability_limit() * (spec.kind == IntegratorKind::explicit_euler ? spec.euler_fraction : 1.0));
+    if (steps > max_explicit_steps) {
+      span = horizon * max_explicit_steps / steps;
+      run.extrapolated = true;
+    }
+  }
+  auto integrator = make_integrator(spec);
+  Eigen::VectorXd T = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(op.size()), 300.0);
+  std::vector<double> w(op.walls(), 0.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  integrator->advance(op, 0.0, span, T, w);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * (horizon / span);
+  run.stats = integrator->stats();
+  if (reference && !run.extrapolated) run.error = (T - *reference).cwiseAbs().maxCoeff();
+  return run;
+}
+
+void bench_bed(const std::string& name, const HeatOperator& op, const ThermalBenchOptions& o) {
+  const std::size_t n = op.size();
+  const double horizon = 50.0 * median_time_constant(op);
+  std::printf("\n## %s: N = %zu, %zu contacts, stiffness ratio %.3g, horizon %.4g s, Euler limit %.3g s\n", name.c_str(),
+              n, op.network().edges.size(), op.stiffness_ratio(), horizon, op.stability_limit());
+  std::fflush(stdout);
+  IntegratorSpec ref_spec;
+  ref_spec.linear_solver = n <= 5000 ? LinearSolverKind::ldlt : LinearSolverKind::cholmod;
+  ref_spec.rtol = 1e-10;
+  ref_spec.atol = 1e-8;
+  Eigen::VectorXd reference = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(n), 300.0);
+  std::vector<double> w(op.walls(), 0.0);
+  const auto r0 = std::chrono::steady_clock::now();
+  make_integrator(ref_spec)->advance(op, 0.0, horizon, reference, w);
+  std::printf("reference: cvode/%s rtol 1e-10 in %.2f s; <T> = %.4f K at the end\n",
+              name_of(ref_spec.linear_solver).c_str(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count(), reference.mean());
+  std::printf("| method | rtol or Euler fraction | max error [K] | wall time [s] | steps | RHS calls | setups | lin. iters |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::vector<Run> runs;
+  auto report = [&](const Run& r) {
+    char err[32];
+    if (std::isnan(r.error)) std::snprintf(err, sizeof err, "-");
+    else std::snprintf(err, sizeof err, "%.2e", r.error);
+    std::printf("| %s | %.0e | %s | %.3f%s | %ld | %ld | %ld | %ld |\n", r.method.c_str(), r.setting, err, r.seconds,
+                r.extrapolated ? " (extrapolated)" : "", r.stats.steps, r.stats.rhs_evaluations, r.stats.linear_setups,
+                r.stats.linear_iterations);
+    std::fflush(stdout);
+    runs.push_back(r);
+  };
+  std::vector<LinearSolverKind> solvers = {LinearSolverKind::cholmod, LinearSolverKind::pcg};
+  if (n <= 20000) solvers.insert(solvers.begin(), LinearSolverKind::ldlt);
+  if (n <= 10000) solvers.push_back(LinearSolverKind::klu);
+  if (n <= 10000) solvers.push_back(LinearSolverKind::spgmr);
+  for (LinearSolverKind ls : solvers) {
+    for (double rtol : o.rtols) {
+      IntegratorSpec spec;
+      spec.linear_solver = ls;
+      spec.rtol = rtol;
+      spec.atol = rtol;
+      report(integrate(op, spec, horizon, &reference, "cvode/" + name_of(ls), rtol, o.max_explicit_steps));
+    }
+  }
+  if (n <= 10000) {
+    for (double rtol : {1e-3, 1e-6}) {
+      IntegratorSpec spec;
+      spec.kind = IntegratorKind::dopri5;
+      spec.rtol = rtol;
+      spec.atol = rtol;
+      report(integrate(op, spec, horizon, &reference, "dopri5", rtol, o.max_explicit_steps));
+    }
+  }
+  if (n <= 2000) {
+    for (double rtol : {1e-3, 1e-6}) {
+      IntegratorSpec spec;
+      spec.kind = IntegratorKind::rosenbrock4;
+      spec.rtol = rtol;
+      spec.atol = rtol;
+      report(integrate(op, spec, horizon, &reference, "rosenbrock4", rtol, o.max_explicit_steps));
+    }
+  }
+  std::vector<Run> euler;
+  for (double f : {1.0, 0.5, 0.25, 0.125}) {
+    IntegratorSpec spec;
+    spec.kind = IntegratorKind::explicit_euler;
+    spec.euler_fraction = f;
+    report(integrate(op, spec, horizon, &reference, "euler", f, o.max_explicit_steps));
+    euler.push_back(runs.back());
+  }
+  // Euler at equal error: its error is first order in h = f x limit, error ~ a f, time ~ t(1) / f;
+  // a from the measured (unextrapolated) runs; below f = 1 it cannot go (stability).
+  double a = NAN;
+  for (const Run& e : euler)
+    if (!std::isnan(e.error) && e.error > 0) a = std::isnan(a) ? e.error / e.setting : std::min(a, e.error / e.setting);
+  const double t_stable = euler.front().seconds;  // f = 1
+  const std::string best = "cvode/" + name_of(resolve_linear_solver(LinearSolverKind::automatic, n));
+  std::printf("\nspeed-up of %s over explicit Euler at equal error:\n", best.c_str());
+  std::printf("| rtol | error [K] | cvode [s] | Euler at that error [s] | speed-up |\n|---|---|---|---|---|\n");
+  for (const Run& r : runs) {
+    if (r.method != best || std::isnan(r.error)) continue;
+    const double f = std::isnan(a) ? 1.0 : std::min(1.0, r.error / a);
+    const double t_euler = t_stable / f;
+    std::printf("| %.0e | %.2e | %.3f | %.3f | %.3g |\n", r.setting, r.error, r.seconds, t_euler, t_euler / r.seconds);
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int run_thermal_bench(const ThermalBenchOptions& o) {
+  std::printf("# thermal work-precision: settled hcp glass bed, d = 2 mm, bottom wall 300 -> 400 K, 1 core\n");
+  for (std::size_t n : o.sizes) {
+    mechanics::MechanicsSystem s = settled_glass_bed(n);
+    bench_bed("settled bed", bed_operator(s), o);
+  }
+  for (std::size_t n : o.stiff_sizes) {
+    mechanics::MechanicsSystem s = settled_glass_bed(n);
+    const std::size_t fines = add_fines(s, n / 10, 1e-6, 7);
+    std::printf("\n(stiff bed: %zu coarse grains of 2 mm and %zu fines of 2 um, each touching one coarse grain)\n", n, fines);
+    bench_bed("stiff bed", bed_operator(s), o);
+  }
+  return 0;
+}
+
+}  // namespace tpd::bench
