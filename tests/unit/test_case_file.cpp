@@ -177,6 +177,64 @@ TEST(CaseFile, BadSetValueNamesTheOption) {
   EXPECT_NE(e.find("KEY.PATH=VALUE"), std::string::npos) << e;
 }
 
+const std::string conduction_section = R"(
+[conduction]
+initial_temperature = 300.0
+
+[conduction.walls.bottom]
+temperature = 300.0
+steps = [[0.0, 400.0]]
+)";
+
+std::string with_conduction() {
+  return replaced(base, "\"gravity\"]", "\"gravity\", \"conduction\"]") + conduction_section;
+}
+
+TEST(CaseFile, ConductionSectionParses) {
+  const io::Case c = io::parse_case(with_conduction(), "case.toml");
+  ASSERT_TRUE(c.conduction.has_value());
+  ASSERT_EQ(c.conduction->walls.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.conduction->walls[0].at(-1.0), 300.0);
+  EXPECT_DOUBLE_EQ(c.conduction->walls[0].at(0.0), 400.0);
+}
+
+TEST(CaseFile, ConductionSectionWithoutTheEffect) {
+  const std::string e = error_of(base + conduction_section);
+  EXPECT_NE(e.find("'conduction'"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not enable"), std::string::npos) << e;
+}
+
+TEST(CaseFile, HeatStageNeedsConduction) {
+  const std::string e = error_of(replaced(base, "type = \"run\"", "type = \"heat\""));
+  EXPECT_NE(e.find("'stages.0.type'"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs effect 'conduction'"), std::string::npos) << e;
+}
+
+TEST(CaseFile, ConductionWallMustExist) {
+  const std::string e = error_of(replaced(with_conduction(), "[conduction.walls.bottom]", "[conduction.walls.floor]"));
+  EXPECT_NE(e.find("'conduction.walls.floor'"), std::string::npos) << e;
+  EXPECT_NE(e.find("no wall is named"), std::string::npos) << e;
+}
+
+TEST(CaseFile, TemperatureStepsMustIncrease) {
+  const std::string e = error_of(replaced(with_conduction(), "steps = [[0.0, 400.0]]", "steps = [[5.0, 400.0], [1.0, 300.0]]"));
+  EXPECT_NE(e.find("'conduction.walls.bottom.steps'"), std::string::npos) << e;
+  EXPECT_NE(e.find("must increase"), std::string::npos) << e;
+}
+
+TEST(CaseFile, LinearSolverOnlyWithCvode) {
+  const std::string e = error_of(replaced(with_conduction(), "initial_temperature = 300.0",
+                                          "initial_temperature = 300.0\nintegrator = \"euler\"\nlinear_solver = \"klu\""));
+  EXPECT_NE(e.find("'conduction.linear_solver'"), std::string::npos) << e;
+}
+
+TEST(CaseFile, MissingFramesFile) {
+  const std::string e = error_of(replaced(replaced(base, "count = 20\ndiameter = 3.0e-3\n", "from_frames = \"/nonexistent/frames.h5\"\n"),
+                                          "[particles.lattice]\nspacing = 3.2e-3\nregion_min = [0.0, 0.0, 0.0]\nregion_max = [0.03, 0.1, 0.0]\n", ""));
+  EXPECT_NE(e.find("'particles.from_frames'"), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot read frames"), std::string::npos) << e;
+}
+
 TEST(CaseFile, BadCaseExitsWithTwoAndWritesNothing) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tpd_bad_case_test";
   std::filesystem::remove_all(dir);
