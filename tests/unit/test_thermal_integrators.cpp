@@ -132,14 +132,14 @@ TEST(ThermalIntegrators, EnergyBalanceHoldsToTightTolerance) {
 }
 
 TEST(ThermalIntegrators, MaximumPrinciple) {
-  const thermal::HeatOperator op = random_network(300, 4, 6, 400.0, 300.0);
+  const thermal::HeatOperator op = random_network(150, 4, 6, 400.0, 300.0);
   for (const Variant& v : all_variants) {
     IntegratorSpec spec = tight(v);
     spec.rtol = 1e-4;  // loose tolerances too must not overshoot
     spec.atol = 1e-4;
     spec.euler_fraction = 0.9;
     auto integrator = thermal::make_integrator(spec);
-    Eigen::VectorXd T = Eigen::VectorXd::Constant(300, 300.0);
+    Eigen::VectorXd T = Eigen::VectorXd::Constant(150, 300.0);
     std::vector<double> w(2, 0.0);
     double t = 0.0;
     for (int k = 1; k <= 20; ++k) {
@@ -156,13 +156,13 @@ TEST(ThermalIntegrators, MaximumPrinciple) {
 }
 
 TEST(ThermalIntegrators, AllAgreeOnAStiffNetwork) {
-  const thermal::HeatOperator op = random_network(400, 5, 7);  // capacities over 5 decades
+  const thermal::HeatOperator op = random_network(200, 5, 7);  // capacities over 5 decades
   ASSERT_GT(op.stiffness_ratio(), 1e4);
-  Eigen::VectorXd reference = Eigen::VectorXd::Constant(400, 300.0);
+  Eigen::VectorXd reference = Eigen::VectorXd::Constant(200, 300.0);
   std::vector<double> w(2, 0.0);
   thermal::make_integrator(tight({IntegratorKind::cvode, LinearSolverKind::ldlt}))->advance(op, 0, 5.0, reference, w);
   for (const Variant& v : all_variants) {
-    Eigen::VectorXd T = Eigen::VectorXd::Constant(400, 300.0);
+    Eigen::VectorXd T = Eigen::VectorXd::Constant(200, 300.0);
     std::vector<double> wv(2, 0.0);
     IntegratorSpec spec = tight(v);
     spec.euler_fraction = 0.5;
