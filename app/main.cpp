@@ -32,6 +32,11 @@ int main(int argc, char** argv) {
   bench_thermal->add_option("--sizes", thermal_options.sizes, "settled-bed sizes")->delimiter(',');
   bench_thermal->add_option("--stiff-sizes", thermal_options.stiff_sizes, "coarse grains of the stiff beds")->delimiter(',');
   bench_thermal->add_option("--rtols", thermal_options.rtols, "CVODE relative tolerances")->delimiter(',');
+  bench_thermal->add_option("--solvers", thermal_options.solvers, "CVODE linear solvers (ldlt,cholmod,pcg,klu,spgmr)")
+      ->delimiter(',');
+  bench_thermal->add_flag("!--no-explicit", thermal_options.explicit_methods, "skip dopri5, rosenbrock4 and Euler");
+  bench_thermal->add_option("--max-explicit-steps", thermal_options.max_explicit_steps,
+                            "explicit runs needing more steps are timed on a shortened horizon and scaled");
 
   try {
     app.parse(argc, argv);

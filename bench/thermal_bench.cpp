@@ -110,6 +110,13 @@ void bench_bed(const std::string& name, const HeatOperator& op, const ThermalBen
   if (n <= 20000) solvers.insert(solvers.begin(), LinearSolverKind::ldlt);
   if (n <= 10000) solvers.push_back(LinearSolverKind::klu);
   if (n <= 10000) solvers.push_back(LinearSolverKind::spgmr);
+  if (!o.solvers.empty()) {
+    solvers.clear();
+    for (const std::string& name : o.solvers)
+      for (LinearSolverKind k : {LinearSolverKind::ldlt, LinearSolverKind::cholmod, LinearSolverKind::pcg,
+                                 LinearSolverKind::klu, LinearSolverKind::spgmr})
+        if (name_of(k) == name) solvers.push_back(k);
+  }
   for (LinearSolverKind ls : solvers) {
     for (double rtol : o.rtols) {
       IntegratorSpec spec;
@@ -119,6 +126,7 @@ void bench_bed(const std::string& name, const HeatOperator& op, const ThermalBen
       report(integrate(op, spec, horizon, &reference, "cvode/" + name_of(ls), rtol, o.max_explicit_steps));
     }
   }
+  if (!o.explicit_methods) return;
   if (n <= 10000) {
     for (double rtol : {1e-3, 1e-6}) {
       IntegratorSpec spec;

@@ -1,4 +1,4 @@
-// The effects a scene may ask for, as a closed set, and their dependencies (friction and conduction need contact).
+// The effects a scene may ask for, as a closed set, and their dependencies (friction and conduction need contact, expansion needs conduction).
 // A case lists the effects it needs; what the run allocates and computes follows from that set
 // (coupling/scene.hpp), never from flags set elsewhere.
 #pragma once
@@ -10,7 +10,7 @@
 
 namespace tpd::coupling {
 
-enum class Effect : std::size_t { contact, friction, gravity, conduction, count_ };
+enum class Effect : std::size_t { contact, friction, gravity, conduction, expansion, count_ };
 using EffectSet = std::bitset<static_cast<std::size_t>(Effect::count_)>;
 
 inline bool has(const EffectSet& set, Effect e) { return set.test(static_cast<std::size_t>(e)); }
@@ -18,7 +18,7 @@ inline void add(EffectSet& set, Effect e) { set.set(static_cast<std::size_t>(e))
 
 namespace detail {
 inline constexpr std::array<std::string_view, static_cast<std::size_t>(Effect::count_)> names = {
-    "contact", "friction", "gravity", "conduction"};
+    "contact", "friction", "gravity", "conduction", "expansion"};
 }
 
 inline std::string_view effect_name(Effect e) { return detail::names[static_cast<std::size_t>(e)]; }
@@ -39,6 +39,8 @@ inline std::string check_dependencies(const EffectSet& set) {
   if (has(set, Effect::friction) && !has(set, Effect::contact)) return "effect 'friction' needs effect 'contact'";
   if (has(set, Effect::conduction) && !has(set, Effect::contact))
     return "effect 'conduction' needs effect 'contact' (heat flows through the Hertz contacts)";
+  if (has(set, Effect::expansion) && !has(set, Effect::conduction))
+    return "effect 'expansion' needs effect 'conduction' (radii follow the temperatures)";
   return {};
 }
 

@@ -82,12 +82,36 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
 }
 
 Scene build_scene(const io::Case& c) {
-  Scene scene{build_mechanics(c), std::nullopt};
+  Scene scene{build_mechanics(c), std::nullopt, std::nullopt};
   if (has(c.effects, Effect::conduction)) {
     mechanics::advance(scene.mechanics, 0);  // contact list of the initial state
     scene.thermal = make_thermal_state(c, scene.mechanics);
   }
+  if (has(c.effects, Effect::expansion)) {
+    ExpansionState e;
+    e.beta = {c.materials.at(c.particles.material).thermal_expansion};
+    e.spec = *c.coupling;
+    scene.expansion = std::move(e);
+  }
   return scene;
+}
+
+Schedule build_schedule(const coupling::EffectSet& effects, const std::string& splitting) {
+  Schedule s;
+  if (has(effects, Effect::contact)) s.mechanics_step.push_back("neighbour list update");
+  if (has(effects, Effect::contact))
+    s.mechanics_step.push_back(has(effects, Effect::friction) ? "Hertz-Mindlin contact forces" : "Hertz contact forces");
+  if (has(effects, Effect::gravity)) s.mechanics_step.push_back("gravity");
+  s.mechanics_step.push_back("velocity Verlet");
+  if (has(effects, Effect::conduction) && !has(effects, Effect::expansion))
+    s.heat_stage = {"conductance graph (frozen)", "thermal integration"};
+  if (has(effects, Effect::expansion)) {
+    if (splitting == "strang")
+      s.heat_stage = {"thermal half step (predictor)", "expansion", "mechanics", "graph rebuild", "thermal full step"};
+    else
+      s.heat_stage = {"thermal step", "expansion", "mechanics", "graph rebuild"};
+  }
+  return s;
 }
 
 }  // namespace tpd::coupling

@@ -10,10 +10,36 @@
 
 namespace tpd::coupling {
 
+// What the operator split has done (effect expansion only).
+struct SplitStats {
+  long macro_steps = 0;
+  long substeps = 0;            // mechanics steps (relaxation or dynamics) over all macro-steps
+  long max_substeps = 0;        // in one macro-step
+  long unconverged = 0;         // relaxations stopped by the cap
+  double max_unbalanced = 0.0;  // [-] worst unbalanced-force ratio left after a relaxation
+  double min_step = 0.0, max_step = 0.0;  // [s] macro-step lengths taken
+  long thermal_steps = 0;       // integrator steps (CVODE's internal ones)
+};
+
+struct ExpansionState {
+  std::vector<double> beta;  // [1/K] per particle material index
+  io::CouplingSpec spec;
+  SplitStats stats;
+};
+
 struct Scene {
   mechanics::MechanicsSystem mechanics;
-  std::optional<ThermalState> thermal;  // exactly when effect conduction is on
+  std::optional<ThermalState> thermal;      // exactly when effect conduction is on
+  std::optional<ExpansionState> expansion;  // exactly when effect expansion is on
 };
+
+// The operators a run applies, in the order the code applies them, from its effects alone:
+// a mechanics step, and (with expansion) the macro-step of the operator split.
+struct Schedule {
+  std::vector<std::string> mechanics_step;
+  std::vector<std::string> heat_stage;
+};
+Schedule build_schedule(const coupling::EffectSet& effects, const std::string& splitting);
 
 mechanics::ForceModel force_model(const io::Case& c);
 mechanics::MechanicsSystem build_mechanics(const io::Case& c);

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "coupling/interrupt.hpp"
+#include "coupling/operator_split.hpp"
 #include "mechanics/observables.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
@@ -93,7 +94,9 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   thermal::HeatOperator op = th.make_operator(s, s.time);
   th.integrator->reset();
   const double end = r.start_time + stage.duration;
+  // How often the steady state is tested; a stage that runs for a set time needs no tests.
   const double check = stage.check_interval > 0.0 ? stage.check_interval
+                       : !stage.until_steady        ? 0.0
                        : c.output.series_interval > 0.0 ? c.output.series_interval
                                                         : stage.duration / 1000.0;
   r.ended_by = stage.until_steady ? "time_limit" : "duration";
@@ -169,7 +172,14 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
       observer.frame(scene);
       first = false;
     }
-    if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r);
+    if (stage.type == io::StageSpec::Type::heat && !stage.wall_temperatures.empty()) {
+      const std::vector<std::string> names = wall_names(s);
+      for (const auto& [wall, temperature] : stage.wall_temperatures)
+        for (std::size_t w = 0; w < names.size(); ++w)
+          if (names[w] == wall) scene.thermal->override_temperature[w] = temperature;
+    }
+    if (stage.type == io::StageSpec::Type::heat && scene.expansion) run_coupled_heat_stage(scene, c, stage, observer, r);
+    else if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r);
     else run_mechanics_stage(scene, c, stage, observer, r);
     r.end_time = s.time;
     r.kinetic_energy = kinetic_energy(s);

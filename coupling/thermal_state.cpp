@@ -56,7 +56,10 @@ ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSys
     th.wall_conduction[w].conductivity =
         prog->conductivity ? *prog->conductivity : (spec->material ? c.materials.at(*spec->material).conductivity : 0.0);
   }
-  th.integrator = thermal::make_integrator(integrator_spec(cs));
+  thermal::IntegratorSpec spec = integrator_spec(cs);
+  if (c.coupling) spec.reinit_on_new_operator = c.coupling->reinit_after_rebuild;
+  th.integrator = thermal::make_integrator(spec);
+  th.override_temperature.assign(names.size(), std::nullopt);
   th.wall_energy.assign(names.size(), 0.0);
   th.initial_energy = th.capacity.dot(th.temperature);
   return th;
@@ -64,8 +67,10 @@ ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSys
 
 std::vector<double> ThermalState::wall_temperatures(double t) const {
   std::vector<double> out(program.size(), 0.0);
-  for (std::size_t w = 0; w < program.size(); ++w)
+  for (std::size_t w = 0; w < program.size(); ++w) {
     if (program[w]) out[w] = program[w]->at(t);
+    if (w < override_temperature.size() && override_temperature[w]) out[w] = *override_temperature[w];
+  }
   return out;
 }
 

@@ -25,6 +25,7 @@ struct ThermalState {
   std::vector<double> wall_energy;   // [J] heat that has entered through each wall since the start
   double initial_energy = 0.0;       // [J] sum C T at the start
   std::optional<double> steady_time; // [s] when a heat stage last found the steady state
+  std::vector<std::optional<double>> override_temperature;  // [K] per wall, set by a stage; wins over the program
 
   std::vector<double> wall_temperatures(double t) const;  // [K] per wall at run time t
   // The heat operator of the current contacts with the wall temperatures in force at time t.

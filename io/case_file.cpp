@@ -90,6 +90,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   const bool friction = coupling::has(c.effects, Effect::friction);
   const bool gravity = coupling::has(c.effects, Effect::gravity);
   const bool conduction = coupling::has(c.effects, Effect::conduction);
+  const bool expansion = coupling::has(c.effects, Effect::expansion);
 
   // Sections that belong to an effect are errors when the effect is off.
   auto section_for = [&](const std::string& key, bool enabled, const char* effect) {
@@ -280,12 +281,76 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     }
     t->finish();
     c.conduction = cs;
+  } else if (conduction) {
+    c.conduction = ConductionSpec{};
   }
 
-  for (TomlReader& s : root.tables("stages")) {
+  if (auto t = section_for("coupling", expansion, "expansion")) {
+    CouplingSpec cp;
+    cp.reference_temperature = t->number("reference_temperature", c.conduction->initial_temperature, positive);
+    cp.splitting = t->choice("splitting", "lie", {"lie", "strang"});
+    cp.mechanics = t->choice("mechanics", "quasi_static", {"quasi_static", "dynamic"});
+    cp.macro_step = t->number("macro_step", 1.0, positive);
+    cp.adaptive = t->boolean("adaptive", false);
+    cp.min_step = t->number("min_step", 1e-3, positive);
+    cp.max_step = t->number("max_step", 1e3, positive);
+    if (cp.max_step < cp.min_step) t->fail("max_step", "must be >= min_step");
+    cp.target_change = t->number("target_change", 0.5, positive);
+    cp.force_tolerance = t->number("force_tolerance", 1e-4, positive);
+    cp.max_substeps = t->integer("max_substeps", 200000, 1, 1000000000);
+    cp.local_damping = t->number("local_damping", 0.7, Range{0.0, 1.0, false, true});
+    cp.reinit_after_rebuild = t->choice("cvode_after_rebuild", "reinit", {"reinit", "carry_on"}) == "reinit";
+    t->finish();
+    c.coupling = cp;
+  } else if (expansion) {
+    CouplingSpec cp;
+    cp.reference_temperature = c.conduction->initial_temperature;
+    c.coupling = cp;
+  }
+
+  std::vector<TomlReader> stage_tables = root.tables("stages");
+  for (TomlReader& s : stage_tables) {
     StageSpec st;
     st.name = s.string("name", std::nullopt);
-    const std::string type = s.choice("type", std::nullopt, {"settle", "run", "heat"});
+    const std::string type = s.choice("type", std::nullopt, {"settle", "run", "heat", "cycle"});
+    if (type == "cycle") {
+      // count x (hot phase, cold phase), each a heat stage with its wall temperatures, held for `hold`
+      // seconds or until steady state (at most max_time).
+      if (!conduction) s.fail("type", "a cycle stage needs effect 'conduction'");
+      const long count = s.integer("count", std::nullopt, 1, 100000);
+      const std::string until = s.choice("until", "steady", {"duration", "steady"});
+      StageSpec phase;
+      phase.type = StageSpec::Type::heat;
+      phase.until_steady = until == "steady";
+      phase.duration = phase.until_steady ? s.number("max_time", std::nullopt, positive) : s.number("hold", std::nullopt, positive);
+      if (phase.until_steady) {
+        phase.steady_tolerance = s.number("steady_tolerance", 1e-3, Range{0.0, 1.0, true, true});
+        phase.min_duration = s.number("min_time", 0.0, non_negative);
+      }
+      phase.check_interval = s.number("check_interval", 0.0, non_negative);
+      std::vector<std::pair<std::string, double>> temps[2];
+      const char* names[2] = {"hot", "cold"};
+      for (int k = 0; k < 2; ++k) {
+        auto t = s.table(names[k]);
+        if (!t) s.fail(names[k], "missing; a table of wall temperatures [K], e.g. hot = { bottom = 400.0 }");
+        for (const std::string& wall : t->keys()) {
+          bool isothermal = false;
+          for (const WallTemperature& wt : c.conduction->walls) isothermal |= wt.wall == wall;
+          if (!isothermal) t->fail(wall, "no isothermal wall is named \"" + wall + "\" (list it under [conduction.walls])");
+          temps[k].emplace_back(wall, t->number(wall, std::nullopt, positive));
+        }
+      }
+      const std::string base_name = s.string("name", std::nullopt);
+      s.finish();
+      for (long n = 1; n <= count; ++n)
+        for (int k = 0; k < 2; ++k) {
+          StageSpec st = phase;
+          st.name = base_name + "." + std::to_string(n) + "." + names[k];
+          st.wall_temperatures = temps[k];
+          c.stages.push_back(st);
+        }
+      continue;
+    }
     st.type = type == "settle" ? StageSpec::Type::settle : type == "run" ? StageSpec::Type::run : StageSpec::Type::heat;
     if (st.type == StageSpec::Type::settle) {
       st.duration = s.number("max_time", std::nullopt, positive);
@@ -303,6 +368,14 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
         st.min_duration = s.number("min_time", 0.0, non_negative);
       }
       st.check_interval = s.number("check_interval", 0.0, non_negative);
+      if (auto temps = s.table("temperatures")) {
+        for (const std::string& wall : temps->keys()) {
+          bool isothermal = false;
+          for (const WallTemperature& wt : c.conduction->walls) isothermal |= wt.wall == wall;
+          if (!isothermal) temps->fail(wall, "no isothermal wall is named \"" + wall + "\" (list it under [conduction.walls])");
+          st.wall_temperatures.emplace_back(wall, temps->number(wall, std::nullopt, positive));
+        }
+      }
     }
     if (st.type != StageSpec::Type::heat) st.local_damping = s.number("local_damping", 0.0, Range{0.0, 1.0, false, true});
     for (TomlReader& w : s.tables("walls")) {

@@ -46,6 +46,7 @@ struct StageSpec {
   bool until_steady = false;     // heat: stop when |Q_in - Q_out| <= steady_tolerance Q_in (after min_time)
   double steady_tolerance = 1e-3;  // [-]
   double check_interval = 0.0;   // [s] heat: how often the steady state is tested (0: every series sample)
+  std::vector<std::pair<std::string, double>> wall_temperatures;  // heat: walls set to [K] when the stage starts
   std::vector<WallChange> wall_changes;
 };
 
@@ -79,6 +80,21 @@ struct ConductionSpec {
   std::vector<WallTemperature> walls;   // isothermal walls; the others are insulated
 };
 
+// The operator split of a heat stage when the grains expand (effect expansion), physics.md section 5.
+struct CouplingSpec {
+  double reference_temperature = 293.15;  // [K] where r = r0
+  std::string splitting = "lie";          // lie | strang (its symmetric midpoint form, coupling/operator_split.hpp)
+  std::string mechanics = "quasi_static"; // quasi_static | dynamic
+  double macro_step = 1.0;                // [s] fixed Dt, or the first one when adaptive
+  bool adaptive = false;
+  double min_step = 1e-3, max_step = 1e3; // [s] adaptive bounds
+  double target_change = 0.5;             // [K] adaptive: wanted max_i |dT_i| per macro-step
+  double force_tolerance = 1e-4;          // [-] quasi-static: unbalanced-force ratio
+  long max_substeps = 200000;             // quasi-static: cap per macro-step
+  double local_damping = 0.7;             // [-] quasi-static relaxation
+  bool reinit_after_rebuild = true;       // CVODE after the graph changes: re-initialise, or carry on
+};
+
 struct OutputSpec {
   double frame_interval = 0.0;   // [s] 0: first and last frame only
   double series_interval = 0.0;  // [s]
@@ -98,6 +114,7 @@ struct Case {
   double skin = 0.0;                // [m] neighbour-list skin
   std::vector<StageSpec> stages;
   std::optional<ConductionSpec> conduction;  // present exactly when the effect is on
+  std::optional<CouplingSpec> coupling;      // present exactly when effect expansion is on
   OutputSpec output;
   std::vector<std::string> overrides;  // the --set assignments applied
 };

@@ -40,9 +40,16 @@ class CvodeIntegrator : public ThermalIntegrator {
                std::vector<double>& wall_energy) override {
     if (t1 <= t0) return;
     const auto n = static_cast<sunindextype>(op.size());
-    if (!mem_ || op_ != &op || needs_init_ || t0 != t_ || static_cast<sunindextype>(N_VGetLength(y_.get())) != n ||
-        !same_state(T))
+    const bool carry_on = mem_ && op_ != &op && !spec_.reinit_on_new_operator && !needs_init_ && t0 == t_ &&
+                          N_VGetLength(y_.get()) == n && same_state(T) && op.walls() == q_reported_.size() &&
+                          (resolved_ != LinearSolverKind::klu ||
+                           SUNSparseMatrix_NNZ(matrix_.get()) == static_cast<sunindextype>(op.laplacian().nonZeros()));
+    if (carry_on) {
+      // Same state, new graph: keep CVODE's history; the next Newton setup factors the new C + gamma L.
+      op_ = &op;
+    } else if (!mem_ || op_ != &op || needs_init_ || t0 != t_ || N_VGetLength(y_.get()) != n || !same_state(T)) {
       initialise(op, t0, T);
+    }
     check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
     double t = t0;
     while (t < t1) {

@@ -24,6 +24,9 @@ struct IntegratorSpec {
   double euler_fraction = 0.5;   // [-] explicit Euler step as a fraction of min_i C_i / L_ii
   int krylov_dimension = 30;     // SPGMR's maxl (the default 5 fails on these graphs; toolchain.md)
   double pcg_tolerance = 1e-10;  // [-] relative residual of the inner conjugate-gradient solve
+  // CVODE when handed a new operator (the contact graph was rebuilt) with the state unchanged:
+  // true: re-initialise (order 1, a fresh step-size search); false: carry on with its history.
+  bool reinit_on_new_operator = true;
 };
 
 struct IntegratorStats {

@@ -93,7 +93,7 @@ TEST(CaseFile, UnknownEffect) {
   const std::string e = error_of(replaced(base, "\"gravity\"]", "\"gravity\", \"magnetism\"]"));
   EXPECT_NE(e.find("case.toml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("magnetism"), std::string::npos) << e;
-  EXPECT_NE(e.find("allowed: contact, friction, gravity, conduction"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: contact, friction, gravity, conduction, expansion"), std::string::npos) << e;
 }
 
 TEST(CaseFile, EffectDependency) {

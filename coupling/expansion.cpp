@@ -1,0 +1,12 @@
+// Radii from temperatures; Particles::set_radius keeps the mass and recomputes the inertia.
+#include "coupling/expansion.hpp"
+
+namespace tpd::coupling {
+
+void apply_expansion(mechanics::Particles& p, const Eigen::VectorXd& T, const std::vector<double>& beta,
+                     double reference_temperature) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.set_radius(i, p.reference_radius[i] * (1.0 + beta[p.material[i]] * (T[static_cast<Eigen::Index>(i)] - reference_temperature)));
+}
+
+}  // namespace tpd::coupling

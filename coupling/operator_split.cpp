@@ -1,0 +1,141 @@
+// Macro-step loop of a coupled heat stage. Events (samples, frames, steady-state tests, wall
+// temperature steps, the stage end) cut a macro-step short; a wall-temperature step restarts the
+// integrator (a discontinuity of the right-hand side).
+#include "coupling/operator_split.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "coupling/expansion.hpp"
+#include "coupling/interrupt.hpp"
+#include "mechanics/relaxation.hpp"
+#include "mechanics/verlet_stepper.hpp"
+
+namespace tpd::coupling {
+namespace {
+
+double next_multiple(double t, double interval) {
+  if (interval <= 0.0) return std::numeric_limits<double>::infinity();
+  return (std::floor(t / interval + 1e-9) + 1.0) * interval;
+}
+
+bool on_grid(double t, double interval) {
+  return interval > 0.0 && std::abs(t - std::round(t / interval) * interval) <= 1e-9 * std::max(1.0, t);
+}
+
+// Expansion to the temperatures T, then the mechanics' answer to the new radii.
+void respond(Scene& scene, const Eigen::VectorXd& T, double h) {
+  mechanics::MechanicsSystem& s = scene.mechanics;
+  ExpansionState& e = *scene.expansion;
+  apply_expansion(s.particles, T, e.beta, e.spec.reference_temperature);
+  s.forces_valid = false;
+  long substeps = 0;
+  if (e.spec.mechanics == "quasi_static") {
+    mechanics::RelaxOptions o;
+    o.force_tolerance = e.spec.force_tolerance;
+    o.max_substeps = static_cast<std::uint64_t>(e.spec.max_substeps);
+    o.local_damping = e.spec.local_damping;
+    const mechanics::RelaxResult r = mechanics::relax(s, o);
+    substeps = static_cast<long>(r.substeps);
+    e.stats.unconverged += r.converged ? 0 : 1;
+    e.stats.max_unbalanced = std::max(e.stats.max_unbalanced, r.unbalanced);
+  } else {
+    const double time = s.time;
+    const auto n = static_cast<std::uint64_t>(std::max(1.0, std::round(h / s.dt)));
+    mechanics::advance(s, n);
+    s.time = time;  // the stage loop owns the clock
+    substeps = static_cast<long>(n);
+  }
+  e.stats.substeps += substeps;
+  e.stats.max_substeps = std::max(e.stats.max_substeps, substeps);
+}
+
+}  // namespace
+
+void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
+                            StageResult& r) {
+  mechanics::MechanicsSystem& s = scene.mechanics;
+  ThermalState& th = *scene.thermal;
+  ExpansionState& e = *scene.expansion;
+  const io::CouplingSpec& cp = e.spec;
+  const bool strang = cp.splitting == "strang";
+  auto op = std::make_unique<thermal::HeatOperator>(th.make_operator(s, s.time));
+  th.integrator->reset();
+  const double end = r.start_time + stage.duration;
+  // How often the steady state is tested; a stage that runs for a set time needs no tests.
+  const double check = stage.check_interval > 0.0 ? stage.check_interval
+                       : !stage.until_steady        ? 0.0
+                       : c.output.series_interval > 0.0 ? c.output.series_interval
+                                                        : stage.duration / 1000.0;
+  r.ended_by = stage.until_steady ? "time_limit" : "duration";
+  double dt_macro = std::min(cp.macro_step, cp.adaptive ? cp.max_step : cp.macro_step);
+  const long thermal_steps_before = th.integrator->stats().steps;
+  std::vector<double> q(op->walls());
+  Eigen::VectorXd before, predicted;
+  std::vector<double> scratch;
+  while (s.time < end * (1.0 - 1e-15)) {
+    const double t = s.time;
+    double event = std::min({end, next_multiple(t, c.output.series_interval), next_multiple(t, c.output.frame_interval),
+                             next_multiple(t, check)});
+    double step_time = std::numeric_limits<double>::infinity();
+    for (const auto& p : th.program)
+      if (p)
+        for (const auto& st : p->steps)
+          if (st.first > t) step_time = std::min(step_time, st.first);
+    event = std::min(event, step_time);
+    const double h = std::min(dt_macro, event - t);
+    before = th.temperature;
+    if (!strang) {
+      th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
+      respond(scene, th.temperature, h);
+      op = std::make_unique<thermal::HeatOperator>(th.make_operator(s, t + h));
+    } else {
+      predicted = th.temperature;
+      scratch.assign(th.wall_energy.size(), 0.0);
+      th.integrator->advance(*op, t, t + 0.5 * h, predicted, scratch);
+      respond(scene, predicted, h);
+      op = std::make_unique<thermal::HeatOperator>(th.make_operator(s, t));
+      th.integrator->reset();  // the state goes back to the start of the step
+      th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
+    }
+    s.time = t + h;
+    ++e.stats.macro_steps;
+    e.stats.min_step = e.stats.macro_steps == 1 ? h : std::min(e.stats.min_step, h);
+    e.stats.max_step = std::max(e.stats.max_step, h);
+    if (s.time == step_time) {
+      op->set_wall_temperatures(th.wall_temperatures(s.time));
+      th.integrator->reset();
+    }
+    if (cp.adaptive) {
+      const double change = (th.temperature - before).cwiseAbs().maxCoeff();  // [K]
+      const double factor = change > 0.0 ? std::clamp(0.9 * cp.target_change / change, 0.5, 2.0) : 2.0;
+      // Only a step that ran its full length says how long the next may be.
+      if (h >= dt_macro * (1.0 - 1e-12) || factor < 1.0) dt_macro = std::clamp(h * factor, cp.min_step, cp.max_step);
+    }
+    if (on_grid(s.time, c.output.series_interval) && observer.sample) observer.sample(scene);
+    if (on_grid(s.time, c.output.frame_interval) && observer.frame) observer.frame(scene);
+    if (on_grid(s.time, check) || s.time >= end) {
+      if (observer.progress) observer.progress(scene, stage, r.start_time);
+      if (stop_requested()) {
+        r.ended_by = "interrupted";
+        break;
+      }
+      if (stage.until_steady && s.time - r.start_time >= stage.min_duration) {
+        op->wall_heat(th.temperature.data(), q.data());
+        double in = 0.0, out = 0.0;
+        for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
+        if (in > 0.0 && std::abs(in - out) <= stage.steady_tolerance * in) {
+          r.ended_by = "steady_state";
+          th.steady_time = s.time;
+          break;
+        }
+      }
+    }
+  }
+  e.stats.thermal_steps += th.integrator->stats().steps - thermal_steps_before;
+  r.steps = static_cast<std::uint64_t>(e.stats.macro_steps);
+}
+
+}  // namespace tpd::coupling

@@ -1,0 +1,146 @@
+// Coupling: thermal expansion and the operator split. A column of equal spheres between fixed walls
+// heated uniformly by dT carries the Hertz force of the grown radii; under a load-driven wall the force
+// stays and the wall rises by 2 N dr; a free grain keeps its mass; Lie splitting converges with order
+// about 1 and (midpoint) Strang with order about 2; a contact-only scene has no thermal data or stage.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coupling/expansion.hpp"
+#include "coupling/scene.hpp"
+#include "coupling/stages.hpp"
+#include "mechanics/relaxation.hpp"
+#include "mechanics/verlet_stepper.hpp"
+#include "test_support.hpp"
+
+namespace tpd::test {
+namespace {
+
+using namespace mechanics;
+
+constexpr int column_grains = 8;
+constexpr double r0 = 1e-3;  // [m]
+
+// A vertical column of equal glass spheres between a bottom wall and a top wall at `gap`; no gravity.
+MechanicsSystem column(double gap, WallMotion top_motion, double load) {
+  const Material m = glass();
+  MechanicsSystem s = make_system(m, 0.3, m.friction, ForceModel{3, true, false}, 2);
+  s.walls.planes.push_back(plane("bottom", {0, 0, 0}, {0, 0, 1}, 1));
+  PlaneWall top = plane("top", {0, 0, gap}, {0, 0, -1}, 2);
+  top.motion = top_motion;
+  top.load = load;
+  top.mass = 1e-3;
+  s.walls.planes.push_back(top);
+  const double pitch = gap / column_grains;
+  for (int i = 0; i < column_grains; ++i) s.particles.add({0, 0, 0.5 * pitch + i * pitch}, r0, m.density, 0);
+  s.dt = 0.1 * rayleigh_time(r0, m.density, m.shear_modulus(), m.poisson_ratio);
+  return s;
+}
+
+// Force F that makes the column's overlaps add up to `total` [m]: 2 wall contacts (R* = r, E* of a
+// rigid wall) and N-1 pair contacts (R* = r/2), d(F) = (3 F / (4 E* sqrt(R*)))^(2/3).
+double analytic_column_force(double r, double total) {
+  const Material m = glass();
+  const double e_wall = m.youngs_modulus / (1 - m.poisson_ratio * m.poisson_ratio), e_pair = 0.5 * e_wall;
+  auto overlap = [](double F, double e, double R) { return std::pow(3 * F / (4 * e * std::sqrt(R)), 2.0 / 3.0); };
+  auto sum = [&](double F) { return 2 * overlap(F, e_wall, r) + (column_grains - 1) * overlap(F, e_pair, r / 2); };
+  double lo = 0, hi = 1e6;
+  for (int k = 0; k < 200; ++k) ((sum(0.5 * (lo + hi)) < total) ? lo : hi) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
+RelaxOptions tight_relaxation() {
+  RelaxOptions o;
+  o.force_tolerance = 1e-7;
+  o.max_substeps = 2000000;
+  o.local_damping = 0.5;
+  return o;
+}
+
+TEST(Coupling, HeatedColumnBetweenFixedWallsCarriesTheHertzForceOfTheGrownRadii) {
+  const double gap = 2 * r0 * column_grains - 20e-6;  // 20 um of total overlap at T_ref
+  MechanicsSystem s = column(gap, WallMotion::fixed, 0.0);
+  const RelaxResult before = relax(s, tight_relaxation());
+  ASSERT_TRUE(before.converged);
+  EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / analytic_column_force(r0, 20e-6), 1.0, 0.01);
+  const double beta = glass().thermal_expansion, dT = 100.0;
+  const Eigen::VectorXd T = Eigen::VectorXd::Constant(column_grains, 293.15 + dT);
+  coupling::apply_expansion(s.particles, T, {beta}, 293.15);
+  s.forces_valid = false;
+  ASSERT_TRUE(relax(s, tight_relaxation()).converged);
+  const double r = r0 * (1 + beta * dT);
+  const double expected = analytic_column_force(r, 2 * r * column_grains - gap);
+  EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / expected, 1.0, 0.01);
+  EXPECT_NEAR(-dot(s.walls.planes[0].force, s.walls.planes[0].normal) / expected, 1.0, 0.01);
+  EXPECT_GT(expected, 1.5 * analytic_column_force(r0, 20e-6));  // the heating really loads the column
+}
+
+TEST(Coupling, HeatedColumnUnderALoadKeepsItsForceAndLiftsTheWallByTwoNdr) {
+  const double load = 5.0;  // [N]
+  MechanicsSystem s = column(2 * r0 * column_grains, WallMotion::load, load);
+  ASSERT_TRUE(relax(s, tight_relaxation()).converged);
+  const double z0 = s.walls.planes[1].point.z;
+  const double beta = glass().thermal_expansion, dT = 100.0;
+  coupling::apply_expansion(s.particles, Eigen::VectorXd::Constant(column_grains, 293.15 + dT), {beta}, 293.15);
+  s.forces_valid = false;
+  ASSERT_TRUE(relax(s, tight_relaxation()).converged);
+  EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / load, 1.0, 0.01);
+  EXPECT_NEAR(-dot(s.walls.planes[0].force, s.walls.planes[0].normal) / load, 1.0, 0.01);
+  const double dr = r0 * beta * dT;
+  EXPECT_NEAR((s.walls.planes[1].point.z - z0) / (2 * column_grains * dr), 1.0, 0.01);
+}
+
+TEST(Coupling, FreeGrainGrowsKeepsItsMassAndUpdatesItsInertia) {
+  Particles p;
+  p.add({0, 0, 0}, r0, glass().density, 0);
+  const double m = p.mass[0];
+  coupling::apply_expansion(p, Eigen::VectorXd::Constant(1, 393.15), {9e-6}, 293.15);
+  EXPECT_DOUBLE_EQ(p.radius[0], r0 * (1 + 9e-6 * 100));
+  EXPECT_EQ(p.mass[0], m);
+  EXPECT_DOUBLE_EQ(1.0 / p.inv_inertia[0], 0.4 * m * p.radius[0] * p.radius[0]);
+  EXPECT_EQ(p.reference_radius[0], r0);
+}
+
+// The coupled column case of tests/cases with macro-step Dt and splitting; returns the temperatures.
+Eigen::VectorXd coupled_column(const std::string& splitting, double dt) {
+  const io::Case c = io::load_case(TPD_SOURCE_DIR "/tests/cases/column_expansion.toml",
+                                   {"coupling.splitting=" + splitting, "coupling.macro_step=" + std::to_string(dt)});
+  coupling::Scene scene = coupling::build_scene(c);
+  coupling::run_stages(scene, c, {});
+  return scene.thermal->temperature;
+}
+
+double order_of(const std::string& splitting) {
+  const double D = 8.0;  // [s]: 5, 10 and 20 macro-steps over the 40 s of heating
+  const Eigen::VectorXd reference = coupled_column(splitting, D / 64);
+  std::vector<double> errors;
+  for (double dt : {D, D / 2, D / 4}) errors.push_back((coupled_column(splitting, dt) - reference).cwiseAbs().maxCoeff());
+  const double order = std::log2(errors[1] / errors[2]);
+  std::printf("%s: errors %.3e %.3e %.3e, order %.2f\n", splitting.c_str(), errors[0], errors[1], errors[2], order);
+  EXPECT_GT(errors[0], errors[1]);
+  return order;
+}
+
+TEST(Coupling, LieSplittingIsFirstOrder) { EXPECT_NEAR(order_of("lie"), 1.0, 0.3); }
+TEST(Coupling, StrangSplittingIsSecondOrder) { EXPECT_NEAR(order_of("strang"), 2.0, 0.4); }
+
+TEST(Coupling, ContactOnlySceneHasNoThermalDataAndNoThermalStage) {
+  const io::Case c = io::load_case(TPD_SOURCE_DIR "/tests/cases/contact_only.toml");
+  coupling::Scene scene = coupling::build_scene(c);
+  EXPECT_FALSE(scene.thermal.has_value());
+  EXPECT_FALSE(scene.expansion.has_value());
+  EXPECT_FALSE(scene.mechanics.model.friction);
+  EXPECT_FALSE(scene.mechanics.model.gravity);
+  coupling::run_stages(scene, c, {});
+  EXPECT_TRUE(scene.mechanics.neighbors.history.empty());  // no friction history either
+  EXPECT_TRUE(scene.mechanics.wall_history.empty());
+  const coupling::Schedule schedule = coupling::build_schedule(c.effects, "lie");
+  EXPECT_TRUE(schedule.heat_stage.empty());
+  for (const std::string& step : schedule.mechanics_step) {
+    EXPECT_EQ(step.find("gravity"), std::string::npos);
+    EXPECT_EQ(step.find("Mindlin"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace tpd::test
