@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
   CLI::App* bench_mechanics = bench->add_subcommand("mechanics", "particle-steps per second of the DEM on a settled bed");
   bench_mechanics->add_option("--sizes", sizes, "particle counts")->delimiter(',');
   bench_mechanics->add_option("--particle-steps", target, "particle-steps to time per size (at least 200 steps)");
+  std::size_t scene_particles = 4000, scene_steps = 5000;
+  CLI::App* bench_scene = bench->add_subcommand("scene", "a scene without thermal effects against the stepper alone");
+  bench_scene->add_option("--particles", scene_particles, "grains");
+  bench_scene->add_option("--steps", scene_steps, "steps per timing");
   tpd::bench::ThermalBenchOptions thermal_options;
   CLI::App* bench_thermal = bench->add_subcommand("thermal", "work-precision of the thermal integrators");
   bench_thermal->add_option("--sizes", thermal_options.sizes, "settled-bed sizes")->delimiter(',');
@@ -47,5 +51,6 @@ int main(int argc, char** argv) {
   if (*check) return tpd::app::check_case(options);
   if (*bench_mechanics) return tpd::bench::run_mechanics_bench(sizes, target);
   if (*bench_thermal) return tpd::bench::run_thermal_bench(thermal_options);
+  if (*bench_scene) return tpd::bench::run_scene_bench(scene_particles, scene_steps);
   return 2;
 }

@@ -217,6 +217,25 @@ int run_case(const RunOptions& options) {
     stages.push_back({{"name", r.name}, {"type", r.type}, {"ended_by", r.ended_by}, {"start_time", r.start_time},
                       {"end_time", r.end_time}, {"steps", r.steps}, {"kinetic_energy", r.kinetic_energy}});
   j["stages"] = stages;
+  const coupling::Schedule schedule = coupling::build_schedule(c.effects, c.coupling ? c.coupling->splitting : "lie");
+  j["schedule"] = {{"mechanics_step", schedule.mechanics_step}, {"heat_stage", schedule.heat_stage}};
+  if (scene.expansion) {
+    const coupling::SplitStats& st = scene.expansion->stats;
+    const io::CouplingSpec& cp = scene.expansion->spec;
+    j["coupling"] = {{"splitting", cp.splitting},
+                     {"mechanics", cp.mechanics},
+                     {"adaptive", cp.adaptive},
+                     {"cvode_after_rebuild", cp.reinit_after_rebuild ? "reinit" : "carry_on"},
+                     {"macro_steps", st.macro_steps},
+                     {"mechanics_substeps", st.substeps},
+                     {"mean_substeps_per_macro_step", st.macro_steps ? double(st.substeps) / st.macro_steps : 0.0},
+                     {"max_substeps_per_macro_step", st.max_substeps},
+                     {"unconverged_relaxations", st.unconverged},
+                     {"max_unbalanced_force_ratio", st.max_unbalanced},
+                     {"macro_step_min", st.min_step},
+                     {"macro_step_max", st.max_step},
+                     {"thermal_steps", st.thermal_steps}};
+  }
   if (scene.thermal) {
     const coupling::ThermalState& th = *scene.thermal;
     const coupling::ThermalSample t = coupling::sample_thermal(th, th.make_operator(s, s.time));

@@ -8,6 +8,8 @@
 #include "mechanics/mechanics_system.hpp"
 #include "mechanics/observables.hpp"
 #include "bench/settled_bed.hpp"
+#include "coupling/scene.hpp"
+#include "coupling/stages.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::bench {
@@ -41,6 +43,38 @@ int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_par
     std::printf("%10zu %8zu %10.3f %16.4g %14.1f %14.2f %12.0f %9zu\n", r.particles, r.steps, r.seconds,
                 r.particle_steps_per_second, 1e9 / r.particle_steps_per_second, r.contacts_per_particle,
                 r.bytes_per_particle, r.rebuilds);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace tpd::bench
+
+namespace tpd::bench {
+
+int run_scene_bench(std::size_t n, std::size_t steps) {
+  std::printf("# %zu grains, %zu steps per timing: mechanics::advance alone vs a contact+friction+gravity scene\n", n, steps);
+  std::printf("%8s %18s %18s %8s\n", "round", "stepper alone [s]", "scene stages [s]", "ratio");
+  io::Case c;
+  c.name = "bench_scene";
+  coupling::add(c.effects, coupling::Effect::contact);
+  coupling::add(c.effects, coupling::Effect::friction);
+  coupling::add(c.effects, coupling::Effect::gravity);
+  io::StageSpec stage;
+  stage.name = "run";
+  stage.type = io::StageSpec::Type::run;
+  for (int round = 1; round <= 3; ++round) {
+    MechanicsSystem alone = settled_glass_bed(n);
+    auto t0 = std::chrono::steady_clock::now();
+    advance(alone, steps);
+    const double t_alone = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    coupling::Scene scene{settled_glass_bed(n), std::nullopt, std::nullopt};
+    stage.duration = static_cast<double>(steps) * scene.mechanics.dt;
+    c.stages = {stage};
+    t0 = std::chrono::steady_clock::now();
+    coupling::run_stages(scene, c, {});
+    const double t_scene = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%8d %18.3f %18.3f %8.3f\n", round, t_alone, t_scene, t_scene / t_alone);
     std::fflush(stdout);
   }
   return 0;

@@ -21,3 +21,9 @@ MechanicsBenchRow bench_settled_bed(std::size_t particles, double target_particl
 int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_particle_steps);
 
 }  // namespace tpd::bench
+
+namespace tpd::bench {
+// `tpd bench scene`: the same settled bed advanced by the mechanics stepper alone and as a scene with
+// no thermal effect through the stage runner; both timed three times, alternating.
+int run_scene_bench(std::size_t particles, std::size_t steps);
+}  // namespace tpd::bench

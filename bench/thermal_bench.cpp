@@ -176,10 +176,12 @@ void bench_bed(const std::string& name, const HeatOperator& op, const ThermalBen
 int run_thermal_bench(const ThermalBenchOptions& o) {
   std::printf("# thermal work-precision: settled hcp glass bed, d = 2 mm, bottom wall 300 -> 400 K, 1 core\n");
   for (std::size_t n : o.sizes) {
+    if (n == 0) continue;
     mechanics::MechanicsSystem s = settled_glass_bed(n);
     bench_bed("settled bed", bed_operator(s), o);
   }
   for (std::size_t n : o.stiff_sizes) {
+    if (n == 0) continue;
     mechanics::MechanicsSystem s = settled_glass_bed(n);
     const std::size_t fines = add_fines(s, n / 10, 1e-6, 7);
     std::printf("\n(stiff bed: %zu coarse grains of 2 mm and %zu fines of 2 um, each touching one coarse grain)\n", n, fines);

@@ -70,6 +70,7 @@ void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec
                        : c.output.series_interval > 0.0 ? c.output.series_interval
                                                         : stage.duration / 1000.0;
   r.ended_by = stage.until_steady ? "time_limit" : "duration";
+  double peak = 0.0;  // [W] largest wall heat flow seen in this stage
   double dt_macro = std::min(cp.macro_step, cp.adaptive ? cp.max_step : cp.macro_step);
   const long thermal_steps_before = th.integrator->stats().steps;
   std::vector<double> q(op->walls());
@@ -126,7 +127,8 @@ void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec
         op->wall_heat(th.temperature.data(), q.data());
         double in = 0.0, out = 0.0;
         for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
-        if (in > 0.0 && std::abs(in - out) <= stage.steady_tolerance * in) {
+        peak = std::max({peak, in, out});
+        if (is_steady(in, out, peak, stage.steady_tolerance)) {
           r.ended_by = "steady_state";
           th.steady_time = s.time;
           break;

@@ -15,6 +15,12 @@ namespace tpd::coupling {
 
 using namespace mechanics;
 
+bool is_steady(double q_in, double q_out, double peak, double tolerance) {
+  if (peak <= 0.0) return false;
+  if (q_in >= tolerance * peak) return std::abs(q_in - q_out) <= tolerance * q_in;
+  return q_out <= tolerance * peak;
+}
+
 void apply_wall_changes(MechanicsSystem& s, const std::vector<io::WallChange>& changes) {
   for (const io::WallChange& ch : changes) {
     for (PlaneWall& w : s.walls.planes) {
@@ -100,6 +106,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
                        : c.output.series_interval > 0.0 ? c.output.series_interval
                                                         : stage.duration / 1000.0;
   r.ended_by = stage.until_steady ? "time_limit" : "duration";
+  double peak = 0.0;  // [W] largest wall heat flow seen in this stage
   std::vector<double> q(op.walls());
   while (s.time < end * (1.0 - 1e-15)) {
     const double t = s.time;
@@ -132,7 +139,8 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
         op.wall_heat(th.temperature.data(), q.data());
         double in = 0.0, out = 0.0;
         for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
-        if (in > 0.0 && std::abs(in - out) <= stage.steady_tolerance * in) {
+        peak = std::max({peak, in, out});
+        if (is_steady(in, out, peak, stage.steady_tolerance)) {
           r.ended_by = "steady_state";
           th.steady_time = s.time;
           break;

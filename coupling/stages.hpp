@@ -30,6 +30,11 @@ struct StageObserver {
   std::function<void(const Scene&, const io::StageSpec&, double stage_start)> progress;
 };
 
+// The steady-state test of a heat stage, from the heat flowing in (Q_in) and out (Q_out) through the
+// walls [W] and the largest flow seen in the stage (peak): with a through-flow (Q_in >= tol peak),
+// |Q_in - Q_out| <= tol Q_in; without one (every isothermal wall at one temperature), Q_out <= tol peak.
+bool is_steady(double q_in, double q_out, double peak, double tolerance);
+
 void apply_wall_changes(mechanics::MechanicsSystem& s, const std::vector<io::WallChange>& changes);
 
 std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const StageObserver& observer);

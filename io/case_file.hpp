@@ -92,7 +92,12 @@ struct CouplingSpec {
   double force_tolerance = 1e-4;          // [-] quasi-static: unbalanced-force ratio
   long max_substeps = 200000;             // quasi-static: cap per macro-step
   double local_damping = 0.7;             // [-] quasi-static relaxation
-  bool reinit_after_rebuild = true;       // CVODE after the graph changes: re-initialise, or carry on
+  // CVODE after the graph changes: re-initialise, or carry on with its history (the default). Measured on
+  // cases/heat_expand_2d_steel.toml at rtol 1e-6 against an rtol 1e-9 run: carry-on took 3813 CVODE steps
+  // and 1776 factorisations against 7176 and 5123 with re-initialisation, and its mean temperature was
+  // no less accurate (max error 0.032 K against 0.040 K); the graph moves by nanometres per macro-step,
+  // so the BDF history stays a good predictor.
+  bool reinit_after_rebuild = false;
 };
 
 struct OutputSpec {

@@ -50,14 +50,14 @@ class CvodeIntegrator : public ThermalIntegrator {
     } else if (!mem_ || op_ != &op || needs_init_ || t0 != t_ || N_VGetLength(y_.get()) != n || !same_state(T)) {
       initialise(op, t0, T);
     }
-    check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
-    double t = t0;
-    while (t < t1) {
-      const int flag = CVode(mem_.get(), t1, y_.get(), &t, CV_NORMAL);
-      if (flag < 0 && !error_.empty())
-        throw std::runtime_error("CVODE: CVode failed at t = " + std::to_string(t) + " s: " + error_);
-      check(flag, "CVode", t);
-      if (flag == CV_TSTOP_RETURN) break;
+    try {
+      integrate_to(t0, t1);
+    } catch (const std::runtime_error&) {
+      if (!carry_on) throw;
+      // The history did not fit the new graph (a large change): start afresh from t0 and try again.
+      error_.clear();
+      initialise(op, t0, T);
+      integrate_to(t0, t1);
     }
     t_ = t1;
     Eigen::Map<Eigen::VectorXd> y(N_VGetArrayPointer(y_.get()), n);
@@ -70,6 +70,18 @@ class CvodeIntegrator : public ThermalIntegrator {
   }
 
  private:
+  void integrate_to(double t0, double t1) {
+    check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
+    double t = t0;
+    while (t < t1) {
+      const int flag = CVode(mem_.get(), t1, y_.get(), &t, CV_NORMAL);
+      if (flag < 0 && !error_.empty())
+        throw std::runtime_error("CVODE: CVode failed at t = " + std::to_string(t) + " s: " + error_);
+      check(flag, "CVode", t);
+      if (flag == CV_TSTOP_RETURN) break;
+    }
+  }
+
   bool same_state(const Eigen::VectorXd& T) const {
     const double* y = N_VGetArrayPointer(y_.get());
     for (Eigen::Index i = 0; i < T.size(); ++i)

@@ -1,6 +1,7 @@
-// The integrator factory and the size rule for CVODE's linear solver: SimplicialLDLT is fastest on
-// small graphs, CHOLMOD's supernodal factorisation beyond a few thousand nodes (toolchain.md's probe
-// and bench/thermal_bench.cpp).
+// The integrator factory and the size rule for CVODE's linear solver, from `tpd bench thermal` on the
+// settled 3D beds: SimplicialLDLT is fastest up to 1e4 grains (0.30-0.76 s against CHOLMOD's 1.2-2.3 s
+// and PCG's 0.40-1.25 s at N = 1e4, rtol 1e-3..1e-8); at N = 1e5 PCG with incomplete Cholesky beats
+// CHOLMOD (9.6-19.9 s against 19-49 s, rtol 1e-4..1e-8) with the same step counts.
 #include "thermal/thermal_integrator.hpp"
 
 #include "thermal/cvode_integrator.hpp"
@@ -10,7 +11,7 @@ namespace tpd::thermal {
 
 LinearSolverKind resolve_linear_solver(LinearSolverKind kind, std::size_t nodes) {
   if (kind != LinearSolverKind::automatic) return kind;
-  return nodes <= 5000 ? LinearSolverKind::ldlt : LinearSolverKind::cholmod;
+  return nodes <= 20000 ? LinearSolverKind::ldlt : LinearSolverKind::pcg;
 }
 
 std::unique_ptr<ThermalIntegrator> make_integrator(const IntegratorSpec& spec) {

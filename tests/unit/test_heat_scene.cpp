@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "app/run_command.hpp"
@@ -50,6 +51,27 @@ TEST(HeatScene, ColumnStopsAtItsKnownSteadyState) {
     EXPECT_NEAR(scene.thermal->temperature[static_cast<Eigen::Index>(i)], 400.0 - 100.0 * below / total, 1e-3) << i;
   }
   EXPECT_TRUE(scene.thermal->steady_time.has_value());
+}
+
+TEST(HeatScene, CyclesHoldEachPhaseUntilSteady) {
+  std::ifstream in(TPD_SOURCE_DIR "/tests/cases/column_heat.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text = text.substr(0, text.find("[[stages]]\nname = \"heat\""));
+  text += "[[stages]]\nname = \"cycle\"\ntype = \"cycle\"\ncount = 2\nmax_time = 1e7\ncheck_interval = 100.0\n"
+          "steady_tolerance = 1e-4\nhot = { bottom = 400.0, top = 300.0 }\ncold = { bottom = 300.0, top = 300.0 }\n";
+  const io::Case c = io::parse_case(text, TPD_SOURCE_DIR "/tests/cases/column_heat.toml");
+  ASSERT_EQ(c.stages.size(), 5u);  // press, then hot and cold twice
+  EXPECT_EQ(c.stages[1].name, "cycle.1.hot");
+  EXPECT_EQ(c.stages[4].name, "cycle.2.cold");
+  coupling::Scene scene = coupling::build_scene(c);
+  const auto results = coupling::run_stages(scene, c, {});
+  ASSERT_EQ(results.size(), 5u);
+  for (std::size_t k = 1; k < 5; ++k) EXPECT_EQ(results[k].ended_by, "steady_state") << results[k].name;
+  // After a cold phase the column is back at 300 K everywhere; the energy balance holds throughout.
+  EXPECT_NEAR(scene.thermal->temperature.maxCoeff(), 300.0, 0.5);
+  const thermal::HeatOperator op = scene.thermal->make_operator(scene.mechanics, scene.mechanics.time);
+  const coupling::ThermalSample sample = coupling::sample_thermal(*scene.thermal, op);
+  EXPECT_LT(std::abs(sample.energy_residual), 1e-6 * std::abs(scene.thermal->wall_energy[0]));
 }
 
 TEST(HeatScene, HeatsTheBedOfAnEarlierRunFromItsFrames) {
