@@ -1,4 +1,5 @@
-// Macro-step loop of a coupled heat stage. Events (samples, frames, steady-state tests, wall
+// The loop of a heat stage: frozen packing (one integration between events), or the operator split's
+// macro-steps when the grains expand. Events (samples, frames, steady-state tests, wall
 // temperature steps, the stage end) cut a macro-step short; a wall-temperature step restarts the
 // integrator (a discontinuity of the right-hand side).
 #include "coupling/operator_split.hpp"
@@ -54,12 +55,12 @@ void respond(Scene& scene, const Eigen::VectorXd& T, double h) {
 
 }  // namespace
 
-void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
-                            StageResult& r) {
+void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
+                    StageResult& r) {
   mechanics::MechanicsSystem& s = scene.mechanics;
   ThermalState& th = *scene.thermal;
-  ExpansionState& e = *scene.expansion;
-  const io::CouplingSpec& cp = e.spec;
+  const bool split = scene.expansion.has_value();
+  const io::CouplingSpec cp = split ? scene.expansion->spec : io::CouplingSpec{};
   const bool strang = cp.splitting == "strang";
   auto op = std::make_unique<thermal::HeatOperator>(th.make_operator(s, s.time));
   th.integrator->reset();
@@ -71,7 +72,9 @@ void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec
                                                         : stage.duration / 1000.0;
   r.ended_by = stage.until_steady ? "time_limit" : "duration";
   double peak = 0.0;  // [W] largest wall heat flow seen in this stage
-  double dt_macro = std::min(cp.macro_step, cp.adaptive ? cp.max_step : cp.macro_step);
+  // Without expansion the packing is frozen: one integration from event to event, no macro-steps.
+  double dt_macro = split ? std::min(cp.macro_step, cp.adaptive ? cp.max_step : cp.macro_step)
+                          : std::numeric_limits<double>::infinity();
   const long thermal_steps_before = th.integrator->stats().steps;
   std::vector<double> q(op->walls());
   Eigen::VectorXd before, predicted;
@@ -88,7 +91,9 @@ void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec
     event = std::min(event, step_time);
     const double h = std::min(dt_macro, event - t);
     before = th.temperature;
-    if (!strang) {
+    if (!split) {
+      th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
+    } else if (!strang) {
       th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
       respond(scene, th.temperature, h);
       op = std::make_unique<thermal::HeatOperator>(th.make_operator(s, t + h));
@@ -102,14 +107,17 @@ void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec
       th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
     }
     s.time = t + h;
-    ++e.stats.macro_steps;
-    e.stats.min_step = e.stats.macro_steps == 1 ? h : std::min(e.stats.min_step, h);
-    e.stats.max_step = std::max(e.stats.max_step, h);
+    if (split) {
+      SplitStats& st = scene.expansion->stats;
+      ++st.macro_steps;
+      st.min_step = st.macro_steps == 1 ? h : std::min(st.min_step, h);
+      st.max_step = std::max(st.max_step, h);
+    }
     if (s.time == step_time) {
       op->set_wall_temperatures(th.wall_temperatures(s.time));
       th.integrator->reset();
     }
-    if (cp.adaptive) {
+    if (split && cp.adaptive) {
       const double change = (th.temperature - before).cwiseAbs().maxCoeff();  // [K]
       const double factor = change > 0.0 ? std::clamp(0.9 * cp.target_change / change, 0.5, 2.0) : 2.0;
       // Only a step that ran its full length says how long the next may be.
@@ -136,8 +144,9 @@ void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec
       }
     }
   }
-  e.stats.thermal_steps += th.integrator->stats().steps - thermal_steps_before;
-  r.steps = static_cast<std::uint64_t>(e.stats.macro_steps);
+  const long thermal_steps = th.integrator->stats().steps - thermal_steps_before;
+  if (split) scene.expansion->stats.thermal_steps += thermal_steps;
+  r.steps = static_cast<std::uint64_t>(thermal_steps);
 }
 
 }  // namespace tpd::coupling

@@ -14,7 +14,8 @@
 
 namespace tpd::coupling {
 
-void run_coupled_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
-                            StageResult& r);
+// A heat stage: on the frozen packing without effect expansion, by the split above with it.
+void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
+                    StageResult& r);
 
 }  // namespace tpd::coupling

@@ -84,73 +84,6 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
   r.steps = done;
 }
 
-// The next multiple of `interval` after t (infinity for interval 0).
-double next_multiple(double t, double interval) {
-  if (interval <= 0.0) return std::numeric_limits<double>::infinity();
-  double k = std::floor(t / interval + 1e-9) + 1.0;
-  return k * interval;
-}
-
-// Heat stage: the graph is frozen (the mechanics does not move), so one operator serves the stage;
-// the integrator restarts after each wall-temperature step, a discontinuity of the right-hand side.
-void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
-                    StageResult& r) {
-  MechanicsSystem& s = scene.mechanics;
-  ThermalState& th = *scene.thermal;
-  thermal::HeatOperator op = th.make_operator(s, s.time);
-  th.integrator->reset();
-  const double end = r.start_time + stage.duration;
-  // How often the steady state is tested; a stage that runs for a set time needs no tests.
-  const double check = stage.check_interval > 0.0 ? stage.check_interval
-                       : !stage.until_steady        ? 0.0
-                       : c.output.series_interval > 0.0 ? c.output.series_interval
-                                                        : stage.duration / 1000.0;
-  r.ended_by = stage.until_steady ? "time_limit" : "duration";
-  double peak = 0.0;  // [W] largest wall heat flow seen in this stage
-  std::vector<double> q(op.walls());
-  while (s.time < end * (1.0 - 1e-15)) {
-    const double t = s.time;
-    double next = std::min({end, next_multiple(t, c.output.series_interval), next_multiple(t, c.output.frame_interval),
-                            next_multiple(t, check)});
-    double step_time = std::numeric_limits<double>::infinity();
-    for (const auto& p : th.program)
-      if (p)
-        for (const auto& st : p->steps)
-          if (st.first > t) step_time = std::min(step_time, st.first);
-    next = std::min(next, step_time);
-    th.integrator->advance(op, t, next, th.temperature, th.wall_energy);
-    s.time = next;
-    if (next == step_time) {
-      op.set_wall_temperatures(th.wall_temperatures(next));
-      th.integrator->reset();
-    }
-    auto on_grid = [&](double interval) {
-      return interval > 0.0 && std::abs(next - std::round(next / interval) * interval) <= 1e-9 * std::max(1.0, next);
-    };
-    if (on_grid(c.output.series_interval) && observer.sample) observer.sample(scene);
-    if (on_grid(c.output.frame_interval) && observer.frame) observer.frame(scene);
-    if (on_grid(check) || next >= end) {
-      if (observer.progress) observer.progress(scene, stage, r.start_time);
-      if (stop_requested()) {
-        r.ended_by = "interrupted";
-        break;
-      }
-      if (stage.until_steady && s.time - r.start_time >= stage.min_duration) {
-        op.wall_heat(th.temperature.data(), q.data());
-        double in = 0.0, out = 0.0;
-        for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
-        peak = std::max({peak, in, out});
-        if (is_steady(in, out, peak, stage.steady_tolerance)) {
-          r.ended_by = "steady_state";
-          th.steady_time = s.time;
-          break;
-        }
-      }
-    }
-  }
-  r.steps = static_cast<std::uint64_t>(th.integrator->stats().steps);
-}
-
 }  // namespace
 
 std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const StageObserver& given) {
@@ -186,8 +119,7 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
         for (std::size_t w = 0; w < names.size(); ++w)
           if (names[w] == wall) scene.thermal->override_temperature[w] = temperature;
     }
-    if (stage.type == io::StageSpec::Type::heat && scene.expansion) run_coupled_heat_stage(scene, c, stage, observer, r);
-    else if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r);
+    if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r);
     else run_mechanics_stage(scene, c, stage, observer, r);
     r.end_time = s.time;
     r.kinetic_energy = kinetic_energy(s);
