@@ -57,6 +57,30 @@ Vec3 unit_normal(TomlReader& t) {
   return (1.0 / len) * n;
 }
 
+// How long a heat stage (or a cycle's phase) runs: `duration_key` seconds, or until steady state.
+void read_heat_timing(TomlReader& s, StageSpec& st, const std::string& default_until, const char* duration_key) {
+  st.type = StageSpec::Type::heat;
+  st.until_steady = s.choice("until", default_until, {"duration", "steady"}) == "steady";
+  st.duration = st.until_steady ? s.number("max_time", std::nullopt, positive) : s.number(duration_key, std::nullopt, positive);
+  if (st.until_steady) {
+    st.steady_tolerance = s.number("steady_tolerance", 1e-3, Range{0.0, 1.0, true, true});
+    st.min_duration = s.number("min_time", 0.0, non_negative);
+  }
+  st.check_interval = s.number("check_interval", 0.0, non_negative);
+}
+
+// A table WALL = K of isothermal walls' temperatures.
+std::vector<std::pair<std::string, double>> read_wall_temperatures(TomlReader& t, const ConductionSpec& cs) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& wall : t.keys()) {
+    bool isothermal = false;
+    for (const WallTemperature& wt : cs.walls) isothermal |= wt.wall == wall;
+    if (!isothermal) t.fail(wall, "no isothermal wall is named \"" + wall + "\" (list it under [conduction.walls])");
+    out.emplace_back(wall, t.number(wall, std::nullopt, positive));
+  }
+  return out;
+}
+
 }  // namespace
 
 Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
@@ -318,27 +342,14 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
       // seconds or until steady state (at most max_time).
       if (!conduction) s.fail("type", "a cycle stage needs effect 'conduction'");
       const long count = s.integer("count", std::nullopt, 1, 100000);
-      const std::string until = s.choice("until", "steady", {"duration", "steady"});
       StageSpec phase;
-      phase.type = StageSpec::Type::heat;
-      phase.until_steady = until == "steady";
-      phase.duration = phase.until_steady ? s.number("max_time", std::nullopt, positive) : s.number("hold", std::nullopt, positive);
-      if (phase.until_steady) {
-        phase.steady_tolerance = s.number("steady_tolerance", 1e-3, Range{0.0, 1.0, true, true});
-        phase.min_duration = s.number("min_time", 0.0, non_negative);
-      }
-      phase.check_interval = s.number("check_interval", 0.0, non_negative);
+      read_heat_timing(s, phase, "steady", "hold");
       std::vector<std::pair<std::string, double>> temps[2];
       const char* names[2] = {"hot", "cold"};
       for (int k = 0; k < 2; ++k) {
         auto t = s.table(names[k]);
         if (!t) s.fail(names[k], "missing; a table of wall temperatures [K], e.g. hot = { bottom = 400.0 }");
-        for (const std::string& wall : t->keys()) {
-          bool isothermal = false;
-          for (const WallTemperature& wt : c.conduction->walls) isothermal |= wt.wall == wall;
-          if (!isothermal) t->fail(wall, "no isothermal wall is named \"" + wall + "\" (list it under [conduction.walls])");
-          temps[k].emplace_back(wall, t->number(wall, std::nullopt, positive));
-        }
+        temps[k] = read_wall_temperatures(*t, *c.conduction);
       }
       const std::string base_name = s.string("name", std::nullopt);
       s.finish();
@@ -360,22 +371,8 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
       st.duration = s.number("duration", std::nullopt, positive);
     } else {
       if (!conduction) s.fail("type", "a heat stage needs effect 'conduction'");
-      const std::string until = s.choice("until", "duration", {"duration", "steady"});
-      st.until_steady = until == "steady";
-      st.duration = st.until_steady ? s.number("max_time", std::nullopt, positive) : s.number("duration", std::nullopt, positive);
-      if (st.until_steady) {
-        st.steady_tolerance = s.number("steady_tolerance", 1e-3, Range{0.0, 1.0, true, true});
-        st.min_duration = s.number("min_time", 0.0, non_negative);
-      }
-      st.check_interval = s.number("check_interval", 0.0, non_negative);
-      if (auto temps = s.table("temperatures")) {
-        for (const std::string& wall : temps->keys()) {
-          bool isothermal = false;
-          for (const WallTemperature& wt : c.conduction->walls) isothermal |= wt.wall == wall;
-          if (!isothermal) temps->fail(wall, "no isothermal wall is named \"" + wall + "\" (list it under [conduction.walls])");
-          st.wall_temperatures.emplace_back(wall, temps->number(wall, std::nullopt, positive));
-        }
-      }
+      read_heat_timing(s, st, "duration", "duration");
+      if (auto temps = s.table("temperatures")) st.wall_temperatures = read_wall_temperatures(*temps, *c.conduction);
     }
     if (st.type != StageSpec::Type::heat) st.local_damping = s.number("local_damping", 0.0, Range{0.0, 1.0, false, true});
     for (TomlReader& w : s.tables("walls")) {
