@@ -59,6 +59,7 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
   const std::uint64_t total = static_cast<std::uint64_t>(std::llround(stage.duration / s.dt));
   const std::uint64_t min_steps = static_cast<std::uint64_t>(std::llround(stage.min_duration / s.dt));
   std::uint64_t done = 0;
+  int quiet_checks = 0;  // consecutive checks with E_k below the tolerance
   r.ended_by = stage.type == io::StageSpec::Type::settle ? "time_limit" : "duration";
   while (done < total) {
     const std::uint64_t global = s.steps;
@@ -75,7 +76,9 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
         r.ended_by = "interrupted";
         break;
       }
-      if (stage.type == io::StageSpec::Type::settle && done >= min_steps && kinetic_energy(s) < stage.ke_tolerance) {
+      // Two checks in a row, so that an oscillation's turning point (E_k = 0 for an instant) does not count.
+      quiet_checks = kinetic_energy(s) < stage.ke_tolerance ? quiet_checks + 1 : 0;
+      if (stage.type == io::StageSpec::Type::settle && done >= min_steps && quiet_checks >= 2) {
         r.ended_by = "ke_tolerance";
         break;
       }

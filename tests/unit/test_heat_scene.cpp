@@ -30,7 +30,7 @@ TEST(HeatScene, ColumnStopsAtItsKnownSteadyState) {
   EXPECT_EQ(results[0].ended_by, "ke_tolerance");
   EXPECT_EQ(results[1].ended_by, "steady_state");
   const auto& top = scene.mechanics.walls.planes[1];
-  EXPECT_NEAR(-dot(top.force, top.normal), 10.0, 0.01);  // the settle stage stops on kinetic energy, not force
+  EXPECT_NEAR(-dot(top.force, top.normal), 10.0, 1e-3);
   // Steady profile: T drops along the chain in proportion to each link's resistance 1/H.
   const thermal::HeatOperator op = scene.thermal->make_operator(scene.mechanics, scene.mechanics.time);
   const auto& net = op.network();
