@@ -35,6 +35,7 @@ find_package(benchmark REQUIRED CONFIG)
 
 add_subdirectory(mechanics)
 add_subdirectory(thermal)
+add_subdirectory(analysis)
 add_subdirectory(coupling)
 add_subdirectory(io)
 add_subdirectory(app)

@@ -1,6 +1,7 @@
-// The `tpd` command line (CLI11): run, check and bench.
+// The `tpd` command line (CLI11): run, check, analyze and bench.
 #include <CLI/CLI.hpp>
 
+#include "app/analyze_command.hpp"
 #include "app/run_command.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/thermal_bench.hpp"
@@ -19,6 +20,13 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "check a case file and print what it sets up");
   check->add_option("case", options.case_file, "case file (TOML)")->required();
   check->add_option("--set", options.overrides, "override a key of the case");
+
+  tpd::app::AnalyzeOptions analyze_options;
+  CLI::App* analyze = app.add_subcommand("analyze", "force statistics, coordination, packing of a finished run");
+  analyze->add_option("run_dir", analyze_options.run_dir, "the run's output folder")->required();
+  analyze->add_option("--times", analyze_options.times, "times [s] after --from for P(f)")->delimiter(',');
+  analyze->add_option("--from", analyze_options.from, "run time [s] taken as t = 0 (default: the first heat stage)");
+  analyze->add_option("--bins", analyze_options.bins, "histogram bins");
 
   CLI::App* bench = app.add_subcommand("bench", "benchmarks: tpd bench mechanics | tpd bench thermal");
   bench->require_subcommand(1);
@@ -49,6 +57,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return tpd::app::run_case(options);
   if (*check) return tpd::app::check_case(options);
+  if (*analyze) return tpd::app::analyze_run(analyze_options);
   if (*bench_mechanics) return tpd::bench::run_mechanics_bench(sizes, target);
   if (*bench_thermal) return tpd::bench::run_thermal_bench(thermal_options);
   if (*bench_scene) return tpd::bench::run_scene_bench(scene_particles, scene_steps);

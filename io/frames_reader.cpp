@@ -58,6 +58,35 @@ Frame read_frame(const std::string& path, long frame) {
       f.wall_point = as_vectors(row);
     }
     if (file.nameExists("temperature")) read_row(file.openDataSet("temperature"), static_cast<hsize_t>(index), f.temperature);
+    if (file.nameExists("wall_normal")) {
+      H5::DataSet wn = file.openDataSet("wall_normal");
+      hsize_t dims[2] = {0, 0};
+      wn.getSpace().getSimpleExtentDims(dims);
+      std::vector<double> flat(dims[0] * dims[1]);
+      if (!flat.empty()) wn.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
+      f.wall_normal = as_vectors(flat);
+    }
+    file.openGroup("/").openAttribute("dimension").read(H5::PredType::NATIVE_INT, &f.dimension);
+    // Contacts of this frame: rows offset[index] .. offset[index + 1] of /contacts/pair and normal_force.
+    H5::DataSet offset = file.openDataSet("contacts/offset");
+    std::vector<std::uint64_t> off(frames + 1);
+    offset.read(off.data(), H5::PredType::NATIVE_UINT64);
+    const hsize_t first = off[static_cast<std::size_t>(index)], count = off[static_cast<std::size_t>(index) + 1] - first;
+    f.contact_pair.resize(count);
+    f.contact_force.resize(count);
+    if (count > 0) {
+      H5::DataSet pair = file.openDataSet("contacts/pair");
+      H5::DataSpace space = pair.getSpace();
+      hsize_t start[2] = {first, 0}, size[2] = {count, 2};
+      space.selectHyperslab(H5S_SELECT_SET, size, start);
+      std::vector<std::int64_t> flat(2 * count);
+      pair.read(flat.data(), H5::PredType::NATIVE_INT64, H5::DataSpace(2, size), space);
+      for (hsize_t k = 0; k < count; ++k) f.contact_pair[k] = {flat[2 * k], flat[2 * k + 1]};
+      H5::DataSet force = file.openDataSet("contacts/normal_force");
+      H5::DataSpace fspace = force.getSpace();
+      fspace.selectHyperslab(H5S_SELECT_SET, &count, &first);
+      force.read(f.contact_force.data(), H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, &count), fspace);
+    }
   } catch (const H5::Exception& e) {
     throw CaseError(path + ": cannot read frames (" + e.getDetailMsg() + ")");
   }

@@ -1,6 +1,7 @@
 // Reads one frame of a frames.h5 written by FramesWriter: positions, radii, the plane walls' points
 // and, if the run had conduction, temperatures. Used to start a run from an earlier run's packing.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,10 @@ struct Frame {
   std::vector<double> radius;               // [m]
   std::vector<mechanics::Vec3> wall_point;  // [m] per plane wall
   std::vector<double> temperature;          // [K]; empty if the run had no conduction
+  std::vector<mechanics::Vec3> wall_normal; // per plane wall (empty in files without it)
+  std::vector<std::pair<std::int64_t, std::int64_t>> contact_pair;  // (i, j), j < 0: wall -(1 + j)
+  std::vector<double> contact_force;        // [N] elastic normal force per contact
+  int dimension = 3;
   long frame_count = 0;
 };
 

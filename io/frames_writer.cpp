@@ -82,6 +82,13 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
   H5::StrType str(H5::PredType::C_S1, std::max<std::size_t>(1, names.size()));
   H5::Attribute attr = root.createAttribute("walls", str, H5::DataSpace(H5S_SCALAR));
   attr.write(str, names.empty() ? std::string(" ") : names);
+  hsize_t wall_dims[2] = {s.walls.planes.size(), 3};
+  if (!s.walls.planes.empty()) {
+    std::vector<mechanics::Vec3> normals;
+    for (const auto& w : s.walls.planes) normals.push_back(w.normal);
+    root.createDataSet("wall_normal", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, wall_dims))
+        .write(normals.data(), H5::PredType::NATIVE_DOUBLE);
+  }
   H5::Attribute dim = root.createAttribute("dimension", H5::PredType::NATIVE_INT, H5::DataSpace(H5S_SCALAR));
   dim.write(H5::PredType::NATIVE_INT, &s.model.dimension);
   impl_->file.flush(H5F_SCOPE_GLOBAL);

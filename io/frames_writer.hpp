@@ -2,7 +2,7 @@
 // list (pairs and elastic normal forces), in chunked, extendible datasets flushed each frame; and
 // frames.xmf beside it (XDMF 3, rewritten each frame) that ParaView opens as points with a radius.
 // Layout: /time (F), /position (F,N,3) [m], /velocity (F,N,3) [m/s], /radius (F,N) [m],
-// /wall_point (F,P,3) [m] (plane walls), /temperature (F,N) [K] (only with conduction),
+// /wall_point (F,P,3) [m] and /wall_normal (P,3) (plane walls), /temperature (F,N) [K] (only with conduction),
 // /contacts/offset (F+1), /contacts/pair (M,2) (j < 0: wall -(1+w)), /contacts/normal_force (M) [N].
 #pragma once
 #include <memory>

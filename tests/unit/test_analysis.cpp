@@ -1,0 +1,120 @@
+// The analysis measures: P(f) normalised on linear and log bins and close to e^-f for exponential
+// forces, the KS distance, coordination with rattlers, the solid fraction of a known box, the line fit;
+// and `tpd analyze` on a real (small) run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "analysis/force_statistics.hpp"
+#include "analysis/packing_measures.hpp"
+#include "app/analyze_command.hpp"
+#include "app/run_command.hpp"
+#include "coupling/interrupt.hpp"
+
+namespace tpd::test {
+namespace {
+
+std::vector<double> exponential_forces(std::size_t n, double mean_force, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::exponential_distribution<double> e(1.0 / mean_force);
+  std::vector<double> f(n);
+  for (double& x : f) x = e(rng);
+  return f;
+}
+
+TEST(Analysis, ForceDistributionIsNormalisedAndExponentialForExponentialForces) {
+  const std::vector<double> forces = exponential_forces(200000, 7.0, 1);
+  auto integral = [](const analysis::Histogram& h) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < h.density.size(); ++k) sum += h.density[k] * (h.edges[k + 1] - h.edges[k]);
+    return sum;
+  };
+  const analysis::Histogram lin = analysis::force_distribution_linear(forces, 40, 5.0);
+  EXPECT_NEAR(integral(lin), 1.0 - std::exp(-5.0), 0.005);  // the share of f below 5
+  EXPECT_NEAR(integral(analysis::force_distribution_log(forces, 40)), 1.0, 1e-12);  // spans every sample
+  for (std::size_t k = 0; k < 20; ++k) {  // f up to 2.5, where the bins hold many samples
+    const double f = 0.5 * (lin.edges[k] + lin.edges[k + 1]);
+    EXPECT_NEAR(lin.density[k] / std::exp(-f), 1.0, 0.05) << "f = " << f;
+  }
+}
+
+TEST(Analysis, KolmogorovSmirnovDistance) {
+  const auto a = exponential_forces(20000, 3.0, 2), b = exponential_forces(20000, 10.0, 3);
+  EXPECT_LT(analysis::ks_distance(a, b), 0.02);  // the same shape once normalised by the mean
+  std::vector<double> narrow(20000, 1.0);
+  for (std::size_t k = 0; k < narrow.size(); ++k) narrow[k] += 0.1 * std::sin(double(k));
+  EXPECT_GT(analysis::ks_distance(a, narrow), 0.3);
+  EXPECT_EQ(analysis::ks_distance(a, a), 0.0);
+}
+
+TEST(Analysis, CoordinationLeavesRattlersOut) {
+  // 2D: grains 0-3 in a ring with a wall contact each (3 contacts), grain 4 touches only grain 0.
+  const std::vector<std::pair<std::int64_t, std::int64_t>> pairs = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4},
+                                                                    {0, -1}, {1, -1}, {2, -1}, {3, -1}};
+  const analysis::Coordination z = analysis::coordination(5, pairs, 2);
+  EXPECT_DOUBLE_EQ(z.all, 2.0 * 5 / 5);
+  EXPECT_EQ(z.rattlers, 1u);
+  EXPECT_DOUBLE_EQ(z.without_rattlers, (3.0 + 2 + 2 + 2) / 4);
+}
+
+TEST(Analysis, SolidFractionOfAKnownBox) {
+  const std::vector<mechanics::Vec3> points = {{0, 0, 0}, {0, 0, 0}, {2, 0, 0}, {0, 4, 0}};
+  const std::vector<mechanics::Vec3> normals = {{0, 1, 0}, {1, 0, 0}, {-1, 0, 0}, {0, -1, 0}};
+  const std::vector<mechanics::Vec3> positions = {{1, 1, 0}};
+  const std::vector<double> radii = {1.0};
+  const analysis::Box box = analysis::box_from_walls(points, normals, positions, radii, 2);
+  EXPECT_DOUBLE_EQ(analysis::solid_fraction(box, radii, 2), M_PI / 8.0);
+}
+
+TEST(Analysis, LineFit) {
+  const analysis::LinearFit exact = analysis::fit_line({1, 2, 3, 4}, {3, 5, 7, 9});
+  EXPECT_NEAR(exact.slope, 2.0, 1e-12);
+  EXPECT_NEAR(exact.intercept, 1.0, 1e-12);
+  EXPECT_NEAR(exact.r_squared, 1.0, 1e-12);
+  EXPECT_LT(analysis::fit_line({1, 2, 3, 4}, {1, -1, 1, -1}).r_squared, 0.3);
+}
+
+TEST(Analysis, AnalyzesARun) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "tpd_analysis_test";
+  fs::remove_all(dir);
+  coupling::clear_stop_request();
+  app::RunOptions run;
+  run.case_file = TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml";
+  run.out_dir = dir.string();
+  run.quiet = true;
+  ASSERT_EQ(app::run_case(run), 0);
+  app::AnalyzeOptions a;
+  a.run_dir = dir.string();
+  a.times = {0.0, 0.1};
+  ASSERT_EQ(app::analyze_run(a), 0);
+  std::ifstream js(dir / "analysis.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  EXPECT_GT(j["frames"].get<int>(), 3);
+  EXPECT_EQ(j["force_distributions"].size(), 2u);
+  std::ifstream csv(dir / "analysis.csv");
+  std::string header, last, line;
+  std::getline(csv, header);
+  while (std::getline(csv, line)) last = line;
+  EXPECT_NE(header.find("solid_fraction [-]"), std::string::npos);
+  // The settled, pressed 2D bed: a dense disc packing, about 4 contacts per non-rattler.
+  std::vector<double> v;
+  std::stringstream ss(last);
+  for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+  EXPECT_GT(v[6], 0.75);
+  EXPECT_LT(v[6], 0.91);
+  EXPECT_GT(v[4], 3.0);
+  EXPECT_LT(v[4], 4.5);
+  app::AnalyzeOptions missing;
+  missing.run_dir = (dir / "nothing").string();
+  EXPECT_EQ(app::analyze_run(missing), 2);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tpd::test
