@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace tpd::io {
@@ -136,14 +137,21 @@ void FramesWriter::write_xmf() const {
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
       << "<Grid Name=\"frames\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     auto slab = [&](std::size_t k, const char* set, std::size_t width) {
-      const std::string dims = width ? std::to_string(n_) + " " + std::to_string(width) : std::to_string(n_);
-      const std::string full = std::to_string(f) + " " + std::to_string(n_) + (width ? " " + std::to_string(width) : "");
+      // Selection rows of the hyperslab: start, stride, count (one frame, all particles, all components).
+      std::ostringstream dims, full, selection;
+      dims << n_;
+      full << f << ' ' << n_;
+      selection << k << " 0" << (width ? " 0" : "") << " 1 1" << (width ? " 1" : "") << " 1 " << n_;
+      if (width) {
+        dims << ' ' << width;
+        full << ' ' << width;
+        selection << ' ' << width;
+      }
       const int rank = width ? 3 : 2;
-      x << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims << "\">\n"
-        << "<DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << k << " 0" << (width ? " 0" : "") << " 1 1"
-        << (width ? " 1" : "") << " 1 " << n_ << (width ? " " + std::to_string(width) : "") << "</DataItem>\n"
-        << "<DataItem Dimensions=\"" << full << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5_name_
-        << ":/" << set << "</DataItem>\n</DataItem>\n";
+      x << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims.str() << "\">\n"
+        << "<DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << selection.str() << "</DataItem>\n"
+        << "<DataItem Dimensions=\"" << full.str() << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+        << h5_name_ << ":/" << set << "</DataItem>\n</DataItem>\n";
     };
     for (std::size_t k = 0; k < f; ++k) {
       x << "<Grid Name=\"frame" << k << "\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n"
