@@ -127,22 +127,16 @@ void bench_bed(const std::string& name, const HeatOperator& op, const ThermalBen
     }
   }
   if (!o.explicit_methods) return;
-  if (n <= 10000) {
+  // The odeint methods where they can finish: dopri5 is stability-bound, rosenbrock4 dense.
+  for (auto [kind, largest] : {std::pair{IntegratorKind::dopri5, std::size_t{10000}},
+                               std::pair{IntegratorKind::rosenbrock4, std::size_t{2000}}}) {
+    if (n > largest) continue;
     for (double rtol : {1e-3, 1e-6}) {
       IntegratorSpec spec;
-      spec.kind = IntegratorKind::dopri5;
+      spec.kind = kind;
       spec.rtol = rtol;
       spec.atol = rtol;
-      report(integrate(op, spec, horizon, &reference, "dopri5", rtol, o.max_explicit_steps));
-    }
-  }
-  if (n <= 2000) {
-    for (double rtol : {1e-3, 1e-6}) {
-      IntegratorSpec spec;
-      spec.kind = IntegratorKind::rosenbrock4;
-      spec.rtol = rtol;
-      spec.atol = rtol;
-      report(integrate(op, spec, horizon, &reference, "rosenbrock4", rtol, o.max_explicit_steps));
+      report(integrate(op, spec, horizon, &reference, name_of(kind), rtol, o.max_explicit_steps));
     }
   }
   std::vector<Run> euler;
