@@ -95,7 +95,12 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
   impl_->file.flush(H5F_SCOPE_GLOBAL);
 }
 
-FramesWriter::~FramesWriter() = default;
+FramesWriter::~FramesWriter() {
+  try {
+    write_xmf();  // the index is complete whatever the frame count (see write())
+  } catch (...) {
+  }
+}
 
 void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
                          const double* temperature) {
@@ -125,7 +130,9 @@ void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<
   append(impl_->offset, &end, H5::PredType::NATIVE_UINT64, 1);
   impl_->file.flush(H5F_SCOPE_GLOBAL);
   times_.push_back(s.time);
-  write_xmf();
+  // The index lists every frame, so rewriting it costs O(frames): every frame while there are few,
+  // every tenth beyond a hundred, and once more when the writer closes.
+  if (times_.size() <= 100 || times_.size() % 10 == 0) write_xmf();
 }
 
 void FramesWriter::write_xmf() const {
