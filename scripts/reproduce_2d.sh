@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The paper's 2D study (cases/paper2007): settles the steel and glass beds, heats each with the top
-# wall fixed and free at dT = 50 K and 100 K (eight runs), and analyses every run (tpd analyze).
-# Output: runs/settle_2d_{steel,glass}/ and runs/heat_2d_<material>_<wall>_dT<dT>/ with analysis.csv/json.
+# wall fixed and free at dT = 50 K and 100 K (eight runs), analyses every run (tpd analyze) and draws
+# figures like the paper's Figs. 2-8 (scripts/plot_2d_study.py).
+# Output: runs/settle_2d_{steel,glass}/, runs/heat_2d_<material>_<wall>_dT<dT>/ with analysis.csv/json,
+# and runs/figures_2d/.
 # Usage: scripts/reproduce_2d.sh [RUNS_DIR]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -21,4 +23,5 @@ for material in steel glass; do
     done
   done
 done
-echo "runs and analyses in $runs"
+/usr/bin/python3 "$root/scripts/plot_2d_study.py" "$runs/figures_2d" "$runs"/heat_2d_*_dT*
+echo "runs and analyses in $runs, figures in $runs/figures_2d"
