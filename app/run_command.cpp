@@ -154,6 +154,7 @@ int run_case(const RunOptions& options) {
     if (stage.name != stage_running) {
       stage_running = stage.name;
       stage_clock = now;
+      return;  // a rate needs some time spent in the stage
     }
     if (options.quiet) return;
     if (now - last_print < std::chrono::seconds(1)) return;
