@@ -36,7 +36,7 @@ int analyze_run(const AnalyzeOptions& o) {
     std::ifstream js(dir / "summary.json");
     if (!js) throw io::CaseError((dir / "summary.json").string() + ": missing; is this a finished tpd run folder?");
     summary = nlohmann::json::parse(js);
-    count = io::read_frame(frames.string(), 0).frame_count;
+    count = static_cast<long>(io::read_frame_times(frames.string()).size());
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
@@ -61,8 +61,7 @@ int analyze_run(const AnalyzeOptions& o) {
   std::vector<double> wanted = o.times;
   std::vector<long> chosen(wanted.size(), -1);
   std::vector<double> chosen_gap(wanted.size(), 1e300);
-  std::vector<double> frame_times;
-  for (long k = 0; k < count; ++k) frame_times.push_back(io::read_frame(frames.string(), k).time);
+  const std::vector<double> frame_times = io::read_frame_times(frames.string());
   for (std::size_t w = 0; w < wanted.size(); ++w)
     for (long k = 0; k < count; ++k)
       if (frame_times[static_cast<std::size_t>(k)] >= from - 1e-12 &&

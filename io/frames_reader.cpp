@@ -93,4 +93,19 @@ Frame read_frame(const std::string& path, long frame) {
   return f;
 }
 
+std::vector<double> read_frame_times(const std::string& path) {
+  try {
+    H5::Exception::dontPrint();
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    H5::DataSet time = file.openDataSet("time");
+    hsize_t frames = 0;
+    time.getSpace().getSimpleExtentDims(&frames);
+    std::vector<double> t(frames);
+    if (frames) time.read(t.data(), H5::PredType::NATIVE_DOUBLE);
+    return t;
+  } catch (const H5::Exception& e) {
+    throw CaseError(path + ": cannot read frames (" + e.getDetailMsg() + ")");
+  }
+}
+
 }  // namespace tpd::io

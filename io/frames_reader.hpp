@@ -24,5 +24,7 @@ struct Frame {
 
 // frame: index from 0, or negative from the end (-1: the last). Throws CaseError naming the file.
 Frame read_frame(const std::string& path, long frame);
+// The time of every frame [s], without reading the frames.
+std::vector<double> read_frame_times(const std::string& path);
 
 }  // namespace tpd::io
