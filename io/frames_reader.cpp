@@ -31,6 +31,16 @@ std::vector<mechanics::Vec3> as_vectors(const std::vector<double>& flat) {
   return v;
 }
 
+// /time: one entry per frame [s].
+std::vector<double> times_of(H5::H5File& file) {
+  H5::DataSet time = file.openDataSet("time");
+  hsize_t frames = 0;
+  time.getSpace().getSimpleExtentDims(&frames);
+  std::vector<double> t(frames);
+  if (frames) time.read(t.data(), H5::PredType::NATIVE_DOUBLE);
+  return t;
+}
+
 }  // namespace
 
 Frame read_frame(const std::string& path, long frame) {
@@ -38,17 +48,14 @@ Frame read_frame(const std::string& path, long frame) {
   try {
     H5::Exception::dontPrint();
     H5::H5File file(path, H5F_ACC_RDONLY);
-    H5::DataSet time = file.openDataSet("time");
-    hsize_t frames = 0;
-    time.getSpace().getSimpleExtentDims(&frames);
+    const std::vector<double> times = times_of(file);
+    const hsize_t frames = times.size();
     f.frame_count = static_cast<long>(frames);
     const long index = frame < 0 ? static_cast<long>(frames) + frame : frame;
     if (index < 0 || index >= static_cast<long>(frames))
       throw CaseError(path + ": frame " + std::to_string(frame) + " does not exist; the file has " +
                       std::to_string(frames) + " frames");
     std::vector<double> row;
-    std::vector<double> times(frames);
-    time.read(times.data(), H5::PredType::NATIVE_DOUBLE);
     f.time = times[static_cast<std::size_t>(index)];
     read_row(file.openDataSet("position"), static_cast<hsize_t>(index), row);
     f.position = as_vectors(row);
@@ -97,12 +104,7 @@ std::vector<double> read_frame_times(const std::string& path) {
   try {
     H5::Exception::dontPrint();
     H5::H5File file(path, H5F_ACC_RDONLY);
-    H5::DataSet time = file.openDataSet("time");
-    hsize_t frames = 0;
-    time.getSpace().getSimpleExtentDims(&frames);
-    std::vector<double> t(frames);
-    if (frames) time.read(t.data(), H5::PredType::NATIVE_DOUBLE);
-    return t;
+    return times_of(file);
   } catch (const H5::Exception& e) {
     throw CaseError(path + ": cannot read frames (" + e.getDetailMsg() + ")");
   }
