@@ -61,11 +61,13 @@ Histogram force_distribution_log(const std::vector<double>& forces, int bins) {
   return fill(forces, edges);
 }
 
-double ks_distance(std::vector<double> a, std::vector<double> b) {
+double ks_distance(std::vector<double> a, std::vector<double> b, bool normalise) {
   if (a.empty() || b.empty()) return 1.0;
-  const double ma = mean(a), mb = mean(b);
-  for (double& x : a) x /= ma;
-  for (double& x : b) x /= mb;
+  if (normalise) {
+    const double ma = mean(a), mb = mean(b);
+    for (double& x : a) x /= ma;
+    for (double& x : b) x /= mb;
+  }
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
   std::size_t i = 0, j = 0;

@@ -16,7 +16,8 @@ Histogram force_distribution_linear(const std::vector<double>& forces, int bins,
 // Logarithmic bins between the smallest and largest positive f.
 Histogram force_distribution_log(const std::vector<double>& forces, int bins);
 
-// The two-sample Kolmogorov-Smirnov distance between the normalised distributions of two force sets.
-double ks_distance(std::vector<double> a, std::vector<double> b);
+// The two-sample Kolmogorov-Smirnov distance between the distributions of two force sets, each
+// normalised by its mean (f = F/<F>) unless normalise is false.
+double ks_distance(std::vector<double> a, std::vector<double> b, bool normalise = true);
 
 }  // namespace tpd::analysis

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/bed_study_output.hpp"
 #include "coupling/interrupt.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
@@ -24,7 +25,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using mechanics::MechanicsSystem;
 
-std::vector<std::string> series_columns(const coupling::Scene& scene) {
+std::vector<std::string> series_columns(const coupling::Scene& scene, bool analysis) {
   const MechanicsSystem& s = scene.mechanics;
   std::vector<std::string> cols = {"time [s]", "kinetic_energy [J]", "contacts [-]", "wall_contacts [-]",
                                    "mean_coordination [-]"};
@@ -43,6 +44,8 @@ std::vector<std::string> series_columns(const coupling::Scene& scene) {
     }
     cols.push_back("energy_balance_residual [J]");
   }
+  if (analysis)
+    for (const std::string& col : bed_columns(!scene.thermal)) cols.push_back(col);
   return cols;
 }
 
@@ -109,7 +112,8 @@ int run_case(const RunOptions& options) {
   }
 
   coupling::install_interrupt_handler();
-  io::SeriesWriter series((out / "series.csv").string(), series_columns(scene));
+  const bool analysis = c.output.analysis.has_value();
+  io::SeriesWriter series((out / "series.csv").string(), series_columns(scene, analysis));
   io::FramesWriter frames((out / "frames.h5").string(), (out / "frames.xmf").string(), s, coupling::wall_names(s),
                           scene.thermal.has_value());
   std::vector<mechanics::Vec3> wall_start;
@@ -119,10 +123,31 @@ int run_case(const RunOptions& options) {
   auto last_print = wall_clock_start;
   auto stage_clock = wall_clock_start;
   std::string stage_running;
+  // The bed study ([output.analysis]) counts from the start of the first heat stage, or of the run.
+  analysis::HeatingStudy study(analysis ? c.output.analysis->force_distribution_times : std::vector<double>{},
+                               analysis ? c.output.analysis->bins : 2);
+  bool has_heat_stage = false;
+  for (const auto& st : c.stages) has_heat_stage |= st.type == io::StageSpec::Type::heat;
+  std::optional<double> series_f0;       // [N] <F> at the study's origin, for the series' ratio column
+  double last_sample_time = -1.0, last_sample_force = 0.0;  // [s], [N]
+  auto measure = [&](const coupling::Scene& sc, const std::vector<mechanics::ContactRecord>& contacts) {
+    const analysis::BedSnapshot snap =
+        snapshot_of(sc.mechanics, contacts, sc.thermal ? sc.thermal->temperature.data() : nullptr);
+    return std::make_pair(snap, analysis::measure_bed(snap));
+  };
+
   coupling::StageObserver observer;
+  observer.stage_begin = [&](const coupling::Scene& sc, const io::StageSpec& stage) {
+    if (!analysis || study.origin()) return;
+    if (has_heat_stage && stage.type != io::StageSpec::Type::heat) return;
+    const double t = sc.mechanics.time;
+    study.set_origin(t);
+    if (last_sample_time == t) series_f0 = last_sample_force;
+  };
   observer.sample = [&](const coupling::Scene& sc) {
     const MechanicsSystem& m = sc.mechanics;
-    const auto counts = mechanics::count_contacts(mechanics::collect_contacts(m), m.particles.size());
+    const auto contacts = mechanics::collect_contacts(m);
+    const auto counts = mechanics::count_contacts(contacts, m.particles.size());
     std::vector<double> row = {m.time, mechanics::kinetic_energy(m), static_cast<double>(counts.particle_pairs),
                                static_cast<double>(counts.wall_contacts), counts.mean_coordination};
     for (std::size_t w = 0; w < m.walls.planes.size(); ++w) {
@@ -142,11 +167,23 @@ int run_case(const RunOptions& options) {
       }
       row.push_back(t.energy_residual);
     }
+    if (analysis) {
+      const analysis::BedMeasures bed = measure(sc, contacts).second;
+      if (study.origin() && m.time >= *study.origin() && (!series_f0 || m.time == *study.origin()))
+        series_f0 = bed.mean_force;
+      last_sample_time = m.time;
+      last_sample_force = bed.mean_force;
+      for (double v : bed_row(bed, series_f0, !sc.thermal)) row.push_back(v);
+    }
     series.write(row);
   };
   observer.frame = [&](const coupling::Scene& sc) {
-    frames.write(sc.mechanics, mechanics::collect_contacts(sc.mechanics),
-                 sc.thermal ? sc.thermal->temperature.data() : nullptr);
+    const auto contacts = mechanics::collect_contacts(sc.mechanics);
+    frames.write(sc.mechanics, contacts, sc.thermal ? sc.thermal->temperature.data() : nullptr);
+    if (analysis) {
+      const auto [snap, bed] = measure(sc, contacts);
+      study.add(snap, bed);
+    }
   };
   observer.progress = [&](const coupling::Scene& sc, const io::StageSpec& stage, double stage_start) {
     const MechanicsSystem& m = sc.mechanics;
@@ -256,6 +293,12 @@ int run_case(const RunOptions& options) {
                                 {"linear_setups", st.linear_setups}, {"linear_iterations", st.linear_iterations},
                                 {"error_test_failures", st.error_test_failures},
                                 {"nonlinear_failures", st.nonlinear_failures}, {"restarts", st.restarts}}}};
+  }
+  if (analysis && study.origin()) {
+    j["analysis"] = study_json(study.result(), *study.origin());
+    if (scene.thermal)
+      j["analysis"]["steady_state_time"] = scene.thermal->steady_time ? nlohmann::json(*scene.thermal->steady_time - *study.origin())
+                                                                      : nlohmann::json(nullptr);
   }
   j["outputs"] = {{"series", "series.csv"}, {"series_rows", series.rows()}, {"frames", "frames.h5"},
                   {"frame_count", frames.frames()}, {"xdmf", "frames.xmf"}};

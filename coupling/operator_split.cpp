@@ -26,8 +26,8 @@ bool on_grid(double t, double interval) {
   return interval > 0.0 && std::abs(t - std::round(t / interval) * interval) <= 1e-9 * std::max(1.0, t);
 }
 
-// Expansion to the temperatures T, then the mechanics' answer to the new radii.
-void respond(Scene& scene, const Eigen::VectorXd& T, double h) {
+// Expansion to the temperatures T, then the mechanics' answer to the new radii; returns the substeps.
+long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
   mechanics::MechanicsSystem& s = scene.mechanics;
   ExpansionState& e = *scene.expansion;
   apply_expansion(s.particles, T, e.beta, e.spec.reference_temperature);
@@ -51,9 +51,15 @@ void respond(Scene& scene, const Eigen::VectorXd& T, double h) {
   }
   e.stats.substeps += substeps;
   e.stats.max_substeps = std::max(e.stats.max_substeps, substeps);
+  return substeps;
 }
 
 }  // namespace
+
+bool relax_before_heat_stage(Scene& scene) {
+  if (!scene.expansion || scene.expansion->spec.mechanics != "quasi_static") return false;
+  return respond(scene, scene.thermal->temperature, 0.0) > 0;
+}
 
 void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
                     StageResult& r) {

@@ -14,6 +14,13 @@
 
 namespace tpd::coupling {
 
+// Before a heat stage whose grains expand under quasi-static mechanics: relax the packing at the
+// current temperatures to the stage's unbalanced-force tolerance, so that t = 0 of the heating is the
+// same kind of equilibrium every later macro-step ends in (a settle stage stops on kinetic energy, which
+// leaves more unbalanced force: on the 150-grain bed the first relaxation alone moved <F> by 19 %).
+// Returns whether that moved the grains (a packing already in equilibrium takes no substeps).
+bool relax_before_heat_stage(Scene& scene);
+
 // A heat stage: on the frozen packing without effect expansion, by the split above with it.
 void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
                     StageResult& r);

@@ -110,8 +110,12 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
     r.type = stage.type == io::StageSpec::Type::settle ? "settle" : stage.type == io::StageSpec::Type::run ? "run" : "heat";
     r.start_time = s.time;
     apply_wall_changes(s, stage.wall_changes);
-    if (first) {
-      advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state
+    if (observer.stage_begin) observer.stage_begin(scene, stage);
+    // A heat stage with quasi-static expansion starts from a relaxed packing; if an earlier stage has
+    // already recorded this instant, the relaxed state is recorded again at the same time.
+    const bool relaxed = stage.type == io::StageSpec::Type::heat && relax_before_heat_stage(scene);
+    if (first || relaxed) {
+      if (!s.forces_valid) advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state
       observer.sample(scene);
       observer.frame(scene);
       first = false;

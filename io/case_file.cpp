@@ -405,6 +405,13 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   if (auto o = root.table("output")) {
     c.output.frame_interval = o->number("frame_interval", 0.0, non_negative);
     c.output.series_interval = o->number("series_interval", 0.0, non_negative);
+    if (auto a = o->table("analysis")) {
+      AnalysisSpec spec;
+      spec.force_distribution_times = a->numbers("force_distribution_times", spec.force_distribution_times, non_negative);
+      spec.bins = static_cast<int>(a->integer("bins", spec.bins, 2, 10000));
+      a->finish();
+      c.output.analysis = spec;
+    }
     o->finish();
   }
   root.finish();

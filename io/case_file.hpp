@@ -100,9 +100,18 @@ struct CouplingSpec {
   bool reinit_after_rebuild = false;
 };
 
+// [output.analysis]: the bed measures of analysis/bed_study.hpp in every series row, and the heating
+// study (P(f) at chosen times, <F> against <r^(3/2)>, KS distance first to last frame) in summary.json.
+// Times count from the start of the first heat stage.
+struct AnalysisSpec {
+  std::vector<double> force_distribution_times = {0.0, 30.0, 120.0, 240.0};  // [s]
+  int bins = 20;
+};
+
 struct OutputSpec {
   double frame_interval = 0.0;   // [s] 0: first and last frame only
   double series_interval = 0.0;  // [s]
+  std::optional<AnalysisSpec> analysis;  // absent: no analysis columns, no cost
 };
 
 struct Case {

@@ -155,6 +155,21 @@ std::vector<std::string> TomlReader::strings(const std::string& key) {
   return out;
 }
 
+std::vector<double> TomlReader::numbers(const std::string& key, std::vector<double> fallback, Range range) {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  const toml::array* a = n->as_array();
+  if (!a || a->empty()) fail(key, "expected a non-empty array of numbers, e.g. [0.0, 30.0]");
+  std::vector<double> out;
+  for (const toml::node& e : *a) {
+    if (!e.is_number()) fail(key, "expected a non-empty array of numbers, e.g. [0.0, 30.0]");
+    const double v = e.is_integer() ? static_cast<double>(*e.value<long>()) : *e.value<double>();
+    if (!range.contains(v)) fail(key, "every value must be " + range.describe());
+    out.push_back(v);
+  }
+  return out;
+}
+
 std::optional<TomlReader> TomlReader::table(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;

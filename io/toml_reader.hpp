@@ -33,6 +33,8 @@ class TomlReader {
   bool boolean(const std::string& key, std::optional<bool> fallback);
   mechanics::Vec3 vec3(const std::string& key, std::optional<mechanics::Vec3> fallback);
   std::vector<std::string> strings(const std::string& key);
+  // An array of numbers, each in range; absent: the fallback.
+  std::vector<double> numbers(const std::string& key, std::vector<double> fallback, Range range = {});
   std::optional<TomlReader> table(const std::string& key);
   std::vector<TomlReader> tables(const std::string& key);  // an array of tables, or absent
   std::vector<std::string> keys() const;                   // keys present, in order of the file

@@ -2,7 +2,8 @@
 """Figures like the paper's Figs. 2-8 (Vargas & McCarthy 2007) from tpd run folders.
 
 Usage: /usr/bin/python3 scripts/plot_2d_study.py OUT_DIR RUN_DIR [RUN_DIR ...]
-Each RUN_DIR needs frames.h5, and analysis.csv / analysis.json from `tpd analyze RUN_DIR`.
+Each RUN_DIR needs frames.h5 and the bed study: series.csv and summary.json of a run whose case has
+[output.analysis], or else analysis.csv / analysis.json from `tpd analyze RUN_DIR`.
 Writes into OUT_DIR: fig2_<run>.png (temperature field and the above-average force chains, line width
 proportional to force), fig3_<run>.png (temperature contours), fig4_<run>.png (P(f) at the analysed
 times, linear and log bins), and fig5-fig8 with every run overlaid: <F>(t)/<F>(0), packing fraction,
@@ -23,10 +24,29 @@ from matplotlib.collections import LineCollection, PatchCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 
+def study(run):
+    """The run's bed study: summary.json's "analysis", else tpd analyze's analysis.json."""
+    with open(os.path.join(run, "summary.json")) as f:
+        summary = json.load(f)
+    if "analysis" in summary:
+        return summary["analysis"]
+    with open(os.path.join(run, "analysis.json")) as f:
+        return json.load(f)
+
+
 def read_series(run):
-    with open(os.path.join(run, "analysis.csv")) as f:
+    """Per-frame measures, time counted from the start of the heating."""
+    with open(os.path.join(run, "summary.json")) as f:
+        summary = json.load(f)
+    own = "analysis" in summary
+    with open(os.path.join(run, "series.csv" if own else "analysis.csv")) as f:
         rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    s = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    if own:
+        keep = s["time [s]"] >= summary["analysis"]["from"]
+        s = {k: v[keep] for k, v in s.items()}
+        s["time [s]"] = s["time [s]"] - summary["analysis"]["from"]
+    return s
 
 
 def last_frame(run):
@@ -72,8 +92,7 @@ def fig2_and_3(run, out):
 
 def fig4(run, out):
     name = os.path.basename(os.path.normpath(run))
-    with open(os.path.join(run, "analysis.json")) as f:
-        a = json.load(f)
+    a = study(run)
     fig, (lin, log) = plt.subplots(1, 2, figsize=(10, 4))
     for d in a["force_distributions"]:
         for ax, key in ((lin, "linear"), (log, "log")):

@@ -1,0 +1,85 @@
+// Snapshots, columns and JSON of the bed study; see bed_study_output.hpp.
+#include "app/bed_study_output.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace tpd::app {
+
+analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
+                                  const std::vector<mechanics::ContactRecord>& contacts, const double* temperature) {
+  analysis::BedSnapshot b;
+  b.time = s.time;
+  b.dimension = s.model.dimension;
+  b.position = s.particles.position;
+  b.radius = s.particles.radius;
+  b.contact_pair.reserve(contacts.size());
+  b.contact_force.reserve(contacts.size());
+  for (const auto& c : contacts) {
+    b.contact_pair.emplace_back(c.i, c.j);
+    b.contact_force.push_back(c.normal_force);
+  }
+  for (const auto& w : s.walls.planes) {
+    b.wall_point.push_back(w.point);
+    b.wall_normal.push_back(w.normal);
+  }
+  if (temperature) b.temperature.assign(temperature, temperature + s.particles.size());
+  return b;
+}
+
+analysis::BedSnapshot snapshot_of(io::Frame&& f) {
+  analysis::BedSnapshot b;
+  b.time = f.time;
+  b.dimension = f.dimension;
+  b.position = std::move(f.position);
+  b.radius = std::move(f.radius);
+  b.contact_pair = std::move(f.contact_pair);
+  b.contact_force = std::move(f.contact_force);
+  b.wall_point = std::move(f.wall_point);
+  b.wall_normal = std::move(f.wall_normal);
+  b.wall_point.resize(b.wall_normal.size());  // files keep one placeholder point when there are no planes
+  b.temperature = std::move(f.temperature);
+  return b;
+}
+
+std::vector<std::string> bed_columns(bool with_temperature) {
+  std::vector<std::string> c = {"mean_force [N]", "mean_force_ratio [-]", "coordination [-]",
+                                "coordination_without_rattlers [-]", "rattlers [-]", "solid_fraction [-]"};
+  if (with_temperature) c.emplace_back("mean_temperature [K]");
+  c.insert(c.end(), {"top_height [d_p]", "mean_r_3_2 [m^1.5]"});
+  return c;
+}
+
+std::vector<double> bed_row(const analysis::BedMeasures& m, std::optional<double> ratio_origin, bool with_temperature) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> row = {m.mean_force,
+                             ratio_origin && *ratio_origin > 0.0 ? m.mean_force / *ratio_origin : nan,
+                             m.coordination.all,
+                             m.coordination.without_rattlers,
+                             static_cast<double>(m.coordination.rattlers),
+                             m.solid_fraction};
+  if (with_temperature) row.push_back(m.mean_temperature);
+  row.insert(row.end(), {m.top_height, m.mean_r_3_2});
+  return row;
+}
+
+namespace {
+nlohmann::json histogram_json(const analysis::Histogram& h) { return {{"edges", h.edges}, {"density", h.density}}; }
+}  // namespace
+
+nlohmann::json study_json(const analysis::StudyResult& r, double origin) {
+  nlohmann::json distributions = nlohmann::json::array();
+  for (const auto& d : r.distributions)
+    distributions.push_back({{"requested_time", d.requested_time}, {"time", d.time},
+                             {"linear", histogram_json(d.linear)}, {"log", histogram_json(d.log)}});
+  return {{"from", origin},
+          {"frames", r.frames},
+          {"force_distributions", distributions},
+          {"mean_force_vs_r_3_2",
+           {{"slope", r.force_vs_r_3_2.slope}, {"intercept", r.force_vs_r_3_2.intercept},
+            {"r_squared", r.force_vs_r_3_2.r_squared}}},
+          {"force_distribution_ks_first_last", r.ks_first_last},
+          {"mean_force_ratio_end", r.mean_force_ratio_end}};
+}
+
+}  // namespace tpd::app
