@@ -1,7 +1,8 @@
-// The `tpd` command line (CLI11): run, check, analyze and bench.
+// The `tpd` command line (CLI11): run, check, analyze, fit and bench.
 #include <CLI/CLI.hpp>
 
 #include "app/analyze_command.hpp"
+#include "app/fit_command.hpp"
 #include "app/run_command.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/thermal_bench.hpp"
@@ -27,6 +28,14 @@ int main(int argc, char** argv) {
   analyze->add_option("--times", analyze_options.times, "times [s] after --from for P(f)")->delimiter(',');
   analyze->add_option("--from", analyze_options.from, "run time [s] taken as t = 0 (default: the first heat stage)");
   analyze->add_option("--bins", analyze_options.bins, "histogram bins");
+
+  tpd::app::FitOptions fit_options;
+  CLI::App* fit = app.add_subcommand("fit", "fit a compaction law: tpd fit SERIES.csv --model mittag-leffler --x cycle --y phi");
+  fit->add_option("series", fit_options.series, "a CSV with a header row (e.g. a run's series.csv)")->required();
+  fit->add_option("--model", fit_options.model, "mittag-leffler, stretched-exponential or both (default)");
+  fit->add_option("--x", fit_options.x, "column of x (default cycle); a name matches with or without its [unit]");
+  fit->add_option("--y", fit_options.y, "column of y (default phi)");
+  fit->add_option("--out", fit_options.out, "JSON file (default: SERIES.fit.json)");
 
   CLI::App* bench = app.add_subcommand("bench", "benchmarks: tpd bench mechanics | tpd bench thermal");
   bench->require_subcommand(1);
@@ -58,6 +67,7 @@ int main(int argc, char** argv) {
   if (*run) return tpd::app::run_case(options);
   if (*check) return tpd::app::check_case(options);
   if (*analyze) return tpd::app::analyze_run(analyze_options);
+  if (*fit) return tpd::app::fit_series(fit_options);
   if (*bench_mechanics) return tpd::bench::run_mechanics_bench(sizes, target);
   if (*bench_thermal) return tpd::bench::run_thermal_bench(thermal_options);
   if (*bench_scene) return tpd::bench::run_scene_bench(scene_particles, scene_steps);

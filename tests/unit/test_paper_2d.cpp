@@ -8,9 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "analysis/bed_study.hpp"
@@ -18,6 +16,7 @@
 #include "app/run_command.hpp"
 #include "coupling/interrupt.hpp"
 #include "io/frames_reader.hpp"
+#include "io/series_reader.hpp"
 
 namespace tpd::test {
 namespace {
@@ -26,26 +25,14 @@ namespace fs = std::filesystem;
 
 struct RunOutput {
   nlohmann::json summary;
-  std::map<std::string, std::vector<double>> series;  // column -> values
+  io::SeriesTable series;
 };
 
 RunOutput read_run(const fs::path& dir) {
   RunOutput r;
   std::ifstream js(dir / "summary.json");
   r.summary = nlohmann::json::parse(js);
-  std::ifstream csv(dir / "series.csv");
-  std::string line;
-  std::getline(csv, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) names.push_back(line);
-  while (std::getline(csv, line)) {
-    std::stringstream ss(line);
-    for (const std::string& n : names) {
-      std::string v;
-      std::getline(ss, v, ',');
-      r.series[n].push_back(std::stod(v));
-    }
-  }
+  r.series = io::read_series((dir / "series.csv").string());
   return r;
 }
 
@@ -86,16 +73,16 @@ TEST_F(Paper2D, BothRunsReachSteadyStateWithTheStudyInTheirOutput) {
     ASSERT_EQ(d.size(), 4u);
     for (const auto& x : d) EXPECT_DOUBLE_EQ(x["time"].get<double>(), x["requested_time"].get<double>());
     // The energy balance of the network holds through the split (1e-6 of the heat that came in).
-    EXPECT_LT(std::abs(r.series.at("energy_balance_residual [J]").back()),
-              1e-6 * r.series.at("bottom_heat [J]").back()) << lid;
-    EXPECT_EQ(r.series.at("mean_force_ratio [-]").front(), 1.0);
+    EXPECT_LT(std::abs(r.series.column("energy_balance_residual [J]").back()),
+              1e-6 * r.series.column("bottom_heat [J]").back()) << lid;
+    EXPECT_EQ(r.series.column("mean_force_ratio [-]").front(), 1.0);
   }
 }
 
 TEST_F(Paper2D, FixedLidMeanForceRisesAndSaturates) {
   const RunOutput r = run("fixed");
-  const std::vector<double>& ratio = r.series.at("mean_force_ratio [-]");
-  const std::vector<double>& t = r.series.at("time [s]");
+  const std::vector<double>& ratio = r.series.column("mean_force_ratio [-]");
+  const std::vector<double>& t = r.series.column("time [s]");
   const double end = ratio.back();
   EXPECT_GT(end, 1.3);  // measured 1.60 (the full bed: 1.91)
   // Saturation: over the last 30 % of the run <F> moves by less than 2 % of its rise.
@@ -112,12 +99,12 @@ TEST_F(Paper2D, FixedLidMeanForceRisesAndSaturates) {
 
 TEST_F(Paper2D, FreeLidMeanForceStaysInABand) {
   const RunOutput r = run("free");
-  for (double x : r.series.at("mean_force_ratio [-]")) {
+  for (double x : r.series.column("mean_force_ratio [-]")) {
     EXPECT_GT(x, 0.85);  // measured 0.907 ... 1.065
     EXPECT_LT(x, 1.15);
   }
   // The lid carries its load throughout.
-  for (double F : r.series.at("top_normal_force [N]")) EXPECT_NEAR(F, 324.0, 0.01 * 324.0);
+  for (double F : r.series.column("top_normal_force [N]")) EXPECT_NEAR(F, 324.0, 0.01 * 324.0);
 }
 
 TEST_F(Paper2D, NormalisedForceDistributionDoesNotChange) {

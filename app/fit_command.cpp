@@ -1,0 +1,72 @@
+// The fit command; see fit_command.hpp.
+#include "app/fit_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "analysis/relaxation_fit.hpp"
+#include "io/case_error.hpp"
+#include "io/series_reader.hpp"
+
+namespace tpd::app {
+
+int fit_series(const FitOptions& o) {
+  std::vector<analysis::RelaxationModel> models;
+  if (o.model == "mittag-leffler" || o.model == "both") models.push_back(analysis::RelaxationModel::mittag_leffler);
+  if (o.model == "stretched-exponential" || o.model == "both")
+    models.push_back(analysis::RelaxationModel::stretched_exponential);
+  if (models.empty()) {
+    std::cerr << "error: --model " << o.model << ": allowed: mittag-leffler, stretched-exponential, both\n";
+    return 2;
+  }
+  std::vector<double> x, y;
+  try {
+    const io::SeriesTable t = io::read_series(o.series);
+    const std::vector<double>& cx = t.column(o.x);
+    const std::vector<double>& cy = t.column(o.y);
+    for (std::size_t k = 0; k < cx.size(); ++k)
+      if (std::isfinite(cx[k]) && std::isfinite(cy[k])) x.push_back(cx[k]), y.push_back(cy[k]);
+    if (x.size() < 4)
+      throw io::CaseError(o.series + ": columns '" + o.x + "' and '" + o.y + "' have " + std::to_string(x.size()) +
+                          " rows with numbers in both; a fit needs at least 4");
+  } catch (const io::CaseError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
+  nlohmann::json out = {{"series", o.series}, {"x", o.x}, {"y", o.y}, {"points", x.size()}};
+  nlohmann::json fits = nlohmann::json::object();
+  std::printf("%s: %zu points of %s against %s, phi_0 = %.6g\n", o.series.c_str(), x.size(), o.y.c_str(), o.x.c_str(),
+              y.front());
+  std::printf("%-22s %-24s %-22s %-22s %-11s %s\n", "model", "phi_inf", "alpha", "tau", "rms", "AIC");
+  const char* better = nullptr;
+  double best_aic = INFINITY;
+  for (analysis::RelaxationModel m : models) {
+    const analysis::RelaxationFit f = analysis::fit_relaxation(m, x, y);
+    std::printf("%-22s %.6f +- %-11.2g %.4f +- %-11.2g %.4g +- %-11.2g %-11.3g %.2f%s\n", analysis::model_name(m),
+                f.value.phi_inf, f.standard_error.phi_inf, f.value.alpha, f.standard_error.alpha, f.value.tau,
+                f.standard_error.tau, f.rms, f.aic, f.converged ? "" : "  (not converged)");
+    fits[analysis::model_name(m)] = {
+        {"phi_0", f.phi_0},
+        {"phi_inf", f.value.phi_inf}, {"phi_inf_se", f.standard_error.phi_inf},
+        {"alpha", f.value.alpha}, {"alpha_se", f.standard_error.alpha},
+        {"tau", f.value.tau}, {"tau_se", f.standard_error.tau},
+        {"rss", f.rss}, {"rms", f.rms}, {"aic", f.aic}, {"converged", f.converged}, {"evaluations", f.evaluations}};
+    if (f.aic < best_aic) best_aic = f.aic, better = analysis::model_name(m);
+  }
+  out["fits"] = fits;
+  if (models.size() > 1) {
+    out["better"] = better;
+    std::printf("better fit (lower AIC, same number of parameters): %s\n", better);
+  }
+  std::filesystem::path file = o.out;
+  if (file.empty()) file = std::filesystem::path(o.series).replace_extension(".fit.json");
+  std::ofstream(file) << out.dump(2) << '\n';
+  std::printf("written: %s\n", file.string().c_str());
+  return 0;
+}
+
+}  // namespace tpd::app
