@@ -3,6 +3,7 @@
 #include "analysis/relaxation_fit.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -98,9 +99,20 @@ RelaxationFit fit_relaxation(RelaxationModel m, const std::vector<double>& x, co
     }
   }
   const double s2 = x.size() > 3 ? f.rss / static_cast<double>(x.size() - 3) : 0.0;
-  const Eigen::MatrixXd cov = s2 * (J.transpose() * J).completeOrthogonalDecomposition().pseudoInverse();
-  f.standard_error = {std::sqrt(std::max(0.0, cov(0, 0))), std::sqrt(std::max(0.0, cov(1, 1))),
-                      std::sqrt(std::max(0.0, cov(2, 2)))};
+  // Columns scaled to unit norm so that the rank test does not depend on the parameters' units.
+  Eigen::Vector3d scale;
+  for (int c = 0; c < 3; ++c) scale[c] = std::max(J.col(c).norm(), 1e-300);
+  const Eigen::MatrixXd Js = J * scale.cwiseInverse().asDiagonal();
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(Js.transpose() * Js);
+  lu.setThreshold(1e-12);
+  if (lu.isInvertible()) {
+    const Eigen::MatrixXd cov = s2 * lu.inverse();
+    f.standard_error = {std::sqrt(std::max(0.0, cov(0, 0))) / scale[0], std::sqrt(std::max(0.0, cov(1, 1))) / scale[1],
+                        std::sqrt(std::max(0.0, cov(2, 2))) / scale[2]};
+  } else {  // the data do not determine the three parameters (e.g. no plateau yet)
+    const double inf = std::numeric_limits<double>::infinity();
+    f.standard_error = {inf, inf, inf};
+  }
   f.evaluations = r.evaluations + numeric.evaluations;
   return f;
 }

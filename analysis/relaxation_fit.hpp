@@ -2,7 +2,8 @@
 //   Mittag-Leffler:          phi(n) = phi_inf - (phi_inf - phi_0) E_alpha(-(n / tau)^alpha)
 //   stretched exponential:   phi(n) = phi_inf - (phi_inf - phi_0) exp(-(n / tau)^alpha)
 // phi_0 is the value at n = 0 (the first point); phi_inf, alpha, tau by nonlinear least squares
-// (Levenberg-Marquardt, Eigen), standard errors from s^2 (J^T J)^-1 with s^2 = RSS / (m - 3).
+// (Levenberg-Marquardt, Eigen), standard errors from s^2 (J^T J)^-1 with s^2 = RSS / (m - 3), infinite
+// when J^T J is singular (the data do not determine all three, e.g. no plateau yet).
 #pragma once
 #include <string>
 #include <vector>

@@ -55,6 +55,19 @@ int fit_series(const FitOptions& o) {
         {"alpha", f.value.alpha}, {"alpha_se", f.standard_error.alpha},
         {"tau", f.value.tau}, {"tau_se", f.standard_error.tau},
         {"rss", f.rss}, {"rms", f.rms}, {"aic", f.aic}, {"converged", f.converged}, {"evaluations", f.evaluations}};
+    // The fitted curve on 200 points over the data's range, for plots (no Mittag-Leffler needed there).
+    std::vector<double> cx, cy;
+    for (int k = 0; k <= 200; ++k) {
+      const double xv = x.front() + (x.back() - x.front()) * k / 200.0;
+      cx.push_back(xv);
+      cy.push_back(analysis::relaxation_curve(m, f.value, f.phi_0, xv));
+    }
+    fits[analysis::model_name(m)]["curve"] = {{"x", cx}, {"y", cy}};
+    const bool plateau = f.value.tau <= x.back() && std::isfinite(f.standard_error.tau);
+    fits[analysis::model_name(m)]["plateau_determined"] = plateau;
+    if (!plateau)
+      std::printf("  warning: tau is beyond the data or undetermined: the series has not reached its plateau, "
+                  "so phi_inf and tau are extrapolations\n");
     if (f.aic < best_aic) best_aic = f.aic, better = analysis::model_name(m);
   }
   out["fits"] = fits;

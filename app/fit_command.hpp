@@ -1,6 +1,7 @@
 // `tpd fit SERIES.csv --model mittag-leffler|stretched-exponential|both --x COLUMN --y COLUMN [--out FILE]`:
 // fits a compaction law (analysis/relaxation_fit.hpp) to two columns of a CSV, prints the parameters with
-// their standard errors and which model fits better, and writes them as JSON (default: SERIES.fit.json).
+// their standard errors and which model fits better, and writes them with the fitted curves as JSON
+// (default: SERIES.fit.json).
 #pragma once
 #include <string>
 

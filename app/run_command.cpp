@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/cylinder_packing.hpp"
 #include "app/bed_study_output.hpp"
 #include "coupling/interrupt.hpp"
 #include "coupling/scene.hpp"
@@ -25,7 +26,22 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using mechanics::MechanicsSystem;
 
-std::vector<std::string> series_columns(const coupling::Scene& scene, bool analysis) {
+// The bed in the first cylinder on the first upward plane ([output.packing], checked by the case reader).
+analysis::CylinderPacking measure_cylinder_bed(const MechanicsSystem& s, const io::PackingSpec& spec) {
+  const mechanics::CylinderWall& cyl = s.walls.cylinders.front();
+  double bottom = 0.0, d_mean = 0.0;
+  for (const auto& w : s.walls.planes)
+    if (w.normal.z > 0.999) {
+      bottom = w.point.z;
+      break;
+    }
+  for (double r : s.particles.radius) d_mean += 2.0 * r;
+  d_mean /= std::max<std::size_t>(1, s.particles.size());
+  return analysis::cylinder_packing(s.particles.position, s.particles.radius, cyl.axis_x, cyl.axis_y, cyl.radius, bottom,
+                                    spec.gap * d_mean);
+}
+
+std::vector<std::string> series_columns(const coupling::Scene& scene, bool analysis, bool packing) {
   const MechanicsSystem& s = scene.mechanics;
   std::vector<std::string> cols = {"time [s]", "kinetic_energy [J]", "contacts [-]", "wall_contacts [-]",
                                    "mean_coordination [-]"};
@@ -46,6 +62,7 @@ std::vector<std::string> series_columns(const coupling::Scene& scene, bool analy
   }
   if (analysis)
     for (const std::string& col : bed_columns(!scene.thermal)) cols.push_back(col);
+  if (packing) cols.insert(cols.end(), {"bed_height [m]", "phi_bed [-]", "phi_core [-]"});
   return cols;
 }
 
@@ -113,7 +130,23 @@ int run_case(const RunOptions& options) {
 
   coupling::install_interrupt_handler();
   const bool analysis = c.output.analysis.has_value();
-  io::SeriesWriter series((out / "series.csv").string(), series_columns(scene, analysis));
+  const bool packing = c.output.packing.has_value();
+  io::SeriesWriter series((out / "series.csv").string(), series_columns(scene, analysis, packing));
+  // One row per completed thermal cycle (and cycle 0 before the first), with [output.packing].
+  std::optional<io::SeriesWriter> cycles;
+  bool has_cycles = false;
+  for (const auto& st : c.stages) has_cycles |= st.cycle > 0;
+  if (packing && has_cycles)
+    cycles.emplace((out / "cycles.csv").string(),
+                   std::vector<std::string>{"cycle [-]", "time [s]", "phi [-]", "phi_bed [-]", "bed_height [m]",
+                                            "core_grains [-]", "mean_temperature [K]"});
+  nlohmann::json cycle_rows = nlohmann::json::array();
+  auto write_cycle = [&](const coupling::Scene& sc, int cycle) {
+    const analysis::CylinderPacking p = measure_cylinder_bed(sc.mechanics, *c.output.packing);
+    const double T = sc.thermal ? sc.thermal->temperature.mean() : NAN;
+    cycles->write({static_cast<double>(cycle), sc.mechanics.time, p.phi_core, p.phi_bed, p.bed_height, p.core_grains, T});
+    cycle_rows.push_back({{"cycle", cycle}, {"time", sc.mechanics.time}, {"phi", p.phi_core}, {"phi_bed", p.phi_bed}});
+  };
   io::FramesWriter frames((out / "frames.h5").string(), (out / "frames.xmf").string(), s, coupling::wall_names(s),
                           scene.thermal.has_value());
   std::vector<mechanics::Vec3> wall_start;
@@ -137,7 +170,11 @@ int run_case(const RunOptions& options) {
   };
 
   coupling::StageObserver observer;
+  observer.stage_end = [&](const coupling::Scene& sc, const io::StageSpec& stage) {
+    if (cycles && stage.ends_cycle) write_cycle(sc, stage.cycle);
+  };
   observer.stage_begin = [&](const coupling::Scene& sc, const io::StageSpec& stage) {
+    if (cycles && stage.cycle == 1 && !stage.ends_cycle) write_cycle(sc, 0);
     if (!analysis || study.origin()) return;
     if (has_heat_stage && stage.type != io::StageSpec::Type::heat) return;
     const double t = sc.mechanics.time;
@@ -174,6 +211,10 @@ int run_case(const RunOptions& options) {
       last_sample_time = m.time;
       last_sample_force = bed.mean_force;
       for (double v : bed_row(bed, series_f0, !sc.thermal)) row.push_back(v);
+    }
+    if (packing) {
+      const analysis::CylinderPacking p = measure_cylinder_bed(m, *c.output.packing);
+      row.insert(row.end(), {p.bed_height, p.phi_bed, p.phi_core});
     }
     series.write(row);
   };
@@ -300,6 +341,7 @@ int run_case(const RunOptions& options) {
       j["analysis"]["steady_state_time"] = scene.thermal->steady_time ? nlohmann::json(*scene.thermal->steady_time - *study.origin())
                                                                       : nlohmann::json(nullptr);
   }
+  if (cycles) j["cycles"] = cycle_rows;
   j["outputs"] = {{"series", "series.csv"}, {"series_rows", series.rows()}, {"frames", "frames.h5"},
                   {"frame_count", frames.frames()}, {"xdmf", "frames.xmf"}};
   write_json_atomically(out / "summary.json", j);

@@ -110,10 +110,10 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
     r.type = stage.type == io::StageSpec::Type::settle ? "settle" : stage.type == io::StageSpec::Type::run ? "run" : "heat";
     r.start_time = s.time;
     apply_wall_changes(s, stage.wall_changes);
-    if (observer.stage_begin) observer.stage_begin(scene, stage);
     // A heat stage with quasi-static expansion starts from a relaxed packing; if an earlier stage has
     // already recorded this instant, the relaxed state is recorded again at the same time.
     const bool relaxed = stage.type == io::StageSpec::Type::heat && relax_before_heat_stage(scene);
+    if (observer.stage_begin) observer.stage_begin(scene, stage);
     if (first || relaxed) {
       if (!s.forces_valid) advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state
       observer.sample(scene);
@@ -132,6 +132,7 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
     r.kinetic_energy = kinetic_energy(s);
     if (last_sample != s.time) observer.sample(scene);
     if (last_frame != s.time) observer.frame(scene);
+    if (observer.stage_end) observer.stage_end(scene, stage);
     results.push_back(r);
     if (r.ended_by == "interrupted") break;
   }

@@ -24,9 +24,12 @@ struct StageResult {
 
 // Called between chunks of steps; the runner calls `sample` every series interval and `frame` every
 // frame interval (and both at the start and end of every stage), `progress` at every check, and
-// `stage_begin` when a stage starts (after its wall changes, before anything of it is recorded).
+// `stage_begin` when a stage starts (after its wall changes and the relaxation of a heat stage with
+// quasi-static expansion, before anything of it is recorded) and
+// `stage_end` when it has ended (after its last sample and frame).
 struct StageObserver {
   std::function<void(const Scene&, const io::StageSpec&)> stage_begin;
+  std::function<void(const Scene&, const io::StageSpec&)> stage_end;
   std::function<void(const Scene&)> sample;
   std::function<void(const Scene&)> frame;
   std::function<void(const Scene&, const io::StageSpec&, double stage_start)> progress;

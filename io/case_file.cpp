@@ -358,6 +358,8 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
           StageSpec st = phase;
           st.name = base_name + "." + std::to_string(n) + "." + names[k];
           st.wall_temperatures = temps[k];
+          st.cycle = static_cast<int>(n);
+          st.ends_cycle = k == 1;
           c.stages.push_back(st);
         }
       continue;
@@ -411,6 +413,20 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
       spec.bins = static_cast<int>(a->integer("bins", spec.bins, 2, 10000));
       a->finish();
       c.output.analysis = spec;
+    }
+    if (auto pk = o->table("packing")) {
+      PackingSpec spec;
+      spec.gap = pk->number("gap", spec.gap, non_negative);
+      bool cylinder = false, bottom = false;
+      for (const WallSpec& w : c.walls) {
+        cylinder |= w.type == WallSpec::Type::cylinder;
+        bottom |= w.type == WallSpec::Type::plane && w.normal.z > 0.999;
+      }
+      if (c.dimension != 3 || !cylinder || !bottom)
+        pk->fail_here("[output.packing] measures a 3D bed in a vertical cylinder on a bottom plane (normal +z); this case has " +
+                      std::string(c.dimension != 3 ? "dimension 2" : !cylinder ? "no cylinder wall" : "no bottom plane"));
+      pk->finish();
+      c.output.packing = spec;
     }
     o->finish();
   }

@@ -48,6 +48,8 @@ struct StageSpec {
   double check_interval = 0.0;   // [s] heat: how often the steady state is tested (0: every series sample)
   std::vector<std::pair<std::string, double>> wall_temperatures;  // heat: walls set to [K] when the stage starts
   std::vector<WallChange> wall_changes;
+  int cycle = 0;            // a cycle's phase: the cycle's number from 1; 0 outside cycles
+  bool ends_cycle = false;  // the cold phase, which completes its cycle
 };
 
 struct ParticleSpec {
@@ -108,10 +110,17 @@ struct AnalysisSpec {
   int bins = 20;
 };
 
+// [output.packing]: a bed in a vertical cylinder (analysis/cylinder_packing.hpp): bed height, phi_bed and
+// phi_core in every series row, and cycles.csv with one row per completed thermal cycle.
+struct PackingSpec {
+  double gap = 3.0;  // [d_p] distance of the measuring cylinder from the side wall, the bottom and the surface
+};
+
 struct OutputSpec {
   double frame_interval = 0.0;   // [s] 0: first and last frame only
   double series_interval = 0.0;  // [s]
   std::optional<AnalysisSpec> analysis;  // absent: no analysis columns, no cost
+  std::optional<PackingSpec> packing;    // absent: no packing columns, no cycles.csv
 };
 
 struct Case {

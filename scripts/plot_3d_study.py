@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Figures like the paper's Figs. 9 and 10 (Vargas & McCarthy 2007) from tpd cycling runs.
+
+Usage: /usr/bin/python3 scripts/plot_3d_study.py OUT_DIR RUN_DIR [RUN_DIR ...]
+Each RUN_DIR needs frames.h5, cycles.csv and cycles.fit.json (`tpd fit RUN_DIR/cycles.csv`).
+Writes fig9_<run>.png: a vertical slice through the cylinder's axis (the grains the plane y = 0 cuts,
+drawn as their cross-sections) coloured by temperature, at rest, at the end of the first heating and at
+the end of the first cooling; fig10_packing.png: phi after every cycle with both fits, every run.
+"""
+import csv
+import json
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.patches import Circle  # noqa: E402
+
+
+def slice_panel(ax, f, k, vmin, vmax, title):
+    x = f["position"][k]
+    r = f["radius"][k]
+    T = f["temperature"][k]
+    cut = np.abs(x[:, 1]) < r
+    rho = np.sqrt(np.maximum(r[cut] ** 2 - x[cut, 1] ** 2, 0.0))
+    discs = PatchCollection([Circle((a, c), s) for a, c, s in zip(x[cut, 0], x[cut, 2], rho)], cmap="coolwarm")
+    discs.set_array(T[cut])
+    discs.set_clim(vmin, vmax)
+    ax.add_collection(discs)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.set_title(title, fontsize=8)
+    ax.set_xlabel("x [m]")
+    return discs
+
+
+def fig9(run, out):
+    name = os.path.basename(os.path.normpath(run))
+    with h5py.File(os.path.join(run, "frames.h5"), "r") as f:
+        t = f["time"][:]
+        n = len(t)
+        picks = [0, min(1, n - 1), min(2, n - 1)]
+        if t[0] == t[min(1, n - 1)] and n > 3:  # the relaxed start recorded again at the same time
+            picks = [1, 2, 3]
+        T_all = f["temperature"][:]
+        vmin, vmax = float(T_all.min()), float(T_all.max())
+        fig, axes = plt.subplots(1, 3, figsize=(11, 5), sharey=True)
+        labels = ["at rest", "end of the first heating", "end of the first cooling"]
+        for ax, k, label in zip(axes, picks, labels):
+            d = slice_panel(ax, f, k, vmin, vmax, f"{label}, t = {t[k]:.0f} s")
+        axes[0].set_ylabel("z [m]")
+        fig.colorbar(d, ax=axes, label="T [K]", shrink=0.8)
+        fig.suptitle(f"{name}: slice y = 0", fontsize=9)
+        fig.savefig(os.path.join(out, f"fig9_{name}.png"), dpi=120, bbox_inches="tight")
+        plt.close(fig)
+
+
+def fig10(runs, out):
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for run in runs:
+        name = os.path.basename(os.path.normpath(run))
+        with open(os.path.join(run, "cycles.csv")) as f:
+            rows = list(csv.DictReader(f))
+        n = np.array([float(r["cycle [-]"]) for r in rows])
+        phi = np.array([float(r["phi [-]"]) for r in rows])
+        line, = ax.plot(n, phi, "o", ms=4, label=name)
+        fit_file = os.path.join(run, "cycles.fit.json")
+        if os.path.exists(fit_file):
+            with open(fit_file) as f:
+                fits = json.load(f)["fits"]
+            for model, style in (("mittag-leffler", "-"), ("stretched-exponential", ":")):
+                if model in fits:
+                    c = fits[model]["curve"]
+                    ax.plot(c["x"], c["y"], style, color=line.get_color(), lw=1,
+                            label=f"  {model}: alpha {fits[model]['alpha']:.2f}, tau {fits[model]['tau']:.2f}")
+    ax.set_xlabel("cycle n")
+    ax.set_ylabel("packing fraction (measuring cylinder)")
+    ax.legend(fontsize=6)
+    fig.savefig(os.path.join(out, "fig10_packing.png"), dpi=130, bbox_inches="tight")
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) < 3:
+        print(__doc__)
+        return 2
+    out, runs = sys.argv[1], sys.argv[2:]
+    os.makedirs(out, exist_ok=True)
+    for run in runs:
+        fig9(run, out)
+    fig10(runs, out)
+    print(f"figures in {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
