@@ -17,6 +17,8 @@ import sys
 import h5py
 import matplotlib
 
+import plot_common
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -145,19 +147,5 @@ def overlays(runs, out):
     plt.close(fig)
 
 
-def main():
-    if len(sys.argv) < 3:
-        print(__doc__)
-        return 2
-    out, runs = sys.argv[1], sys.argv[2:]
-    os.makedirs(out, exist_ok=True)
-    for run in runs:
-        fig2_and_3(run, out)
-        fig4(run, out)
-    overlays(runs, out)
-    print(f"figures in {out}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(plot_common.run(__doc__, [fig2_and_3, fig4], overlays))

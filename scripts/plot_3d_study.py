@@ -15,6 +15,8 @@ import sys
 import h5py
 import matplotlib
 
+import plot_common
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -39,14 +41,21 @@ def slice_panel(ax, f, k, vmin, vmax, title):
     return discs
 
 
+def first_cycle_times(run):
+    """Run times [s] of the start of the first heating and the ends of the first heating and cooling."""
+    with open(os.path.join(run, "summary.json")) as f:
+        stages = json.load(f)["stages"]
+    hot = next(s for s in stages if s["name"].endswith(".1.hot"))
+    cold = next(s for s in stages if s["name"].endswith(".1.cold"))
+    return [hot["start_time"], hot["end_time"], cold["end_time"]]
+
+
 def fig9(run, out):
     name = os.path.basename(os.path.normpath(run))
     with h5py.File(os.path.join(run, "frames.h5"), "r") as f:
         t = f["time"][:]
-        n = len(t)
-        picks = [0, min(1, n - 1), min(2, n - 1)]
-        if t[0] == t[min(1, n - 1)] and n > 3:  # the relaxed start recorded again at the same time
-            picks = [1, 2, 3]
+        # the last frame at each time (a relaxed state may be recorded again at the same time)
+        picks = [int(np.nonzero(np.abs(t - w) <= 1e-9 * max(1.0, w))[0][-1]) for w in first_cycle_times(run)]
         T_all = f["temperature"][:]
         vmin, vmax = float(T_all.min()), float(T_all.max())
         fig, axes = plt.subplots(1, 3, figsize=(11, 5), sharey=True)
@@ -85,18 +94,5 @@ def fig10(runs, out):
     plt.close(fig)
 
 
-def main():
-    if len(sys.argv) < 3:
-        print(__doc__)
-        return 2
-    out, runs = sys.argv[1], sys.argv[2:]
-    os.makedirs(out, exist_ok=True)
-    for run in runs:
-        fig9(run, out)
-    fig10(runs, out)
-    print(f"figures in {out}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(plot_common.run(__doc__, [fig9], fig10))
