@@ -38,6 +38,7 @@ long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
     o.force_tolerance = e.spec.force_tolerance;
     o.max_substeps = static_cast<std::uint64_t>(e.spec.max_substeps);
     o.local_damping = e.spec.local_damping;
+    o.contact_step_fraction = e.spec.relaxation_step_fraction;
     const mechanics::RelaxResult r = mechanics::relax(s, o);
     substeps = static_cast<long>(r.substeps);
     e.stats.unconverged += r.converged ? 0 : 1;

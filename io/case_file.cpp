@@ -323,6 +323,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     cp.force_tolerance = t->number("force_tolerance", 1e-4, positive);
     cp.max_substeps = t->integer("max_substeps", 200000, 1, 1000000000);
     cp.local_damping = t->number("local_damping", 0.7, Range{0.0, 1.0, false, true});
+    cp.relaxation_step_fraction = t->number("relaxation_step_fraction", 0.0, Range{0.0, 1.0, false, false});
     cp.reinit_after_rebuild = t->choice("cvode_after_rebuild", "carry_on", {"reinit", "carry_on"}) == "reinit";
     t->finish();
     c.coupling = cp;

@@ -94,6 +94,9 @@ struct CouplingSpec {
   double force_tolerance = 1e-4;          // [-] quasi-static: unbalanced-force ratio
   long max_substeps = 200000;             // quasi-static: cap per macro-step
   double local_damping = 0.7;             // [-] quasi-static relaxation
+  // > 0: relaxation substeps of this fraction of the contacts' own stability limit (at most 20 mechanics
+  // steps; mechanics/relaxation.hpp); 0: the mechanics step. Gravity-loaded beds have soft contacts.
+  double relaxation_step_fraction = 0.0;
   // CVODE after the graph changes: re-initialise, or carry on with its history (the default). Measured on
   // cases/heat_expand_2d_steel.toml at rtol 1e-6 against an rtol 1e-9 run: carry-on took 3813 CVODE steps
   // and 1776 factorisations against 7176 and 5123 with re-initialisation, and its mean temperature was

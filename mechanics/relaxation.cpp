@@ -1,7 +1,10 @@
 // Relaxation by damped velocity Verlet; U tested every check_every substeps.
 #include "mechanics/relaxation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "mechanics/observables.hpp"
 #include "mechanics/verlet_stepper.hpp"
@@ -22,12 +25,35 @@ double unbalanced_force_ratio(const MechanicsSystem& s) {
   return u;
 }
 
+double relaxation_time_step(const MechanicsSystem& s) {
+  const Particles& p = s.particles;
+  std::vector<double> stiffness(p.size(), 0.0);  // [N/m] sum of k_n per grain
+  std::vector<double> wall_stiffness(s.walls.planes.size(), 0.0);
+  for (const ContactRecord& c : collect_contacts(s)) {
+    if (c.overlap <= 0.0 || c.normal_force <= 0.0) continue;
+    const double k = 1.5 * c.normal_force / c.overlap;
+    stiffness[c.i] += k;
+    if (c.j >= 0) stiffness[static_cast<std::size_t>(c.j)] += k;
+    else if (static_cast<std::size_t>(-(c.j + 1)) < wall_stiffness.size()) wall_stiffness[static_cast<std::size_t>(-(c.j + 1))] += k;
+  }
+  double limit = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (stiffness[i] > 0.0) limit = std::min(limit, std::sqrt(p.mass[i] / 3.5 / (2.0 * stiffness[i])));
+  for (std::size_t w = 0; w < s.walls.planes.size(); ++w)
+    if (s.walls.planes[w].motion == WallMotion::load && wall_stiffness[w] > 0.0)
+      limit = std::min(limit, std::sqrt(s.walls.planes[w].mass / wall_stiffness[w]));
+  return limit;
+}
+
 RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options) {
   RelaxResult r;
   const double time = s.time;
   const std::uint64_t steps = s.steps;
+  const double dt = s.dt;
   if (!s.forces_valid) advance(s, 0, StepOptions{options.local_damping});
   while (true) {
+    if (options.contact_step_fraction > 0.0)
+      s.dt = std::min(options.max_step_ratio * dt, std::max(dt, options.contact_step_fraction * relaxation_time_step(s)));
     r.unbalanced = unbalanced_force_ratio(s);
     if (r.unbalanced <= options.force_tolerance) {
       r.converged = true;
@@ -42,6 +68,7 @@ RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options) {
   for (PlaneWall& w : s.walls.planes) w.normal_velocity = 0.0;
   s.time = time;
   s.steps = steps;
+  s.dt = dt;
   return r;
 }
 

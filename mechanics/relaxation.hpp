@@ -14,6 +14,10 @@ struct RelaxOptions {
   std::uint64_t max_substeps = 200000;
   double local_damping = 0.7;        // [-] Cundall alpha
   std::uint64_t check_every = 50;    // substeps between tests of U
+  // > 0: the substep is this fraction of the contacts' own stability limit (see relaxation_time_step),
+  // at most max_step_ratio times the mechanics step; 0: the mechanics step (a fraction of the Rayleigh time).
+  double contact_step_fraction = 0.0;
+  double max_step_ratio = 20.0;
 };
 
 struct RelaxResult {
@@ -23,6 +27,14 @@ struct RelaxResult {
 };
 
 double unbalanced_force_ratio(const MechanicsSystem& s);
+
+// The stability limit of velocity Verlet on the current contacts [s]: min over grains of
+// sqrt(m_eff / K_i), m_eff = m / 3.5 (a grain's translation and rotation together at a tangential
+// contact: 1 / (1/m + r^2/I) with I = 2/5 m r^2) and K_i = 2 sum_c k_n,c (normal stiffness
+// k_n = dF/dd = 3/2 F_n / d; the factor 2 covers the tangential spring, k_t / k_n = 2 (1 - nu) / (2 - nu) <= 1),
+// and over load-driven walls of sqrt(M / sum_c k_n,c). Infinite without contacts. Under gravity alone the
+// contacts are soft (overlaps of nanometres) and this is many times the Rayleigh-time step.
+double relaxation_time_step(const MechanicsSystem& s);
 // Relaxes to equilibrium; velocities are zeroed at the end (a quasi-static state has none).
 // The mechanics clock (s.time) does not advance: relaxation is not physical time.
 RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options);

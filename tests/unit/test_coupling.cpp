@@ -1,7 +1,8 @@
 // Coupling: thermal expansion and the operator split. A column of equal spheres between fixed walls
 // heated uniformly by dT carries the Hertz force of the grown radii; under a load-driven wall the force
 // stays and the wall rises by 2 N dr; a free grain keeps its mass; Lie splitting converges with order
-// about 1 and (midpoint) Strang with order about 2; a contact-only scene has no thermal data or stage.
+// about 1 and (midpoint) Strang with order about 2; a contact-only scene has no thermal data or stage;
+// the relaxation's contact-based substep is the closed-form stability limit and reaches the same state.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "coupling/expansion.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
+#include "mechanics/observables.hpp"
 #include "mechanics/relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
 #include "test_support.hpp"
@@ -88,6 +90,46 @@ TEST(Coupling, HeatedColumnUnderALoadKeepsItsForceAndLiftsTheWallByTwoNdr) {
   EXPECT_NEAR(-dot(s.walls.planes[0].force, s.walls.planes[0].normal) / load, 1.0, 0.01);
   const double dr = r0 * beta * dT;
   EXPECT_NEAR((s.walls.planes[1].point.z - z0) / (2 * column_grains * dr), 1.0, 0.01);
+}
+
+// The relaxation substep from the contacts' stiffness: min over grains of sqrt(m / 3.5 / (2 sum k_n)),
+// k_n = 3/2 F / d; here every contact carries the same force, so the end grains (one pair, one wall
+// contact) and the inner grains (two pair contacts) are known in closed form.
+TEST(Coupling, RelaxationStepFromTheContactStiffness) {
+  const double gap = 2 * r0 * column_grains - 20e-6;
+  MechanicsSystem s = column(gap, WallMotion::fixed, 0.0);
+  ASSERT_TRUE(relax(s, tight_relaxation()).converged);
+  const auto contacts = collect_contacts(s);
+  double k_pair = 0.0, k_wall = 0.0;
+  for (const auto& c : contacts) (c.j >= 0 ? k_pair : k_wall) = 1.5 * c.normal_force / c.overlap;
+  const double m = s.particles.mass[0];
+  const double expected = std::min(std::sqrt(m / 3.5 / (2 * 2 * k_pair)), std::sqrt(m / 3.5 / (2 * (k_pair + k_wall))));
+  EXPECT_NEAR(relaxation_time_step(s) / expected, 1.0, 1e-3);  // forces equal to the relaxation tolerance
+}
+
+// Under a light load the contacts are soft and the contact-based substep is larger than the Rayleigh
+// step: the same equilibrium (the wall rises by 2 N dr) in fewer substeps. dT = 0.1 K grows the column by
+// 14 nm against overlaps of 45 nm (a larger step would throw the weightless grains apart).
+TEST(Coupling, ContactBasedSubstepReachesTheSameEquilibriumSooner) {
+  const double load = 0.01;  // [N]
+  const double beta = glass().thermal_expansion, dT = 0.1;
+  std::uint64_t substeps[2];
+  for (int k = 0; k < 2; ++k) {
+    MechanicsSystem s = column(2 * r0 * column_grains, WallMotion::load, load);
+    RelaxOptions o = tight_relaxation();
+    o.contact_step_fraction = k == 0 ? 0.0 : 0.5;
+    ASSERT_TRUE(relax(s, o).converged);
+    const double z0 = s.walls.planes[1].point.z, dt = s.dt;
+    coupling::apply_expansion(s.particles, Eigen::VectorXd::Constant(column_grains, 293.15 + dT), {beta}, 293.15);
+    s.forces_valid = false;
+    const RelaxResult r = relax(s, o);
+    ASSERT_TRUE(r.converged);
+    substeps[k] = r.substeps;
+    EXPECT_EQ(s.dt, dt);  // the mechanics step is given back
+    EXPECT_NEAR((s.walls.planes[1].point.z - z0) / (2 * column_grains * r0 * beta * dT), 1.0, 0.01);
+    EXPECT_NEAR(-dot(s.walls.planes[0].force, s.walls.planes[0].normal) / load, 1.0, 0.01);
+  }
+  EXPECT_LT(substeps[1], substeps[0] / 2);
 }
 
 TEST(Coupling, FreeGrainGrowsKeepsItsMassAndUpdatesItsInertia) {
