@@ -2,7 +2,8 @@
 """Figures like the paper's Figs. 9 and 10 (Vargas & McCarthy 2007) from tpd cycling runs.
 
 Usage: /usr/bin/python3 scripts/plot_3d_study.py OUT_DIR RUN_DIR [RUN_DIR ...]
-Each RUN_DIR needs frames.h5, cycles.csv and cycles.fit.json (`tpd fit RUN_DIR/cycles.csv`).
+Each RUN_DIR needs frames.h5, cycles.csv and cycles.fit.json (`tpd fit RUN_DIR/cycles.csv`). For a run that is
+still going, set HDF5_USE_FILE_LOCKING=FALSE (the writer holds the lock) and a fit only if it has 4 cycles.
 Writes fig9_<run>.png: a vertical slice through the cylinder's axis (the grains the plane y = 0 cuts,
 drawn as their cross-sections) coloured by temperature, at rest, at the end of the first heating and at
 the end of the first cooling; fig10_packing.png: phi after every cycle with both fits, every run.
@@ -41,9 +42,15 @@ def slice_panel(ax, f, k, vmin, vmax, title):
     return discs
 
 
-def first_cycle_times(run):
-    """Run times [s] of the start of the first heating and the ends of the first heating and cooling."""
-    with open(os.path.join(run, "summary.json")) as f:
+def first_cycle_times(run, frame_times):
+    """Run times [s] of the start of the first heating and the ends of the first heating and cooling:
+    from summary.json, or for a run still going the first three distinct frame times (frames are
+    written at the start and end of every phase)."""
+    path = os.path.join(run, "summary.json")
+    if not os.path.exists(path):
+        distinct = sorted(set(float(t) for t in frame_times))
+        return distinct[:3] if len(distinct) >= 3 else [distinct[0]] * 3
+    with open(path) as f:
         stages = json.load(f)["stages"]
     hot = next(s for s in stages if s["name"].endswith(".1.hot"))
     cold = next(s for s in stages if s["name"].endswith(".1.cold"))
@@ -55,7 +62,7 @@ def fig9(run, out):
     with h5py.File(os.path.join(run, "frames.h5"), "r") as f:
         t = f["time"][:]
         # the last frame at each time (a relaxed state may be recorded again at the same time)
-        picks = [int(np.nonzero(np.abs(t - w) <= 1e-9 * max(1.0, w))[0][-1]) for w in first_cycle_times(run)]
+        picks = [int(np.nonzero(np.abs(t - w) <= 1e-9 * max(1.0, w))[0][-1]) for w in first_cycle_times(run, t)]
         T_all = f["temperature"][:]
         vmin, vmax = float(T_all.min()), float(T_all.max())
         fig, axes = plt.subplots(1, 3, figsize=(11, 5), sharey=True)
