@@ -3,7 +3,7 @@
 
 Usage: /usr/bin/python3 scripts/plot_3d_study.py OUT_DIR RUN_DIR [RUN_DIR ...]
 Each RUN_DIR needs frames.h5, cycles.csv and cycles.fit.json (`tpd fit RUN_DIR/cycles.csv`). For a run that is
-still going, set HDF5_USE_FILE_LOCKING=FALSE (the writer holds the lock) and a fit only if it has 4 cycles.
+still going, set HDF5_USE_FILE_LOCKING=FALSE (the writer holds the lock); tpd fit needs 4 rows of cycles.csv.
 Writes fig9_<run>.png: a vertical slice through the cylinder's axis (the grains the plane y = 0 cuts,
 drawn as their cross-sections) coloured by temperature, at rest, at the end of the first heating and at
 the end of the first cooling; fig10_packing.png: phi after every cycle with both fits, every run.
