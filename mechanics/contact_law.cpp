@@ -9,6 +9,8 @@
 // starting from the formula's value.
 #include "mechanics/contact_law.hpp"
 
+#include <map>
+#include <mutex>
 #include <numbers>
 
 namespace tpd::mechanics {
@@ -38,8 +40,24 @@ double restitution_of_damping_factor(double c) {
   return 0.0;
 }
 
+static double solve_damping_factor(double e);
+
 double damping_factor_from_restitution(double e) {
   if (e >= 1.0) return 0.0;
+  // About 60 collision integrations: a scene asks once per pair law with the same e, so remember them.
+  static std::mutex mutex;
+  static std::map<double, double> known;  // e -> c
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = known.find(e); it != known.end()) return it->second;
+  }
+  const double c = solve_damping_factor(e);
+  const std::lock_guard<std::mutex> lock(mutex);
+  known.emplace(e, c);
+  return c;
+}
+
+static double solve_damping_factor(double e) {
   // The restitution falls monotonically with c: bisect on [0, c_hi], c_hi grown until e(c_hi) < e.
   double lo = 0.0, hi = 1.0;
   while (restitution_of_damping_factor(hi) > e && hi < 1e3) hi *= 2.0;
