@@ -1,6 +1,7 @@
 // Strict TOML access for case files (toml++ 3.3).
 #include "io/toml_reader.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace tpd::io {
@@ -138,6 +139,7 @@ mechanics::Vec3 TomlReader::vec3(const std::string& key, std::optional<mechanics
     const toml::node& e = *a->get(k);
     if (!e.is_number()) fail(key, "expected an array of 3 numbers [x, y, z]");
     v[k] = e.is_integer() ? static_cast<double>(*e.value<long>()) : *e.value<double>();
+    if (!std::isfinite(v[k])) fail(key, "expected finite numbers [x, y, z]");
   }
   return {v[0], v[1], v[2]};
 }
