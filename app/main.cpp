@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   run->add_option("--out", options.out_dir, "output folder (default: runs/<case name>)");
   run->add_option("--set", options.overrides, "override a key of the case, e.g. --set stages.0.max_time=0.5");
   run->add_flag("--quiet", options.quiet, "no progress lines on stderr");
+  run->add_flag("--force", options.force, "replace the outputs of an earlier run in the output folder");
 
   CLI::App* check = app.add_subcommand("check", "check a case file and print what it sets up");
   check->add_option("case", options.case_file, "case file (TOML)")->required();

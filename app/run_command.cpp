@@ -122,6 +122,24 @@ int run_case(const RunOptions& options) {
   MechanicsSystem& s = scene.mechanics;
   const std::filesystem::path out = options.out_dir.empty() ? std::filesystem::path("runs") / c.name : std::filesystem::path(options.out_dir);
   std::error_code ec;
+  // An earlier run's outputs are never replaced silently: only with --force, and then only those files.
+  const char* outputs[] = {"summary.json", "series.csv", "frames.h5", "frames.xmf", "cycles.csv", "cycles.fit.json",
+                           "series.fit.json"};
+  for (const char* name : outputs) {
+    const std::filesystem::path f = out / name;
+    if (!std::filesystem::exists(f, ec)) continue;
+    if (!options.force) {
+      std::cerr << "error: " << out.string() << " holds an earlier run (" << name
+                << "); pass --force to replace its outputs, or choose another folder with --out\n";
+      return 2;
+    }
+    if (!options.quiet) std::cerr << "replacing " << f.string() << " (--force)\n";
+    std::filesystem::remove(f, ec);
+    if (ec) {
+      std::cerr << "error: cannot remove " << f << ": " << ec.message() << '\n';
+      return 2;
+    }
+  }
   std::filesystem::create_directories(out, ec);
   if (ec) {
     std::cerr << "error: cannot create the output folder " << out << ": " << ec.message() << '\n';

@@ -11,9 +11,10 @@ struct RunOptions {
   std::string out_dir;  // empty: runs/<case name>
   std::vector<std::string> overrides;
   bool quiet = false;  // no progress lines
+  bool force = false;  // replace the outputs of an earlier run in out_dir (otherwise that is an error)
 };
 
-int run_case(const RunOptions& options);    // exit code: 0, 2 bad input, 130 interrupted
+int run_case(const RunOptions& options);    // exit code: 0, 2 bad input or an earlier run in the way, 130 interrupted
 int check_case(const RunOptions& options);  // exit code: 0 or 2
 
 }  // namespace tpd::app

@@ -16,23 +16,23 @@ bash "$root/scripts/build.sh" "$root/build" Release
 tpd="$root/build/app/tpd"
 if [[ $quick == 1 ]]; then
   runs=${1:-"$root/runs/quick_2d"}
-  "$tpd" run "$root/cases/paper2007/settle_2d_steel_small.toml" --out "$runs/settle_2d_steel_small"
+  "$tpd" run "$root/cases/paper2007/settle_2d_steel_small.toml" --out "$runs/settle_2d_steel_small" --force
   for wall in fixed free; do
     name="heat_2d_steel_${wall}_dT100"
     extra=()
     if [[ $wall == free ]]; then extra=(--set walls.3.load=324.0 --set walls.3.mass=0.017); fi
-    "$tpd" run "$root/cases/paper2007/$name.toml" --out "$runs/$name" \
+    "$tpd" run "$root/cases/paper2007/$name.toml" --out "$runs/$name" --force \
       --set "particles.from_frames=$runs/settle_2d_steel_small/frames.h5" "${extra[@]}"
   done
 else
   runs=${1:-"$root/runs"}
-  "$tpd" run "$root/cases/settle_2d_steel.toml" --out "$runs/settle_2d_steel"
-  "$tpd" run "$root/cases/paper2007/settle_2d_glass.toml" --out "$runs/settle_2d_glass"
+  "$tpd" run "$root/cases/settle_2d_steel.toml" --out "$runs/settle_2d_steel" --force
+  "$tpd" run "$root/cases/paper2007/settle_2d_glass.toml" --out "$runs/settle_2d_glass" --force
   for material in steel glass; do
     for wall in fixed free; do
       for dT in 50 100; do
         name="heat_2d_${material}_${wall}_dT${dT}"
-        "$tpd" run "$root/cases/paper2007/$name.toml" --out "$runs/$name" \
+        "$tpd" run "$root/cases/paper2007/$name.toml" --out "$runs/$name" --force \
           --set "particles.from_frames=$runs/settle_2d_$material/frames.h5"
       done
     done

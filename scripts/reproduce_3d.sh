@@ -13,13 +13,13 @@ bash "$root/scripts/setup.sh"
 bash "$root/scripts/build.sh" "$root/build" Release
 tpd="$root/build/app/tpd"
 if [[ ! -f "$runs/settle_3d_glass_cycling/summary.json" ]]; then
-  "$tpd" run "$root/cases/paper2007/settle_3d_glass_cycling.toml" --out "$runs/settle_3d_glass_cycling"
+  "$tpd" run "$root/cases/paper2007/settle_3d_glass_cycling.toml" --out "$runs/settle_3d_glass_cycling" --force
 fi
 extra=()
 if [[ -n "${CYCLES:-}" ]]; then extra=(--set "stages.0.count=$CYCLES"); fi
 for dT in $dts; do
   name="cycling_3d_glass_dT$dT"
-  "$tpd" run "$root/cases/paper2007/$name.toml" --out "$runs/$name" \
+  "$tpd" run "$root/cases/paper2007/$name.toml" --out "$runs/$name" --force \
     --set "particles.from_frames=$runs/settle_3d_glass_cycling/frames.h5" "${extra[@]}"
   "$tpd" fit "$runs/$name/cycles.csv" --model both --x cycle --y phi
 done

@@ -13,5 +13,5 @@ name=$(basename "$case_file" .toml)
 out=${2:-"$root/runs/$name"}
 bash "$root/scripts/setup.sh"
 bash "$root/scripts/build.sh" "$root/build" Release
-"$root/build/app/tpd" run "$case_file" --out "$out"
+"$root/build/app/tpd" run "$case_file" --out "$out" --force
 echo "output: $out (summary.json, series.csv, frames.h5, frames.xmf: open frames.xmf in ParaView)"
