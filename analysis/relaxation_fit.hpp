@@ -3,7 +3,8 @@
 //   stretched exponential:   phi(n) = phi_inf - (phi_inf - phi_0) exp(-(n / tau)^alpha)
 // phi_0 is the value at n = 0 (the first point); phi_inf, alpha, tau by nonlinear least squares
 // (Levenberg-Marquardt, Eigen), standard errors from s^2 (J^T J)^-1 with s^2 = RSS / (m - 3), infinite
-// when J^T J is singular (the data do not determine all three, e.g. no plateau yet).
+// when J^T J is singular (the data do not determine all three, e.g. no plateau yet). The Mittag-Leffler
+// law holds alpha in (0, 1]: a fit that would leave it is redone with alpha = 1 (standard error 0).
 #pragma once
 #include <string>
 #include <vector>
@@ -27,10 +28,11 @@ struct RelaxationFit {
   double phi_0 = 0.0;
   double rss = 0.0;          // residual sum of squares
   double rms = 0.0;          // sqrt(RSS / m)
-  double aic = 0.0;          // m ln(RSS / m) + 2 k, k = 3
+  double aic = 0.0;          // m ln(RSS / m) + 2 k, k = 3 (2 with alpha held)
   std::size_t points = 0;
   int evaluations = 0;
   bool converged = false;
+  bool alpha_held = false;   // Mittag-Leffler only: the free fit gave alpha > 1, refitted with alpha = 1
 };
 
 // x: e.g. the cycle number n (x[0] = 0 gives phi_0 = y[0]; otherwise phi_0 = y[0] too, the earliest point).

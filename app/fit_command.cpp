@@ -54,7 +54,10 @@ int fit_series(const FitOptions& o) {
         {"phi_inf", f.value.phi_inf}, {"phi_inf_se", f.standard_error.phi_inf},
         {"alpha", f.value.alpha}, {"alpha_se", f.standard_error.alpha},
         {"tau", f.value.tau}, {"tau_se", f.standard_error.tau},
-        {"rss", f.rss}, {"rms", f.rms}, {"aic", f.aic}, {"converged", f.converged}, {"evaluations", f.evaluations}};
+        {"rss", f.rss}, {"rms", f.rms}, {"aic", f.aic}, {"converged", f.converged}, {"evaluations", f.evaluations},
+        {"alpha_held_at_1", f.alpha_held}};
+    if (f.alpha_held)
+      std::printf("  note: the free fit gave alpha > 1, outside the law's 0 < alpha <= 1: refitted with alpha = 1\n");
     // The fitted curve on 200 points over the data's range, for plots (no Mittag-Leffler needed there).
     std::vector<double> cx, cy;
     for (int k = 0; k <= 200; ++k) {
@@ -73,7 +76,7 @@ int fit_series(const FitOptions& o) {
   out["fits"] = fits;
   if (models.size() > 1) {
     out["better"] = better;
-    std::printf("better fit (lower AIC, same number of parameters): %s\n", better);
+    std::printf("better fit (lower AIC = m ln(RSS/m) + 2 k, k the fitted parameters): %s\n", better);
   }
   std::filesystem::path file = o.out;
   if (file.empty()) file = std::filesystem::path(o.series).replace_extension(".fit.json");

@@ -75,6 +75,23 @@ TEST(RelaxationFit, TheGeneratingModelFitsBetter) {
   EXPECT_LT(ml.aic, se.aic);
 }
 
+// A compressed exponential (exponent 1.6) asks a free Mittag-Leffler fit for alpha > 1, outside the law:
+// the fit holds alpha at 1 and still follows the data's plateau.
+TEST(RelaxationFit, MittagLefflerAlphaStaysAtMostOne) {
+  const analysis::RelaxationParameters truth{0.6012, 1.6, 4.0};
+  const Data d = synthetic(RelaxationModel::stretched_exponential, truth, 0.5900, 25, 1e-6, 5);
+  const auto ml = analysis::fit_relaxation(RelaxationModel::mittag_leffler, d.x, d.y);
+  EXPECT_TRUE(ml.alpha_held);
+  EXPECT_EQ(ml.value.alpha, 1.0);
+  EXPECT_EQ(ml.standard_error.alpha, 0.0);
+  EXPECT_NEAR(ml.value.phi_inf, truth.phi_inf, 0.05 * (truth.phi_inf - 0.5900));  // measured 3 % of the change
+  EXPECT_GT(ml.standard_error.tau, 0.0);
+  const auto free = analysis::fit_relaxation(RelaxationModel::stretched_exponential, d.x, d.y);
+  EXPECT_FALSE(free.alpha_held);
+  EXPECT_NEAR(free.value.alpha, 1.6, 0.05);
+  EXPECT_LT(free.aic, ml.aic);
+}
+
 TEST(RelaxationFit, TooFewPointsIsAnError) {
   EXPECT_THROW(analysis::fit_relaxation(RelaxationModel::mittag_leffler, {0, 1, 2}, {0.59, 0.6, 0.6}),
                std::invalid_argument);
