@@ -124,7 +124,7 @@ int run_case(const RunOptions& options) {
   std::error_code ec;
   // An earlier run's outputs are never replaced silently: only with --force, and then only those files.
   const char* outputs[] = {"summary.json", "series.csv", "frames.h5", "frames.xmf", "cycles.csv", "cycles.fit.json",
-                           "series.fit.json"};
+                           "cycles.phi.fit.json", "cycles.phi_bed.fit.json", "series.fit.json"};
   for (const char* name : outputs) {
     const std::filesystem::path f = out / name;
     if (!std::filesystem::exists(f, ec)) continue;

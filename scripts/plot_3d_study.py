@@ -2,11 +2,13 @@
 """Figures like the paper's Figs. 9 and 10 (Vargas & McCarthy 2007) from tpd cycling runs.
 
 Usage: /usr/bin/python3 scripts/plot_3d_study.py OUT_DIR RUN_DIR [RUN_DIR ...]
-Each RUN_DIR needs frames.h5, cycles.csv and cycles.fit.json (`tpd fit RUN_DIR/cycles.csv`). For a run that is
+Each RUN_DIR needs frames.h5, cycles.csv and the fits cycles.phi_bed.fit.json and cycles.phi.fit.json
+(`tpd fit RUN_DIR/cycles.csv --y phi_bed --out RUN_DIR/cycles.phi_bed.fit.json`, the same with phi). For a run that is
 still going, set HDF5_USE_FILE_LOCKING=FALSE (the writer holds the lock); tpd fit needs 4 rows of cycles.csv.
 Writes fig9_<run>.png: a vertical slice through the cylinder's axis (the grains the plane y = 0 cuts,
 drawn as their cross-sections) coloured by temperature, at rest, at the end of the first heating and at
-the end of the first cooling; fig10_packing.png: phi after every cycle with both fits, every run.
+the end of the first cooling; fig10_packing.png: the whole bed's and the measuring cylinder's packing
+fraction after every cycle with both fits, every run.
 """
 import csv
 import json
@@ -77,26 +79,32 @@ def fig9(run, out):
 
 
 def fig10(runs, out):
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    for run in runs:
-        name = os.path.basename(os.path.normpath(run))
-        with open(os.path.join(run, "cycles.csv")) as f:
-            rows = list(csv.DictReader(f))
-        n = np.array([float(r["cycle [-]"]) for r in rows])
-        phi = np.array([float(r["phi [-]"]) for r in rows])
-        line, = ax.plot(n, phi, "o", ms=4, label=name)
-        fit_file = os.path.join(run, "cycles.fit.json")
-        if os.path.exists(fit_file):
+    """Two panels: the whole bed's packing fraction (from its height) and the measuring cylinder's, after
+    every cycle, each with its Mittag-Leffler and stretched-exponential fits (cycles.<column>.fit.json)."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    panels = (("phi_bed", "whole bed, from its height H = 2<z>"), ("phi", "measuring cylinder, 2 d from walls and surface"))
+    for ax, (column, title) in zip(axes, panels):
+        for run in runs:
+            name = os.path.basename(os.path.normpath(run))
+            with open(os.path.join(run, "cycles.csv")) as f:
+                rows = list(csv.DictReader(f))
+            n = np.array([float(r["cycle [-]"]) for r in rows])
+            phi = np.array([float(r[f"{column} [-]"]) for r in rows])
+            line, = ax.plot(n, phi, "o", ms=4, label=name)
+            fit_file = os.path.join(run, f"cycles.{column}.fit.json")
+            if not os.path.exists(fit_file):
+                continue
             with open(fit_file) as f:
                 fits = json.load(f)["fits"]
             for model, style in (("mittag-leffler", "-"), ("stretched-exponential", ":")):
                 if model in fits:
                     c = fits[model]["curve"]
                     ax.plot(c["x"], c["y"], style, color=line.get_color(), lw=1,
-                            label=f"  {model}: alpha {fits[model]['alpha']:.2f}, tau {fits[model]['tau']:.2f}")
-    ax.set_xlabel("cycle n")
-    ax.set_ylabel("packing fraction (measuring cylinder)")
-    ax.legend(fontsize=6)
+                            label=f"  {model}: alpha {fits[model]['alpha']:.2f}, tau {fits[model]['tau']:.1f}")
+        ax.set_xlabel("cycle n")
+        ax.set_ylabel("packing fraction")
+        ax.set_title(title, fontsize=9)
+        ax.legend(fontsize=6)
     fig.savefig(os.path.join(out, "fig10_packing.png"), dpi=130, bbox_inches="tight")
     plt.close(fig)
 
