@@ -95,6 +95,57 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
   impl_->file.flush(H5F_SCOPE_GLOBAL);
 }
 
+namespace {
+
+// Cuts a dataset extendible along axis 0 to `rows` rows.
+void shrink(H5::DataSet& set, hsize_t rows) {
+  H5::DataSpace space = set.getSpace();
+  std::vector<hsize_t> dims(static_cast<std::size_t>(space.getSimpleExtentNdims()));
+  space.getSimpleExtentDims(dims.data());
+  if (dims[0] < rows) throw std::runtime_error("frames.h5 holds fewer frames than the checkpoint needs");
+  dims[0] = rows;
+  set.extend(dims.data());
+}
+
+}  // namespace
+
+FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
+                           bool with_temperature, std::size_t keep_frames)
+    : impl_(std::make_unique<Impl>()),
+      xmf_path_(xmf_path),
+      h5_name_(std::filesystem::path(h5_path).filename().string()),
+      n_(s.particles.size()),
+      with_temperature_(with_temperature) {
+  H5::Exception::dontPrint();
+  try {
+    impl_->file = H5::H5File(h5_path, H5F_ACC_RDWR);
+    impl_->time = impl_->file.openDataSet("time");
+    impl_->position = impl_->file.openDataSet("position");
+    impl_->velocity = impl_->file.openDataSet("velocity");
+    impl_->radius = impl_->file.openDataSet("radius");
+    impl_->wall_point = impl_->file.openDataSet("wall_point");
+    if (with_temperature_) impl_->temperature = impl_->file.openDataSet("temperature");
+    impl_->offset = impl_->file.openDataSet("contacts/offset");
+    impl_->pair = impl_->file.openDataSet("contacts/pair");
+    impl_->normal_force = impl_->file.openDataSet("contacts/normal_force");
+    const hsize_t keep = keep_frames;
+    for (H5::DataSet* set : {&impl_->time, &impl_->position, &impl_->velocity, &impl_->radius, &impl_->wall_point})
+      shrink(*set, keep);
+    if (with_temperature_) shrink(impl_->temperature, keep);
+    shrink(impl_->offset, keep + 1);
+    std::vector<std::uint64_t> offsets(keep + 1);
+    impl_->offset.read(offsets.data(), H5::PredType::NATIVE_UINT64);
+    impl_->contact_total = offsets.back();
+    shrink(impl_->pair, impl_->contact_total);
+    shrink(impl_->normal_force, impl_->contact_total);
+    times_.resize(keep);
+    if (keep) impl_->time.read(times_.data(), H5::PredType::NATIVE_DOUBLE);
+    impl_->file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("cannot go on with " + h5_path + ": " + e.getDetailMsg());
+  }
+}
+
 FramesWriter::~FramesWriter() {
   try {
     write_xmf();  // the index is complete whatever the frame count (see write())

@@ -18,6 +18,10 @@ class FramesWriter {
  public:
   FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
                const std::vector<std::string>& wall_names, bool with_temperature);
+  // Goes on with an existing frames.h5 (a resumed run): keeps its first keep_frames frames and drops
+  // any written after the checkpoint.
+  FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
+               bool with_temperature, std::size_t keep_frames);
   ~FramesWriter();
   FramesWriter(const FramesWriter&) = delete;
   FramesWriter& operator=(const FramesWriter&) = delete;

@@ -1,6 +1,7 @@
 // CSV with full precision (17 significant digits).
 #include "io/series_writer.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace tpd::io {
@@ -11,6 +12,32 @@ SeriesWriter::SeriesWriter(const std::string& path, const std::vector<std::strin
   out_.precision(17);
   for (std::size_t k = 0; k < columns.size(); ++k) out_ << (k ? "," : "") << columns[k];
   out_ << '\n' << std::flush;
+}
+
+SeriesWriter::SeriesWriter(const std::string& path, const std::vector<std::string>& columns, std::size_t keep_rows)
+    : columns_(columns.size()), rows_(keep_rows) {
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path + " to go on with it");
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  std::string header;
+  for (std::size_t k = 0; k < columns.size(); ++k) header += (k ? "," : "") + columns[k];
+  if (lines.empty() || lines.front() != header) throw std::runtime_error(path + ": its columns are not this run's");
+  if (lines.size() < keep_rows + 1)
+    throw std::runtime_error(path + " has " + std::to_string(lines.size() - 1) + " rows, the checkpoint needs " +
+                             std::to_string(keep_rows));
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    for (std::size_t k = 0; k <= keep_rows; ++k) out << lines[k] << '\n';
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+  out_.open(path, std::ios::app);
+  if (!out_) throw std::runtime_error("cannot write " + path);
+  out_.precision(17);
 }
 
 void SeriesWriter::write(const std::vector<double>& row) {

@@ -10,6 +10,9 @@ namespace tpd::io {
 class SeriesWriter {
  public:
   SeriesWriter(const std::string& path, const std::vector<std::string>& columns);
+  // Goes on with an existing file (a resumed run): keeps its header, which must name these columns, and
+  // its first keep_rows rows; later rows (written after the checkpoint) are dropped.
+  SeriesWriter(const std::string& path, const std::vector<std::string>& columns, std::size_t keep_rows);
   void write(const std::vector<double>& row);
   std::size_t rows() const { return rows_; }
 
