@@ -63,7 +63,7 @@ bool relax_before_heat_stage(Scene& scene) {
 }
 
 void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
-                    StageResult& r) {
+                    StageResult& r, StageCursor& cursor, const std::vector<StageResult>& done) {
   mechanics::MechanicsSystem& s = scene.mechanics;
   ThermalState& th = *scene.thermal;
   const bool split = scene.expansion.has_value();
@@ -78,10 +78,15 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
                        : c.output.series_interval > 0.0 ? c.output.series_interval
                                                         : stage.duration / 1000.0;
   r.ended_by = stage.until_steady ? "time_limit" : "duration";
-  double peak = 0.0;  // [W] largest wall heat flow seen in this stage
   // Without expansion the packing is frozen: one integration from event to event, no macro-steps.
-  double dt_macro = split ? std::min(cp.macro_step, cp.adaptive ? cp.max_step : cp.macro_step)
-                          : std::numeric_limits<double>::infinity();
+  if (!cursor.mid_stage) {
+    cursor.peak = 0.0;
+    cursor.dt_macro = split ? std::min(cp.macro_step, cp.adaptive ? cp.max_step : cp.macro_step)
+                            : std::numeric_limits<double>::infinity();
+    cursor.mid_stage = true;
+  }
+  double& peak = cursor.peak;          // [W] largest wall heat flow seen in this stage
+  double& dt_macro = cursor.dt_macro;  // [s]
   const long thermal_steps_before = th.integrator->stats().steps;
   std::vector<double> q(op->walls());
   Eigen::VectorXd before, predicted;
@@ -134,10 +139,6 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     if (on_grid(s.time, c.output.frame_interval) && observer.frame) observer.frame(scene);
     if (on_grid(s.time, check) || s.time >= end) {
       if (observer.progress) observer.progress(scene, stage, r.start_time);
-      if (stop_requested()) {
-        r.ended_by = "interrupted";
-        break;
-      }
       if (stage.until_steady && s.time - r.start_time >= stage.min_duration) {
         op->wall_heat(th.temperature.data(), q.data());
         double in = 0.0, out = 0.0;
@@ -148,6 +149,15 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
           th.steady_time = s.time;
           break;
         }
+      }
+      if (s.time >= end * (1.0 - 1e-15)) break;
+      // A restart point: the integrator starts afresh from the state here in every run, so that a run
+      // resumed from this checkpoint goes on exactly as the original did (CVODE's history cannot be saved).
+      th.integrator->reset();
+      if (observer.checkpoint) observer.checkpoint(scene, cursor, done, stop_requested());
+      if (stop_requested()) {
+        r.ended_by = "interrupted";
+        break;
       }
     }
   }

@@ -21,8 +21,9 @@ namespace tpd::coupling {
 // Returns whether that moved the grains (a packing already in equilibrium takes no substeps).
 bool relax_before_heat_stage(Scene& scene);
 
-// A heat stage: on the frozen packing without effect expansion, by the split above with it.
+// A heat stage: on the frozen packing without effect expansion, by the split above with it. `cursor`
+// holds the stage's loop variables (the macro-step, the peak flow): fresh, or from a checkpoint.
 void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
-                    StageResult& r);
+                    StageResult& r, StageCursor& cursor, const std::vector<StageResult>& done);
 
 }  // namespace tpd::coupling

@@ -45,7 +45,7 @@ namespace {
 
 // Mechanics stages: velocity Verlet in chunks that end on samples, frames and checks.
 void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
-                         StageResult& r) {
+                         StageResult& r, StageCursor& cursor, const std::vector<StageResult>& finished) {
   MechanicsSystem& s = scene.mechanics;
   auto every = [&](double interval) {
     return interval > 0.0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / s.dt)))
@@ -58,8 +58,13 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
   options.local_damping = stage.local_damping;
   const std::uint64_t total = static_cast<std::uint64_t>(std::llround(stage.duration / s.dt));
   const std::uint64_t min_steps = static_cast<std::uint64_t>(std::llround(stage.min_duration / s.dt));
-  std::uint64_t done = 0;
-  int quiet_checks = 0;  // consecutive checks with E_k below the tolerance
+  if (!cursor.mid_stage) {
+    cursor.done = 0;
+    cursor.quiet_checks = 0;
+    cursor.mid_stage = true;
+  }
+  std::uint64_t& done = cursor.done;
+  int& quiet_checks = cursor.quiet_checks;  // consecutive checks with E_k below the tolerance
   r.ended_by = stage.type == io::StageSpec::Type::settle ? "time_limit" : "duration";
   while (done < total) {
     const std::uint64_t global = s.steps;
@@ -72,14 +77,16 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
     if (s.steps % frame_every == 0 && observer.frame) observer.frame(scene);
     if (s.steps % check_every == 0 || done == total) {
       if (observer.progress) observer.progress(scene, stage, r.start_time);
-      if (stop_requested()) {
-        r.ended_by = "interrupted";
-        break;
-      }
       // Two checks in a row, so that an oscillation's turning point (E_k = 0 for an instant) does not count.
       quiet_checks = kinetic_energy(s) < stage.ke_tolerance ? quiet_checks + 1 : 0;
       if (stage.type == io::StageSpec::Type::settle && done >= min_steps && quiet_checks >= 2) {
         r.ended_by = "ke_tolerance";
+        break;
+      }
+      if (done == total) break;
+      if (observer.checkpoint) observer.checkpoint(scene, cursor, finished, stop_requested());
+      if (stop_requested()) {
+        r.ended_by = "interrupted";
         break;
       }
     }
@@ -89,52 +96,61 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
 
 }  // namespace
 
-std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const StageObserver& given) {
+std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const StageObserver& given,
+                                    const StageCursor* resume, std::vector<StageResult> before) {
   MechanicsSystem& s = scene.mechanics;
+  StageCursor cursor = resume ? *resume : StageCursor{};
   // Remember when the last sample and frame were taken, so the end of a stage is recorded once.
-  double last_sample = -1.0, last_frame = -1.0;
   StageObserver observer = given;
   observer.sample = [&](const Scene& sc) {
-    last_sample = sc.mechanics.time;
+    cursor.last_sample = sc.mechanics.time;
     if (given.sample) given.sample(sc);
   };
   observer.frame = [&](const Scene& sc) {
-    last_frame = sc.mechanics.time;
+    cursor.last_frame = sc.mechanics.time;
     if (given.frame) given.frame(sc);
   };
-  std::vector<StageResult> results;
-  bool first = true;
-  for (const io::StageSpec& stage : c.stages) {
+  std::vector<StageResult> results = std::move(before);
+  bool first = !resume;
+  for (std::size_t k = cursor.stage; k < c.stages.size(); ++k) {
+    const io::StageSpec& stage = c.stages[k];
+    cursor.stage = k;
     StageResult r;
     r.name = stage.name;
     r.type = stage.type == io::StageSpec::Type::settle ? "settle" : stage.type == io::StageSpec::Type::run ? "run" : "heat";
-    r.start_time = s.time;
-    apply_wall_changes(s, stage.wall_changes);
-    // A heat stage with quasi-static expansion starts from a relaxed packing; if an earlier stage has
-    // already recorded this instant, the relaxed state is recorded again at the same time.
-    const bool relaxed = stage.type == io::StageSpec::Type::heat && relax_before_heat_stage(scene);
-    if (observer.stage_begin) observer.stage_begin(scene, stage);
-    if (first || relaxed) {
-      if (!s.forces_valid) advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state
-      observer.sample(scene);
-      observer.frame(scene);
-      first = false;
+    if (!cursor.mid_stage) {
+      cursor.start_time = s.time;
+      apply_wall_changes(s, stage.wall_changes);
+      // A heat stage with quasi-static expansion starts from a relaxed packing; if an earlier stage has
+      // already recorded this instant, the relaxed state is recorded again at the same time.
+      const bool relaxed = stage.type == io::StageSpec::Type::heat && relax_before_heat_stage(scene);
+      if (observer.stage_begin) observer.stage_begin(scene, stage);
+      if (first || relaxed) {
+        if (!s.forces_valid) advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state
+        observer.sample(scene);
+        observer.frame(scene);
+        first = false;
+      }
+      if (stage.type == io::StageSpec::Type::heat && !stage.wall_temperatures.empty()) {
+        const std::vector<std::string> names = wall_names(s);
+        for (const auto& [wall, temperature] : stage.wall_temperatures)
+          for (std::size_t w = 0; w < names.size(); ++w)
+            if (names[w] == wall) scene.thermal->override_temperature[w] = temperature;
+      }
     }
-    if (stage.type == io::StageSpec::Type::heat && !stage.wall_temperatures.empty()) {
-      const std::vector<std::string> names = wall_names(s);
-      for (const auto& [wall, temperature] : stage.wall_temperatures)
-        for (std::size_t w = 0; w < names.size(); ++w)
-          if (names[w] == wall) scene.thermal->override_temperature[w] = temperature;
-    }
-    if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r);
-    else run_mechanics_stage(scene, c, stage, observer, r);
+    r.start_time = cursor.start_time;
+    if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r, cursor, results);
+    else run_mechanics_stage(scene, c, stage, observer, r, cursor, results);
     r.end_time = s.time;
     r.kinetic_energy = kinetic_energy(s);
-    if (last_sample != s.time) observer.sample(scene);
-    if (last_frame != s.time) observer.frame(scene);
-    if (observer.stage_end) observer.stage_end(scene, stage);
+    if (cursor.last_sample != s.time) observer.sample(scene);
+    if (cursor.last_frame != s.time) observer.frame(scene);
+    if (observer.stage_end && r.ended_by != "interrupted") observer.stage_end(scene, stage);
     results.push_back(r);
     if (r.ended_by == "interrupted") break;
+    cursor.stage = k + 1;
+    cursor.mid_stage = false;
+    if (observer.checkpoint) observer.checkpoint(scene, cursor, results, false);
   }
   return results;
 }

@@ -22,17 +22,36 @@ struct StageResult {
   double kinetic_energy = 0.0;  // [J] at the end
 };
 
+// Where a run is in its protocol: enough to go on from there (with the scene's own state). At a stage's
+// start (mid_stage false) nothing of the stage has been done; in the middle, its set-up (wall changes,
+// relaxation, stage_begin) has been done and the loop's own variables are these.
+struct StageCursor {
+  std::size_t stage = 0;             // index into Case::stages
+  bool mid_stage = false;
+  double start_time = 0.0;           // [s] when the stage began
+  std::uint64_t done = 0;            // mechanics stage: steps taken
+  int quiet_checks = 0;              // mechanics stage: consecutive checks below the E_k tolerance
+  double dt_macro = 0.0;             // [s] heat stage: the next macro-step the controller chose
+  double peak = 0.0;                 // [W] heat stage: the largest wall heat flow seen
+  double last_sample = -1.0, last_frame = -1.0;  // [s] when the last sample and frame were recorded
+};
+
 // Called between chunks of steps; the runner calls `sample` every series interval and `frame` every
 // frame interval (and both at the start and end of every stage), `progress` at every check, and
 // `stage_begin` when a stage starts (after its wall changes and the relaxation of a heat stage with
 // quasi-static expansion, before anything of it is recorded) and
-// `stage_end` when it has ended (after its last sample and frame).
+// `stage_end` when it has ended (after its last sample and frame; not when it was interrupted).
 struct StageObserver {
   std::function<void(const Scene&, const io::StageSpec&)> stage_begin;
   std::function<void(const Scene&, const io::StageSpec&)> stage_end;
   std::function<void(const Scene&)> sample;
   std::function<void(const Scene&)> frame;
   std::function<void(const Scene&, const io::StageSpec&, double stage_start)> progress;
+  // A point the run can go on from: every check of a heat stage (where the thermal integrator restarts,
+  // in every run alike, so that a resumed run repeats the original bit for bit), every check of a
+  // mechanics stage (`urgent` when the run is about to stop there), and every stage's end. `done`: the
+  // stages finished so far.
+  std::function<void(const Scene&, const StageCursor&, const std::vector<StageResult>& done, bool urgent)> checkpoint;
 };
 
 // The steady-state test of a heat stage, from the heat flowing in (Q_in) and out (Q_out) through the
@@ -42,6 +61,8 @@ bool is_steady(double q_in, double q_out, double peak, double tolerance);
 
 void apply_wall_changes(mechanics::MechanicsSystem& s, const std::vector<io::WallChange>& changes);
 
-std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const StageObserver& observer);
+// Runs the stages from the start, or (resume) from a cursor with the results of the stages before it.
+std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const StageObserver& observer,
+                                    const StageCursor* resume = nullptr, std::vector<StageResult> before = {});
 
 }  // namespace tpd::coupling

@@ -3,6 +3,7 @@
 // Each listed pair carries its tangential history, carried over when the list is rebuilt.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "mechanics/particles.hpp"
@@ -25,6 +26,15 @@ class NeighborList {
 
   double skin() const { return skin_; }
   std::size_t rebuilds() const { return rebuilds_; }
+  // The reference state the validity test compares against, for checkpoints: with offset, partner and
+  // history it is the whole list, so a restored list rebuilds exactly when the original would have.
+  const std::vector<Vec3>& positions_at_build() const { return position_at_build_; }
+  const std::vector<double>& radii_at_build() const { return radius_at_build_; }
+  void restore_reference(std::vector<Vec3> positions, std::vector<double> radii, std::size_t rebuilds) {
+    position_at_build_ = std::move(positions);
+    radius_at_build_ = std::move(radii);
+    rebuilds_ = rebuilds;
+  }
   std::size_t bytes() const;
 
  private:
