@@ -1,6 +1,8 @@
 // The `tpd` command line (CLI11): run, check, analyze, fit and bench.
 #include <CLI/CLI.hpp>
 
+#include <iostream>
+
 #include "app/analyze_command.hpp"
 #include "app/fit_command.hpp"
 #include "app/run_command.hpp"
@@ -13,11 +15,14 @@ int main(int argc, char** argv) {
 
   tpd::app::RunOptions options;
   CLI::App* run = app.add_subcommand("run", "run a case: tpd run CASE.toml [--out DIR] [--set key.path=value ...]");
-  run->add_option("case", options.case_file, "case file (TOML)")->required();
+  CLI::Option* run_case_option = run->add_option("case", options.case_file, "case file (TOML)");
+  CLI::Option* resume_option = run->add_option(
+      "--resume", options.resume_dir, "go on with the interrupted run in this folder from its checkpoint.h5");
+  run_case_option->excludes(resume_option);
+  run->add_flag("--force", options.force, "replace the outputs of an earlier run in the output folder");
   run->add_option("--out", options.out_dir, "output folder (default: runs/<case name>)");
   run->add_option("--set", options.overrides, "override a key of the case, e.g. --set stages.0.max_time=0.5");
   run->add_flag("--quiet", options.quiet, "no progress lines on stderr");
-  run->add_flag("--force", options.force, "replace the outputs of an earlier run in the output folder");
 
   CLI::App* check = app.add_subcommand("check", "check a case file and print what it sets up");
   check->add_option("case", options.case_file, "case file (TOML)")->required();
@@ -65,7 +70,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (*run) return tpd::app::run_case(options);
+  if (*run) {
+    if (options.case_file.empty() && options.resume_dir.empty()) {
+      std::cerr << "tpd run: give a case file, or --resume DIR\n";
+      return 2;
+    }
+    if (!options.resume_dir.empty() && (!options.overrides.empty() || !options.out_dir.empty())) {
+      std::cerr << "tpd run --resume: the run goes on with its own case, overrides and folder; drop --set and --out\n";
+      return 2;
+    }
+    return tpd::app::run_case(options);
+  }
   if (*check) return tpd::app::check_case(options);
   if (*analyze) return tpd::app::analyze_run(analyze_options);
   if (*fit) return tpd::app::fit_series(fit_options);

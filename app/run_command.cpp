@@ -3,20 +3,27 @@
 #include "app/run_command.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/cylinder_packing.hpp"
 #include "app/bed_study_output.hpp"
+#include "coupling/checkpoint.hpp"
 #include "coupling/interrupt.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 #include "io/case_error.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/frames_reader.hpp"
 #include "io/frames_writer.hpp"
+#include "io/series_reader.hpp"
 #include "io/series_writer.hpp"
 #include "mechanics/observables.hpp"
 
@@ -111,21 +118,44 @@ int check_case(const RunOptions& options) {
 int run_case(const RunOptions& options) {
   io::Case c;
   std::optional<coupling::Scene> system;
+  const bool resuming = !options.resume_dir.empty();
+  io::CheckpointData resumed;
+  std::vector<std::string> overrides = options.overrides;
+  std::string case_file = options.case_file, case_text;
   try {
-    c = io::load_case(options.case_file, options.overrides);
+    if (resuming) {
+      // The case as the run read it (its text, file name and --set overrides), whatever the file says now.
+      resumed = io::read_checkpoint((std::filesystem::path(options.resume_dir) / "checkpoint.h5").string());
+      case_file = resumed.text("case_file");
+      case_text = resumed.text("case_text");
+      overrides.clear();
+      std::stringstream lines(resumed.text("overrides"));
+      for (std::string line; std::getline(lines, line);) overrides.push_back(line);
+    } else {
+      std::ifstream in(case_file, std::ios::binary);
+      if (!in) throw io::CaseError(case_file + ": cannot open the case file");
+      std::stringstream buffer;
+      buffer << in.rdbuf();
+      case_text = buffer.str();
+    }
+    c = io::parse_case(case_text, case_file, overrides);
     system.emplace(coupling::build_scene(c));
+    if (resuming) coupling::restore_scene(*system, resumed);
   } catch (const io::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
   }
   coupling::Scene& scene = *system;
   MechanicsSystem& s = scene.mechanics;
-  const std::filesystem::path out = options.out_dir.empty() ? std::filesystem::path("runs") / c.name : std::filesystem::path(options.out_dir);
+  const std::filesystem::path out = resuming ? std::filesystem::path(options.resume_dir)
+                                    : options.out_dir.empty() ? std::filesystem::path("runs") / c.name
+                                                              : std::filesystem::path(options.out_dir);
   std::error_code ec;
   // An earlier run's outputs are never replaced silently: only with --force, and then only those files.
   const char* outputs[] = {"summary.json", "series.csv", "frames.h5", "frames.xmf", "cycles.csv", "cycles.fit.json",
-                           "cycles.phi.fit.json", "cycles.phi_bed.fit.json", "series.fit.json"};
+                           "cycles.phi.fit.json", "cycles.phi_bed.fit.json", "series.fit.json", "checkpoint.h5"};
   for (const char* name : outputs) {
+    if (resuming) break;
     const std::filesystem::path f = out / name;
     if (!std::filesystem::exists(f, ec)) continue;
     if (!options.force) {
@@ -149,38 +179,83 @@ int run_case(const RunOptions& options) {
   coupling::install_interrupt_handler();
   const bool analysis = c.output.analysis.has_value();
   const bool packing = c.output.packing.has_value();
-  io::SeriesWriter series((out / "series.csv").string(), series_columns(scene, analysis, packing));
-  // One row per completed thermal cycle (and cycle 0 before the first), with [output.packing].
-  std::optional<io::SeriesWriter> cycles;
+  // A resumed run keeps what its files held at the checkpoint and drops what came after it.
+  const std::vector<std::int64_t> kept = resuming ? resumed.integer("run/counts") : std::vector<std::int64_t>{0, 0, 0};
+  std::optional<io::SeriesWriter> series_writer;
+  std::optional<io::SeriesWriter> cycles;  // one row per completed thermal cycle (and cycle 0), with [output.packing]
+  std::optional<io::FramesWriter> frames_writer;
   bool has_cycles = false;
   for (const auto& st : c.stages) has_cycles |= st.cycle > 0;
-  if (packing && has_cycles)
-    cycles.emplace((out / "cycles.csv").string(),
-                   std::vector<std::string>{"cycle [-]", "time [s]", "phi [-]", "phi_bed [-]", "bed_height [m]",
-                                            "core_grains [-]", "mean_temperature [K]"});
+  const std::vector<std::string> cycle_columns = {"cycle [-]", "time [s]", "phi [-]", "phi_bed [-]", "bed_height [m]",
+                                                  "core_grains [-]", "mean_temperature [K]"};
   nlohmann::json cycle_rows = nlohmann::json::array();
+  // The bed study ([output.analysis]) counts from the start of the first heat stage, or of the run.
+  analysis::HeatingStudy study(analysis ? c.output.analysis->force_distribution_times : std::vector<double>{},
+                               analysis ? c.output.analysis->bins : 2);
+  try {
+    if (resuming) {
+      series_writer.emplace((out / "series.csv").string(), series_columns(scene, analysis, packing), kept.at(0));
+      if (packing && has_cycles) {
+        const io::SeriesTable rows = io::read_series((out / "cycles.csv").string());
+        for (std::int64_t k = 0; k < kept.at(2); ++k) {
+          const auto at = static_cast<std::size_t>(k);
+          cycle_rows.push_back({{"cycle", static_cast<int>(rows.column("cycle").at(at))}, {"time", rows.column("time").at(at)},
+                                {"phi", rows.column("phi").at(at)}, {"phi_bed", rows.column("phi_bed").at(at)}});
+        }
+        cycles.emplace((out / "cycles.csv").string(), cycle_columns, kept.at(2));
+      }
+      const double origin = resumed.real("run/study_origin").at(0);
+      if (analysis && !std::isnan(origin)) {
+        // The study sees again the frames it saw before the checkpoint.
+        study.set_origin(origin);
+        for (std::int64_t k = 0; k < kept.at(1); ++k) {
+          const analysis::BedSnapshot snap = snapshot_of(io::read_frame((out / "frames.h5").string(), k));
+          study.add(snap, analysis::measure_bed(snap));
+        }
+      }
+      frames_writer.emplace((out / "frames.h5").string(), (out / "frames.xmf").string(), s, scene.thermal.has_value(),
+                            static_cast<std::size_t>(kept.at(1)));
+    } else {
+      series_writer.emplace((out / "series.csv").string(), series_columns(scene, analysis, packing));
+      if (packing && has_cycles) cycles.emplace((out / "cycles.csv").string(), cycle_columns);
+      frames_writer.emplace((out / "frames.h5").string(), (out / "frames.xmf").string(), s, coupling::wall_names(s),
+                            scene.thermal.has_value());
+    }
+  } catch (const std::exception& e) {  // files that do not fit the checkpoint
+    std::cerr << "error: " << out.string() << ": " << e.what() << '\n';
+    return 2;
+  }
+  io::SeriesWriter& series = *series_writer;
+  io::FramesWriter& frames = *frames_writer;
   auto write_cycle = [&](const coupling::Scene& sc, int cycle) {
     const analysis::CylinderPacking p = measure_cylinder_bed(sc.mechanics, *c.output.packing);
     const double T = sc.thermal ? sc.thermal->temperature.mean() : NAN;
     cycles->write({static_cast<double>(cycle), sc.mechanics.time, p.phi_core, p.phi_bed, p.bed_height, p.core_grains, T});
     cycle_rows.push_back({{"cycle", cycle}, {"time", sc.mechanics.time}, {"phi", p.phi_core}, {"phi_bed", p.phi_bed}});
   };
-  io::FramesWriter frames((out / "frames.h5").string(), (out / "frames.xmf").string(), s, coupling::wall_names(s),
-                          scene.thermal.has_value());
-  std::vector<mechanics::Vec3> wall_start;
+  std::vector<mechanics::Vec3> wall_start;  // [m] where the plane walls stood when the run began
   for (const auto& w : s.walls.planes) wall_start.push_back(w.point);
+  if (resuming) {
+    const auto& flat = resumed.real("run/wall_start");
+    for (std::size_t w = 0; w < wall_start.size(); ++w) wall_start[w] = {flat.at(3 * w), flat.at(3 * w + 1), flat.at(3 * w + 2)};
+  }
 
   const auto wall_clock_start = Clock::now();
   auto last_print = wall_clock_start;
   auto stage_clock = wall_clock_start;
   std::string stage_running;
-  // The bed study ([output.analysis]) counts from the start of the first heat stage, or of the run.
-  analysis::HeatingStudy study(analysis ? c.output.analysis->force_distribution_times : std::vector<double>{},
-                               analysis ? c.output.analysis->bins : 2);
   bool has_heat_stage = false;
   for (const auto& st : c.stages) has_heat_stage |= st.type == io::StageSpec::Type::heat;
   std::optional<double> series_f0;       // [N] <F> at the study's origin, for the series' ratio column
   double last_sample_time = -1.0, last_sample_force = 0.0;  // [s], [N]
+  double wall_before = 0.0;  // [s] wall time of the run before it was resumed
+  if (resuming) {
+    const auto& run = resumed.real("run/values");
+    series_f0 = std::isnan(run.at(0)) ? std::nullopt : std::optional<double>(run.at(0));
+    last_sample_time = run.at(1);
+    last_sample_force = run.at(2);
+    wall_before = run.at(3);
+  }
   auto measure = [&](const coupling::Scene& sc, const std::vector<mechanics::ContactRecord>& contacts) {
     const analysis::BedSnapshot snap =
         snapshot_of(sc.mechanics, contacts, sc.thermal ? sc.thermal->temperature.data() : nullptr);
@@ -271,15 +346,54 @@ int run_case(const RunOptions& options) {
                  mechanics::kinetic_energy(m));
   };
 
+  // checkpoint.h5: the whole state, at every point the stage loop offers (throttled to one per
+  // options.checkpoint_seconds of wall time inside mechanics stages, where the state alone decides).
+  long checkpoints = 0;
+  auto last_checkpoint = Clock::now();
+  observer.checkpoint = [&](const coupling::Scene& sc, const coupling::StageCursor& cursor,
+                            const std::vector<coupling::StageResult>& done, bool urgent) {
+    const auto now = Clock::now();
+    const bool mechanics_stage = cursor.mid_stage && c.stages[cursor.stage].type != io::StageSpec::Type::heat;
+    if (mechanics_stage && !urgent && std::chrono::duration<double>(now - last_checkpoint).count() < options.checkpoint_seconds)
+      return;
+    io::CheckpointData d;
+    coupling::capture_scene(sc, d);
+    coupling::capture_progress(cursor, done, d);
+    d.texts["case_file"] = case_file;
+    d.texts["case_text"] = case_text;
+    std::string joined;
+    for (const std::string& o : overrides) joined += o + "\n";
+    d.texts["overrides"] = joined;
+    std::vector<double> start;
+    for (const auto& x : wall_start) start.insert(start.end(), {x.x, x.y, x.z});
+    d.reals["run/wall_start"] = start;
+    d.reals["run/study_origin"] = {study.origin() ? *study.origin() : NAN};
+    d.reals["run/values"] = {series_f0 ? *series_f0 : NAN, last_sample_time, last_sample_force,
+                             wall_before + std::chrono::duration<double>(now - wall_clock_start).count()};
+    d.integers["run/counts"] = {static_cast<std::int64_t>(series.rows()), static_cast<std::int64_t>(frames.frames()),
+                                static_cast<std::int64_t>(cycles ? cycles->rows() : 0)};
+    io::write_checkpoint((out / "checkpoint.h5").string(), d);
+    last_checkpoint = now;
+    if (options.stop_after_checkpoints > 0 && ++checkpoints == options.stop_after_checkpoints) coupling::request_stop();
+  };
+
   std::vector<coupling::StageResult> results;
+  std::optional<coupling::StageCursor> cursor;
+  if (resuming) {
+    cursor = coupling::restore_cursor(resumed);
+    if (!options.quiet)
+      std::fprintf(stderr, "%s: resuming at t = %.6g s, stage %zu of %zu%s\n", c.name.c_str(), s.time, cursor->stage + 1,
+                   c.stages.size(), cursor->mid_stage ? " (in the middle)" : "");
+  }
   try {
-    results = coupling::run_stages(scene, c, observer);
+    results = coupling::run_stages(scene, c, observer, cursor ? &*cursor : nullptr,
+                                   resuming ? coupling::restore_results(resumed) : std::vector<coupling::StageResult>{});
   } catch (const std::runtime_error& e) {
     // A solver failure: say what failed and when; what was written so far stays.
     std::cerr << "error: " << e.what() << '\n';
     return 1;
   }
-  const double wall_seconds = std::chrono::duration<double>(Clock::now() - wall_clock_start).count();
+  const double wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - wall_clock_start).count();
   const bool interrupted = !results.empty() && results.back().ended_by == "interrupted";
 
   const auto contacts = mechanics::collect_contacts(s);
@@ -304,6 +418,7 @@ int run_case(const RunOptions& options) {
   j["contacts"] = {{"particle_pairs", counts.particle_pairs}, {"wall_contacts", counts.wall_contacts}};
   j["mean_coordination"] = counts.mean_coordination;
   j["interrupted"] = interrupted;
+  j["resumed"] = resuming;
   nlohmann::json walls = nlohmann::json::object();
   for (const auto& w : s.walls.planes)
     walls[w.name] = {{"force", vec_json(w.force)}, {"normal_force", -dot(w.force, w.normal)}, {"point", vec_json(w.point)}};
@@ -361,12 +476,13 @@ int run_case(const RunOptions& options) {
   }
   if (cycles) j["cycles"] = cycle_rows;
   j["outputs"] = {{"series", "series.csv"}, {"series_rows", series.rows()}, {"frames", "frames.h5"},
-                  {"frame_count", frames.frames()}, {"xdmf", "frames.xmf"}};
+                  {"frame_count", frames.frames()}, {"xdmf", "frames.xmf"}, {"checkpoint", "checkpoint.h5"}};
   write_json_atomically(out / "summary.json", j);
   if (!options.quiet)
     std::fprintf(stderr, "%s: %s, %.4g s simulated in %s, %llu steps; output in %s\n", c.name.c_str(),
                  interrupted ? "interrupted" : "done", s.time, format_seconds(wall_seconds).c_str(),
                  static_cast<unsigned long long>(s.steps), out.string().c_str());
+  if (interrupted) std::fprintf(stderr, "go on with: tpd run --resume %s\n", out.string().c_str());
   return interrupted ? 130 : 0;
 }
 
