@@ -1,7 +1,7 @@
 // Real signals on a real run (a forked child running `tpd run`): SIGTERM and SIGINT stop it at the next
 // check with exit code 130, summary.json saying "interrupted" and every file closed and readable; after
 // SIGKILL (no chance to clean up) frames.h5 still reads up to its last flushed frame and series.csv up
-// to its last row.
+// to its last row, and `tpd run --resume` goes on from the last checkpoint to the same end.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -32,19 +33,23 @@ std::size_t line_count(const fs::path& file) {
   return n;
 }
 
-// Starts a long settle in a child process and returns its pid once it has written `rows` series rows.
-pid_t start_run(const fs::path& out, std::size_t rows) {
+app::RunOptions settle_run(const fs::path& out, double duration) {
+  app::RunOptions o;
+  o.case_file = TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml";
+  o.out_dir = out.string();
+  o.quiet = true;
+  o.checkpoint_seconds = 0.0;  // a checkpoint at every check
+  const std::string t = std::to_string(duration);
+  o.overrides = {"stages.0.max_time=" + t, "stages.0.min_time=" + t, "output.frame_interval=0.002",
+                 "output.series_interval=0.0005"};
+  return o;
+}
+
+// Starts a settle in a child process and returns its pid once it has written `rows` series rows.
+pid_t start_run(const fs::path& out, std::size_t rows, double duration = 100.0) {
   fs::remove_all(out);
   const pid_t pid = fork();
-  if (pid == 0) {
-    app::RunOptions o;
-    o.case_file = TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml";
-    o.out_dir = out.string();
-    o.quiet = true;
-    o.overrides = {"stages.0.max_time=100", "stages.0.min_time=100", "output.frame_interval=0.002",
-                   "output.series_interval=0.0005"};
-    _exit(app::run_case(o));
-  }
+  if (pid == 0) _exit(app::run_case(settle_run(out, duration)));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
   while (line_count(out / "series.csv") < rows + 1 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -109,6 +114,45 @@ TEST_P(Sigkill, TheFilesReadUpToTheirLastFlush) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AtSeveralMoments, Sigkill, ::testing::Values(9, 14, 23, 31, 42));
+
+std::string text_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// After SIGKILL the run goes on from its last checkpoint and ends as the run that was never killed.
+TEST(Sigkill, ThenResumeEndsAsTheUninterruptedRun) {
+  const double duration = 0.03;  // [s] of settling, then the case's press stage
+  const fs::path reference = fs::temp_directory_path() / "tpd_signal_test_reference";
+  fs::remove_all(reference);
+  ASSERT_EQ(app::run_case(settle_run(reference, duration)), 0);
+  const fs::path out = fs::temp_directory_path() / "tpd_signal_test_kill_resume";
+  const pid_t pid = start_run(out, 20, duration);
+  ASSERT_EQ(kill(pid, SIGKILL), 0);
+  int by_signal = 0;
+  wait_for(pid, by_signal);
+  ASSERT_EQ(by_signal, SIGKILL);
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
+  app::RunOptions again;
+  again.resume_dir = out.string();
+  again.quiet = true;
+  again.checkpoint_seconds = 0.0;
+  ASSERT_EQ(app::run_case(again), 0);
+  EXPECT_EQ(text_of(out / "series.csv"), text_of(reference / "series.csv"));
+  const io::Frame a = io::read_frame((out / "frames.h5").string(), -1);
+  const io::Frame b = io::read_frame((reference / "frames.h5").string(), -1);
+  EXPECT_EQ(a.frame_count, b.frame_count);
+  EXPECT_EQ(a.time, b.time);
+  ASSERT_EQ(a.position.size(), b.position.size());
+  for (std::size_t i = 0; i < a.position.size(); ++i) {
+    EXPECT_EQ(a.position[i].x, b.position[i].x);
+    EXPECT_EQ(a.position[i].y, b.position[i].y);
+  }
+  fs::remove_all(out);
+  fs::remove_all(reference);
+}
 
 }  // namespace
 }  // namespace tpd::test
