@@ -97,7 +97,8 @@ def fig10(runs, out):
             with open(fit_file) as f:
                 fits = json.load(f)["fits"]
             for model, style in (("mittag-leffler", "-"), ("stretched-exponential", ":")):
-                if model in fits:
+                # a fit whose parameters the data do not determine (infinite standard errors, null in JSON) is not drawn
+                if model in fits and fits[model].get("tau_se") is not None:
                     c = fits[model]["curve"]
                     ax.plot(c["x"], c["y"], style, color=line.get_color(), lw=1,
                             label=f"  {model}: alpha {fits[model]['alpha']:.2f}, tau {fits[model]['tau']:.1f}")
