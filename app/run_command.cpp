@@ -126,6 +126,14 @@ int run_case(const RunOptions& options) {
     if (resuming) {
       // The case as the run read it (its text, file name and --set overrides), whatever the file says now.
       resumed = io::read_checkpoint((std::filesystem::path(options.resume_dir) / "checkpoint.h5").string());
+      if (std::filesystem::exists(std::filesystem::path(options.resume_dir) / "summary.json")) {
+        std::ifstream js(std::filesystem::path(options.resume_dir) / "summary.json");
+        const nlohmann::json j = nlohmann::json::parse(js, nullptr, false);
+        if (j.is_object() && j.contains("interrupted") && !j["interrupted"].get<bool>()) {
+          std::fprintf(stderr, "%s: the run has finished; nothing to resume\n", options.resume_dir.c_str());
+          return 0;
+        }
+      }
       case_file = resumed.text("case_file");
       case_text = resumed.text("case_text");
       overrides.clear();

@@ -105,6 +105,10 @@ void stop_and_resume(long n, double checkpoint_seconds, const std::string& tag) 
   again.checkpoint_seconds = checkpoint_seconds;
   ASSERT_EQ(app::run_case(again), 0);
   expect_same_run(reference(checkpoint_seconds), out);
+  // A finished run is left as it is.
+  const auto written = fs::last_write_time(out / "summary.json");
+  EXPECT_EQ(app::run_case(again), 0);
+  EXPECT_EQ(fs::last_write_time(out / "summary.json"), written);
   fs::remove_all(out);
 }
 
