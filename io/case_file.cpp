@@ -127,7 +127,8 @@ void check_macro_step(const toml::table& doc, const Case& c, const InitialPackin
   const double r_min = *std::min_element(packing.radii.begin(), packing.radii.end());
   const double dt = c.time_step_fraction *
                     mechanics::rayleigh_time(r_min, m->second.density, m->second.shear_modulus(), m->second.poisson_ratio);
-  const TomlReader reader(*doc["coupling"].as_table(), "coupling");
+  const toml::table* table = doc["coupling"].as_table();  // absent: the defaults, reported on the root
+  const TomlReader reader(table ? *table : doc, table ? "coupling" : "");
   const CouplingSpec& cp = *c.coupling;
   for (const auto& [key, value] : {std::pair{"macro_step", cp.macro_step}, std::pair{"min_step", cp.min_step}}) {
     if (value >= dt) continue;
@@ -135,7 +136,8 @@ void check_macro_step(const toml::table& doc, const Case& c, const InitialPackin
     std::ostringstream msg;
     msg << "is " << value << " s, below the mechanics time step " << dt
         << " s (contact.time_step_fraction of the smallest grain's Rayleigh time): a macro-step must hold mechanics steps";
-    reader.fail(key, msg.str());
+    if (table) reader.fail(key, msg.str());
+    reader.fail("coupling", std::string("the default ") + key + " " + msg.str());
   }
 }
 

@@ -324,6 +324,19 @@ TEST(CaseFile, MacroStepBelowTheMechanicsStep) {
   EXPECT_NO_THROW(io::load_case(file, {}));
 }
 
+// With expansion but no [coupling] table the defaults apply, and the macro-step check must not need the
+// table (found by the fuzz test under UBSan).
+TEST(CaseFile, ExpansionWithoutACouplingTable) {
+  std::ifstream in(std::string(TPD_SOURCE_DIR) + "/tests/cases/column_expansion.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  const auto from = t.find("[coupling]"), to = t.find("[[stages]]");
+  ASSERT_NE(from, std::string::npos);
+  t.erase(from, to - from);
+  EXPECT_EQ(error_of(t), "");
+}
+
 TEST(CaseFile, AnEarlierRunIsReplacedOnlyWithForce) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tpd_force_test";
   const auto frames = base_frames(dir);
