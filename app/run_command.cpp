@@ -140,11 +140,7 @@ int run_case(const RunOptions& options) {
       std::stringstream lines(resumed.text("overrides"));
       for (std::string line; std::getline(lines, line);) overrides.push_back(line);
     } else {
-      std::ifstream in(case_file, std::ios::binary);
-      if (!in) throw io::CaseError(case_file + ": cannot open the case file");
-      std::stringstream buffer;
-      buffer << in.rdbuf();
-      case_text = buffer.str();
+      case_text = io::read_case_text(case_file);
     }
     c = io::parse_case(case_text, case_file, overrides);
     system.emplace(coupling::build_scene(c));

@@ -156,6 +156,7 @@ struct InitialPacking {
 InitialPacking initial_packing(const Case& c);
 
 // Reads and checks the case; throws CaseError with file:line, key and what is allowed.
+std::string read_case_text(const std::string& file);  // throws CaseError if it cannot be read
 Case load_case(const std::string& file, const std::vector<std::string>& overrides = {});
 Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides = {});
 

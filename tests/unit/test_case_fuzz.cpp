@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/run_command.hpp"
+#include "file_support.hpp"
 #include "coupling/scene.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
@@ -31,13 +32,6 @@ std::vector<fs::path> case_files() {
       if (e.path().extension() == ".toml") out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -135,7 +129,7 @@ TEST(CaseFuzz, MutantsLoadOrAreRejectedWithAMessage) {
   std::vector<std::pair<fs::path, std::string>> sample;  // rejected mutants for the exit-code check
   for (const fs::path& file : case_files()) {
     const auto started = std::chrono::steady_clock::now();
-    const std::string text = read(file);
+    const std::string text = text_of(file);
     for (int k = 0; k < per_case; ++k) {
       const std::string mutant = mutate(text, rng);
       Outcome o = Outcome::rejected;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "app/run_command.hpp"
+#include "file_support.hpp"
 #include "coupling/interrupt.hpp"
 #include "io/frames_reader.hpp"
 
@@ -30,13 +31,6 @@ app::RunOptions small_cycling(const fs::path& out) {
   o.overrides = {"particles.count=100", "stages.0.min_time=0.02", "stages.0.max_time=0.03", "stages.1.count=2", "stages.1.max_time=300",
                  "stages.1.check_interval=100", "output.series_interval=100"};
   return o;
-}
-
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // The reference run, made once.

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/run_command.hpp"
+#include "file_support.hpp"
 #include "io/frames_reader.hpp"
 #include "io/series_reader.hpp"
 
@@ -114,13 +115,6 @@ TEST_P(Sigkill, TheFilesReadUpToTheirLastFlush) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AtSeveralMoments, Sigkill, ::testing::Values(9, 14, 23, 31, 42));
-
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // After SIGKILL the run goes on from its last checkpoint and ends as the run that was never killed.
 TEST(Sigkill, ThenResumeEndsAsTheUninterruptedRun) {
