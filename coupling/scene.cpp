@@ -1,4 +1,4 @@
-// Case -> MechanicsSystem. Contact-table rows: 0 is the particle material, 1 + w is wall w (its own
+// Case -> MechanicsSystem. Contact-table rows: 0..M-1 are the grain materials, M + w is wall w (its own
 // row so every wall can carry its own friction and material; a wall without material is rigid).
 #include "coupling/scene.hpp"
 
@@ -20,26 +20,35 @@ mechanics::ForceModel force_model(const io::Case& c) {
 mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
   using namespace mechanics;
   MechanicsSystem s(force_model(c), c.skin);
-  const Material& grain = c.materials.at(c.particles.material);
   const bool friction = s.model.friction;
+  std::vector<const Material*> grains;
+  for (const std::string& name : c.particles.materials) grains.push_back(&c.materials.at(name));
+  const std::size_t species = grains.size();
 
-  const std::size_t rows = 1 + c.walls.size();
+  const std::size_t rows = species + c.walls.size();
   std::vector<PairLaw> laws(rows * rows);
   ContactTable table(rows, std::move(laws));
-  table.at(0, 0) = combine(&grain, &grain, c.restitution, friction ? grain.friction : 0.0);
+  // Unlike materials meet with the smaller friction coefficient (as grains meet walls).
+  for (std::size_t a = 0; a < species; ++a)
+    for (std::size_t b = 0; b < species; ++b)
+      table.at(a, b) = combine(grains[a], grains[b], c.restitution,
+                               friction ? std::min(grains[a]->friction, grains[b]->friction) : 0.0);
   for (std::size_t w = 0; w < c.walls.size(); ++w) {
     const io::WallSpec& ws = c.walls[w];
     const Material* wall_material = ws.material ? &c.materials.at(*ws.material) : nullptr;
-    const double mu = friction ? ws.friction.value_or(wall_material ? std::min(grain.friction, wall_material->friction)
-                                                                    : grain.friction)
-                               : 0.0;
-    table.at(0, 1 + w) = table.at(1 + w, 0) = combine(&grain, wall_material, c.restitution, mu);
+    for (std::size_t a = 0; a < species; ++a) {
+      const Material& grain = *grains[a];
+      const double mu = friction ? ws.friction.value_or(wall_material ? std::min(grain.friction, wall_material->friction)
+                                                                      : grain.friction)
+                                 : 0.0;
+      table.at(a, species + w) = table.at(species + w, a) = combine(&grain, wall_material, c.restitution, mu);
+    }
   }
   s.laws = std::move(table);
 
   for (std::size_t w = 0; w < c.walls.size(); ++w) {
     const io::WallSpec& ws = c.walls[w];
-    const auto law_index = static_cast<std::uint16_t>(1 + w);
+    const auto law_index = static_cast<std::uint16_t>(species + w);
     if (ws.type == io::WallSpec::Type::plane) {
       PlaneWall p;
       p.name = ws.name;
@@ -71,13 +80,10 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
                           " plane walls, the case " + std::to_string(s.walls.planes.size()));
     for (std::size_t w = 0; w < s.walls.planes.size(); ++w) s.walls.planes[w].point = packing.plane_points[w];
   }
-  double r_min = packing.radii.front();
-  for (std::size_t i = 0; i < packing.positions.size(); ++i) {
-    s.particles.add(packing.positions[i], packing.radii[i], grain.density, 0);
-    r_min = std::min(r_min, packing.radii[i]);
-  }
+  for (std::size_t i = 0; i < packing.positions.size(); ++i)
+    s.particles.add(packing.positions[i], packing.radii[i], grains[packing.material[i]]->density, packing.material[i]);
   s.gravity = s.model.gravity ? c.gravity : Vec3{};
-  s.dt = c.time_step_fraction * rayleigh_time(r_min, grain.density, grain.shear_modulus(), grain.poisson_ratio);
+  s.dt = io::mechanics_time_step(c, packing);
   return s;
 }
 
@@ -89,7 +95,7 @@ Scene build_scene(const io::Case& c) {
   }
   if (has(c.effects, Effect::expansion)) {
     ExpansionState e;
-    e.beta = {c.materials.at(c.particles.material).thermal_expansion};
+    for (const std::string& name : c.particles.materials) e.beta.push_back(c.materials.at(name).thermal_expansion);
     e.spec = *c.coupling;
     scene.expansion = std::move(e);
   }

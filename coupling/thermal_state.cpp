@@ -37,13 +37,19 @@ thermal::IntegratorSpec integrator_spec(const io::ConductionSpec& cs) {
 
 ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSystem& s) {
   const io::ConductionSpec& cs = *c.conduction;
-  const mechanics::Material& grain = c.materials.at(c.particles.material);
   ThermalState th;
   const auto n = static_cast<Eigen::Index>(s.particles.size());
   th.temperature = Eigen::VectorXd::Constant(n, cs.initial_temperature);
   th.capacity.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) th.capacity[i] = s.particles.mass[static_cast<std::size_t>(i)] * grain.heat_capacity;
-  th.conductivity = {grain.conductivity};
+  std::vector<double> heat_capacity;  // [J/(kg K)] per material
+  for (const std::string& name : c.particles.materials) {
+    th.conductivity.push_back(c.materials.at(name).conductivity);
+    heat_capacity.push_back(c.materials.at(name).heat_capacity);
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    th.capacity[i] = s.particles.mass[k] * heat_capacity[s.particles.material[k]];
+  }
   const std::vector<std::string> names = wall_names(s);
   th.wall_conduction.resize(names.size());
   th.program.resize(names.size());

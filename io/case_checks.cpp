@@ -54,11 +54,7 @@ void check_walls_enclose_grains(const toml::table& doc, const Case& c, const Ini
 // cannot hold a mechanics step: the operator split would be meaningless.
 void check_macro_step(const toml::table& doc, const Case& c, const InitialPacking& packing) {
   if (packing.radii.empty()) return;
-  const auto m = c.materials.find(c.particles.material);
-  if (m == c.materials.end()) return;
-  const double r_min = *std::min_element(packing.radii.begin(), packing.radii.end());
-  const double dt = c.time_step_fraction *
-                    mechanics::rayleigh_time(r_min, m->second.density, m->second.shear_modulus(), m->second.poisson_ratio);
+  const double dt = mechanics_time_step(c, packing);
   const toml::table* table = doc["coupling"].as_table();  // absent: the defaults, reported on the root
   const TomlReader reader(table ? *table : doc, table ? "coupling" : "");
   const CouplingSpec& cp = *c.coupling;

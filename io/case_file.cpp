@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <set>
 #include <sstream>
 
 #include "io/case_checks.hpp"
 #include "io/frames_reader.hpp"
 #include "io/toml_reader.hpp"
+#include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::io {
 namespace {
@@ -156,12 +158,39 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     auto p = root.table("particles");
     if (!p) root.fail_here("missing table [particles]");
     ParticleSpec& ps = c.particles;
-    ps.material = p->string("material", std::nullopt);
-    check_material(*p, "material", ps.material);
+    if (p->has("material") == p->has("materials"))
+      p->fail_here("give either particles.material (one material) or particles.materials with particles.fractions (a mixture)");
+    if (p->has("material")) {
+      ps.materials = {p->string("material", std::nullopt)};
+      check_material(*p, "material", ps.materials.front());
+      ps.fractions = {1.0};
+      for (const char* key : {"fractions", "assign"})
+        if (p->has(key)) p->fail(key, "only with particles.materials (a mixture)");
+    } else {
+      ps.materials = p->strings("materials");
+      if (ps.materials.empty() || ps.materials.size() > 16) p->fail("materials", "expected 1 to 16 material names");
+      std::set<std::string> seen;
+      for (const std::string& m : ps.materials) {
+        check_material(*p, "materials", m);
+        if (!seen.insert(m).second) p->fail("materials", "material \"" + m + "\" is listed twice");
+      }
+      ps.fractions = p->numbers("fractions", {}, Range{0.0, 1.0, false, true});
+      if (ps.fractions.size() != ps.materials.size())
+        p->fail("fractions", "expected one number fraction per material (" + std::to_string(ps.materials.size()) + ")");
+      double sum = 0.0;
+      for (double f : ps.fractions) sum += f;
+      if (std::abs(sum - 1.0) > 1e-9) p->fail("fractions", "the number fractions must sum to 1");
+      const std::string assign = p->choice("assign", "random", {"random", "by_size"});
+      ps.assign = assign == "by_size" ? ParticleSpec::Assign::by_size : ParticleSpec::Assign::random;
+    }
     if (p->has("from_frames")) {
-      // The packing of an earlier run: every lattice and size key would be ignored, so none is allowed.
-      for (const char* key : {"lattice", "diameter", "distribution", "spread", "seed"})
+      // The packing of an earlier run: every lattice and size key would be ignored, so none is allowed
+      // (a mixture's seed excepted: the materials are drawn again, as the earlier run drew them).
+      for (const char* key : {"lattice", "diameter", "distribution", "spread"})
         if (p->has(key)) p->fail(key, "not used with particles.from_frames (the packing comes from the file)");
+      if (p->has("seed") && ps.materials.size() == 1)
+        p->fail("seed", "not used with particles.from_frames and one material (the packing comes from the file)");
+      ps.seed = static_cast<std::uint64_t>(p->integer("seed", 1, 0, std::numeric_limits<long>::max()));
       std::string path = p->string("from_frames", std::nullopt);
       if (!path.empty() && path[0] != '/') {
         const auto dir = std::filesystem::path(file).parent_path();
@@ -329,6 +358,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     if (cp.max_step < cp.min_step) t->fail("max_step", "must be >= min_step");
     cp.target_change = t->number("target_change", 0.5, positive);
     cp.force_tolerance = t->number("force_tolerance", 1e-4, positive);
+    cp.force_criterion = t->choice("force_criterion", "every_grain", {"every_grain", "mean"});
     cp.max_substeps = t->integer("max_substeps", 200000, 1, 1000000000);
     cp.local_damping = t->number("local_damping", 0.7, Range{0.0, 1.0, false, true});
     cp.relaxation_step_fraction = t->number("relaxation_step_fraction", 0.0, Range{0.0, 1.0, false, false});
@@ -461,6 +491,7 @@ InitialPacking initial_packing(const Case& c) {
     out.positions = f.position;
     out.radii = f.radius;
     out.plane_points = f.wall_point;
+    out.material = assign_materials(ps, out.radii);
     return out;
   }
   out.radii = mechanics::draw_radii(ps.radii, ps.count, ps.seed);
@@ -478,7 +509,49 @@ InitialPacking initial_packing(const Case& c) {
   if (out.positions.size() < ps.count)
     throw CaseError("only " + std::to_string(out.positions.size()) + " lattice sites fit in the region and walls, " +
                     std::to_string(ps.count) + " asked for: enlarge particles.lattice.region_max or reduce the count");
+  out.material = assign_materials(ps, out.radii);
   return out;
+}
+
+std::vector<std::uint16_t> assign_materials(const ParticleSpec& ps, const std::vector<double>& radii) {
+  const std::size_t n = radii.size();
+  std::vector<std::uint16_t> out(n, 0);
+  if (ps.materials.size() <= 1) return out;
+  // Exactly round(f_k N) grains per material, the rounding remainder to the first.
+  std::vector<std::size_t> counts(ps.fractions.size());
+  std::size_t assigned = 0;
+  for (std::size_t k = 1; k < counts.size(); ++k) {
+    counts[k] = static_cast<std::size_t>(std::llround(ps.fractions[k] * static_cast<double>(n)));
+    counts[k] = std::min(counts[k], n - assigned);
+    assigned += counts[k];
+  }
+  counts[0] = n - assigned;
+  std::vector<std::uint16_t> labels;
+  labels.reserve(n);
+  for (std::size_t k = 0; k < counts.size(); ++k) labels.insert(labels.end(), counts[k], static_cast<std::uint16_t>(k));
+  if (ps.assign == ParticleSpec::Assign::by_size) {
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return radii[a] > radii[b]; });
+    for (std::size_t rank = 0; rank < n; ++rank) out[order[rank]] = labels[rank];
+    return out;
+  }
+  // Fisher-Yates with our own index draw, so the assignment does not depend on the standard library.
+  std::mt19937_64 rng(ps.seed ^ 0x5851f42d4c957f2dULL);
+  for (std::size_t i = n; i > 1; --i) {
+    const std::size_t j = static_cast<std::size_t>(rng() % i);
+    std::swap(labels[i - 1], labels[j]);
+  }
+  return labels;
+}
+
+double mechanics_time_step(const Case& c, const InitialPacking& packing) {
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < packing.radii.size(); ++i) {
+    const mechanics::Material& m = c.materials.at(c.particles.materials.at(packing.material.at(i)));
+    dt = std::min(dt, c.time_step_fraction * mechanics::rayleigh_time(packing.radii[i], m.density, m.shear_modulus(), m.poisson_ratio));
+  }
+  return dt;
 }
 
 std::string read_case_text(const std::string& file) {

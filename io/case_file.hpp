@@ -1,6 +1,7 @@
 // A case: everything one run needs, read from a TOML file (plus --set overrides) and fully checked
 // before anything is written. cases/README.md documents every key.
 #pragma once
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -53,7 +54,13 @@ struct StageSpec {
 };
 
 struct ParticleSpec {
-  std::string material;
+  // The grains' materials: one, or a mixture whose number fractions sum to 1. A grain's material index in
+  // the run is its position in this list.
+  std::vector<std::string> materials;
+  std::vector<double> fractions;  // [-] one per material
+  // Which grain gets which material: a seeded random draw of exactly round(fraction N) grains each, or by
+  // size (the first material takes the largest grains, the last the smallest: fines).
+  enum class Assign { random, by_size } assign = Assign::random;
   std::string from_frames;  // frames.h5 of an earlier run to take positions and radii from ("" : lattice)
   long frame = -1;          // which frame of it (negative: from the end)
   std::size_t count = 0;
@@ -92,6 +99,11 @@ struct CouplingSpec {
   double min_step = 1e-3, max_step = 1e3; // [s] adaptive bounds
   double target_change = 0.5;             // [K] adaptive: wanted max_i |dT_i| per macro-step
   double force_tolerance = 1e-4;          // [-] quasi-static: unbalanced-force ratio
+  // quasi-static: which ratio (mechanics/relaxation.hpp): "every_grain" (each grain against its own weight
+  // and contact forces, so that no rattler is left floating) or "mean" (Yade's, over the bed). Measured on
+  // the paper's 2D bed (docs/accuracy.md): the mean leaves grains floating off the hot wall, 73 K max and
+  // 8 K RMS error in T, 31 % in the time to steady state, at 1/35 of the cost.
+  std::string force_criterion = "every_grain";
   long max_substeps = 200000;             // quasi-static: cap per macro-step
   double local_damping = 0.7;             // [-] quasi-static relaxation
   // > 0: relaxation substeps of this fraction of the contacts' own stability limit (at most 20 mechanics
@@ -152,8 +164,17 @@ struct InitialPacking {
   std::vector<mechanics::Vec3> positions;  // [m]
   std::vector<double> radii;               // [m]
   std::vector<mechanics::Vec3> plane_points;  // [m] from frames: where each plane wall was (empty: the case's)
+  std::vector<std::uint16_t> material;        // index into particles.materials, per grain
 };
 InitialPacking initial_packing(const Case& c);
+
+// Which material each grain gets (ParticleSpec::assign); the same for the same seed, count and radii, so a
+// case that takes its packing from an earlier run's frames gets the materials that run had.
+std::vector<std::uint16_t> assign_materials(const ParticleSpec& ps, const std::vector<double>& radii);
+
+// [s] the mechanics time step: contact.time_step_fraction of the smallest Rayleigh time over the grains
+// (each with its own material's density and shear modulus).
+double mechanics_time_step(const Case& c, const InitialPacking& packing);
 
 // Reads and checks the case; throws CaseError with file:line, key and what is allowed.
 std::string read_case_text(const std::string& file);  // throws CaseError if it cannot be read

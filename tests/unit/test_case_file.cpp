@@ -2,6 +2,7 @@
 // allowed. Also: --set overrides, and a bad case makes `tpd run` exit with 2 and write nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -130,6 +131,47 @@ TEST(CaseFile, UnknownMaterial) {
   const std::string e = error_of(replaced(base, "material = \"steel\"", "material = \"cheese\""));
   EXPECT_NE(e.find("case.toml:12:"), std::string::npos) << e;
   EXPECT_NE(e.find("known: glass, steel"), std::string::npos) << e;
+}
+
+TEST(CaseFile, MixtureDrawsExactCountsAndBySizeGivesTheFines) {
+  const std::string mixture = "materials = [\"steel\", \"glass\"]\nfractions = [0.75, 0.25]";
+  io::Case c = io::parse_case(replaced(base, "material = \"steel\"", mixture), "case.toml");
+  ASSERT_EQ(c.particles.materials, (std::vector<std::string>{"steel", "glass"}));
+  io::InitialPacking p = io::initial_packing(c);
+  EXPECT_EQ(std::count(p.material.begin(), p.material.end(), 1), 5);  // round(0.25 x 20)
+  EXPECT_EQ(io::assign_materials(c.particles, p.radii), p.material);  // the same again
+  c.particles.seed = 2;
+  EXPECT_NE(io::assign_materials(c.particles, p.radii), p.material);  // another seed, another draw
+  // by_size: the last material takes the smallest grains.
+  const std::vector<double> radii = {3.0, 1.0, 4.0, 1.5, 5.0, 9.0, 2.0, 6.0};
+  c.particles.assign = io::ParticleSpec::Assign::by_size;
+  const std::vector<std::uint16_t> m = io::assign_materials(c.particles, radii);
+  EXPECT_EQ(m, (std::vector<std::uint16_t>{0, 1, 0, 1, 0, 0, 0, 0}));  // round(0.25 x 8) = 2: radii 1.0 and 1.5
+}
+
+TEST(CaseFile, MixtureKeysAreChecked) {
+  auto with = [&](const std::string& particles) { return error_of(replaced(base, "material = \"steel\"", particles)); };
+  EXPECT_NE(with("material = \"steel\"\nmaterials = [\"steel\"]\nfractions = [1.0]").find("give either particles.material"),
+            std::string::npos);
+  EXPECT_NE(with("materials = [\"steel\", \"glass\"]\nfractions = [0.5]").find("one number fraction per material"),
+            std::string::npos);
+  EXPECT_NE(with("materials = [\"steel\", \"glass\"]\nfractions = [0.5, 0.6]").find("sum to 1"), std::string::npos);
+  EXPECT_NE(with("materials = [\"steel\", \"cheese\"]\nfractions = [0.5, 0.5]").find("known: glass, steel"), std::string::npos);
+  EXPECT_NE(with("materials = [\"steel\", \"steel\"]\nfractions = [0.5, 0.5]").find("listed twice"), std::string::npos);
+  EXPECT_NE(with("material = \"steel\"\nassign = \"by_size\"").find("only with particles.materials"), std::string::npos);
+  EXPECT_NE(with("materials = [\"steel\", \"glass\"]\nfractions = [0.5, 0.5]\nassign = \"alphabetical\"").find("by_size"),
+            std::string::npos);
+}
+
+TEST(CaseFile, MixtureTimeStepIsTheSmallestOverItsMaterials) {
+  // Glass is softer and lighter than steel: sqrt(rho / G) is 0.98 of steel's, so glass sets the step.
+  const std::string mixture = "materials = [\"steel\", \"glass\"]\nfractions = [0.5, 0.5]";
+  const io::Case mixed = io::parse_case(replaced(base, "material = \"steel\"", mixture), "case.toml");
+  const io::Case steel = io::parse_case(base, "case.toml");
+  const io::Case glass = io::parse_case(replaced(base, "material = \"steel\"", "material = \"glass\""), "case.toml");
+  const double dt_mixed = io::mechanics_time_step(mixed, io::initial_packing(mixed));
+  const double dt_glass = io::mechanics_time_step(glass, io::initial_packing(glass));
+  EXPECT_DOUBLE_EQ(dt_mixed, std::min(dt_glass, io::mechanics_time_step(steel, io::initial_packing(steel))));
 }
 
 TEST(CaseFile, InvalidToml) {
