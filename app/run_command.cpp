@@ -442,6 +442,7 @@ int run_case(const RunOptions& options) {
                      {"mechanics", cp.mechanics},
                      {"adaptive", cp.adaptive},
                      {"cvode_after_rebuild", cp.reinit_after_rebuild ? "reinit" : "carry_on"},
+                     {"force_criterion", cp.force_criterion},
                      {"macro_steps", st.macro_steps},
                      {"mechanics_substeps", st.substeps},
                      {"mean_substeps_per_macro_step", st.macro_steps ? double(st.substeps) / st.macro_steps : 0.0},

@@ -36,6 +36,7 @@ long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
   if (e.spec.mechanics == "quasi_static") {
     mechanics::RelaxOptions o;
     o.force_tolerance = e.spec.force_tolerance;
+    o.criterion = e.spec.force_criterion == "every_grain" ? mechanics::ForceCriterion::every_grain : mechanics::ForceCriterion::mean;
     o.max_substeps = static_cast<std::uint64_t>(e.spec.max_substeps);
     o.local_damping = e.spec.local_damping;
     o.contact_step_fraction = e.spec.relaxation_step_fraction;

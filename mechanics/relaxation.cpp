@@ -11,15 +11,30 @@
 
 namespace tpd::mechanics {
 
-double unbalanced_force_ratio(const MechanicsSystem& s) {
+double unbalanced_force_ratio(const MechanicsSystem& s, ForceCriterion criterion) {
   const Particles& p = s.particles;
-  double net = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) net += norm(p.force[i]);
   const std::vector<ContactRecord> contacts = collect_contacts(s);
-  double contact = 0.0;
-  for (const ContactRecord& c : contacts) contact += c.normal_force;
-  if (contacts.empty() || p.size() == 0) return net > 0.0 ? 1.0 : 0.0;
-  double u = (net / static_cast<double>(p.size())) / (contact / static_cast<double>(contacts.size()));
+  double u = 0.0;
+  if (criterion == ForceCriterion::mean) {
+    double net = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) net += norm(p.force[i]);
+    double contact = 0.0;
+    for (const ContactRecord& c : contacts) contact += c.normal_force;
+    if (contacts.empty() || p.size() == 0) return net > 0.0 ? 1.0 : 0.0;
+    u = (net / static_cast<double>(p.size())) / (contact / static_cast<double>(contacts.size()));
+  } else {
+    std::vector<double> scale(p.size(), 0.0);  // [N] m_i |g| + sum of the grain's contact forces
+    const double g = norm(s.gravity);
+    for (std::size_t i = 0; i < p.size(); ++i) scale[i] = p.mass[i] * g;
+    for (const ContactRecord& c : contacts) {
+      scale[c.i] += c.normal_force;
+      if (c.j >= 0) scale[static_cast<std::size_t>(c.j)] += c.normal_force;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double f = norm(p.force[i]);
+      if (f > 0.0) u = std::max(u, scale[i] > 0.0 ? f / scale[i] : 1.0);
+    }
+  }
   for (const PlaneWall& w : s.walls.planes)
     if (w.motion == WallMotion::load && w.load != 0.0) u = std::max(u, std::abs(w.load + dot(w.force, w.normal)) / std::abs(w.load));
   return u;
@@ -54,7 +69,7 @@ RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options) {
   while (true) {
     if (options.contact_step_fraction > 0.0)
       s.dt = std::min(options.max_step_ratio * dt, std::max(dt, options.contact_step_fraction * relaxation_time_step(s)));
-    r.unbalanced = unbalanced_force_ratio(s);
+    r.unbalanced = unbalanced_force_ratio(s, options.criterion);
     if (r.unbalanced <= options.force_tolerance) {
       r.converged = true;
       break;

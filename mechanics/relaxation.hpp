@@ -1,7 +1,10 @@
 // Quasi-static relaxation: advance with Cundall's local damping until the packing is in static
 // equilibrium, judged by the unbalanced-force ratio (Yade's unbalancedForce):
 //   U = mean_i |F_i| / mean_c |F_n,c|  (F_i: net force on grain i incl. gravity; F_n,c: contact forces)
-// plus, for load-driven walls, |load + F_wall . n| / load. Stops when U <= tolerance or at a cap.
+// or, every grain on its own, U = max_i |F_i| / (m_i |g| + sum_c |F_n,c|) over the grain's contacts
+// (a grain falling freely has U = 1, so no rattler is left floating: the mean criterion misses one that
+// weighs 1e-5 of a contact force); plus, for load-driven walls, |load + F_wall . n| / load.
+// Stops when U <= tolerance or at a cap.
 #pragma once
 #include <cstdint>
 
@@ -9,8 +12,11 @@
 
 namespace tpd::mechanics {
 
+enum class ForceCriterion { mean, every_grain };
+
 struct RelaxOptions {
   double force_tolerance = 1e-4;     // [-] on U
+  ForceCriterion criterion = ForceCriterion::mean;
   std::uint64_t max_substeps = 200000;
   double local_damping = 0.7;        // [-] Cundall alpha
   std::uint64_t check_every = 50;    // substeps between tests of U
@@ -26,7 +32,7 @@ struct RelaxResult {
   bool converged = false;
 };
 
-double unbalanced_force_ratio(const MechanicsSystem& s);
+double unbalanced_force_ratio(const MechanicsSystem& s, ForceCriterion criterion = ForceCriterion::mean);
 
 // The stability limit of velocity Verlet on the current contacts [s]: min over grains of
 // sqrt(m_eff / K_i), m_eff = m / 3.5 (a grain's translation and rotation together at a tangential
