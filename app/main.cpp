@@ -1,4 +1,4 @@
-// The `tpd` command line (CLI11): run, check, analyze, fit and bench.
+// The `tpd` command line (CLI11): run, check, analyze, fit, study and bench.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -6,6 +6,7 @@
 #include "app/analyze_command.hpp"
 #include "app/fit_command.hpp"
 #include "app/run_command.hpp"
+#include "app/study_command.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/thermal_bench.hpp"
 
@@ -42,6 +43,19 @@ int main(int argc, char** argv) {
   fit->add_option("--x", fit_options.x, "column of x (default cycle); a name matches with or without its [unit]");
   fit->add_option("--y", fit_options.y, "column of y (default phi)");
   fit->add_option("--out", fit_options.out, "JSON file (default: SERIES.fit.json)");
+
+  tpd::app::StudyOptions study_options;
+  CLI::App* study = app.add_subcommand(
+      "study", "what accuracy costs in time: tpd study CASE.toml --vary conduction.rtol=1e-4,1e-6 [--reference KEY=VALUE]");
+  study->add_option("case", study_options.case_file, "case file (TOML)")->required();
+  study->add_option("--vary", study_options.vary, "KEY=V1,V2,...: one run per value (repeatable)")->required();
+  study->add_option("--reference", study_options.reference,
+                    "KEY=VALUE of the reference run, on top of its tight defaults (conduction rtol 1e-9, ...)");
+  study->add_option("--set", study_options.overrides, "override a key in every run, the reference included");
+  study->add_option("--out", study_options.out_dir, "output folder (default: runs/<case name>_study)");
+  study->add_flag("--grid", study_options.grid, "every combination of the --vary values (default: one key at a time)");
+  study->add_flag("!--no-plot", study_options.plot, "skip study.png");
+  study->add_flag("--quiet", study_options.quiet, "no progress lines of the runs themselves");
 
   CLI::App* bench = app.add_subcommand("bench", "benchmarks: tpd bench mechanics | tpd bench thermal");
   bench->require_subcommand(1);
@@ -81,6 +95,7 @@ int main(int argc, char** argv) {
     }
     return tpd::app::run_case(options);
   }
+  if (*study) return tpd::app::run_study(study_options);
   if (*check) return tpd::app::check_case(options);
   if (*analyze) return tpd::app::analyze_run(analyze_options);
   if (*fit) return tpd::app::fit_series(fit_options);

@@ -1,0 +1,411 @@
+// `tpd study`: the case over settings against a tight reference; each run's error (run_comparison) and
+// wall time in study.csv / study.md / study.json, and error against wall time in study.png.
+#include "app/study_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "app/run_command.hpp"
+#include "app/run_comparison.hpp"
+#include "coupling/effects.hpp"
+#include "coupling/interrupt.hpp"
+#include "io/case_error.hpp"
+#include "io/case_file.hpp"
+
+namespace tpd::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Knob {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+// One run of the study: its label ("key=value, ...") and its overrides beyond the common ones.
+struct Variant {
+  std::string label;
+  std::vector<std::string> settings;
+  std::string key;  // the swept key (sweep mode), "grid" otherwise, "reference" for the reference
+  std::string value;
+};
+
+struct Row {
+  Variant variant;
+  std::string dir;
+  std::string status;  // ok, reused, failed (exit N), interrupted
+  std::optional<RunFacts> facts;
+  std::optional<RunErrors> errors;
+};
+
+Knob parse_knob(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw io::CaseError("--vary " + text + ": expected KEY=V1,V2,... (e.g. conduction.rtol=1e-4,1e-6)");
+  Knob k{text.substr(0, eq), {}};
+  std::stringstream values(text.substr(eq + 1));
+  for (std::string v; std::getline(values, v, ',');) {
+    if (v.empty()) throw io::CaseError("--vary " + text + ": an empty value");
+    k.values.push_back(v);
+  }
+  return k;
+}
+
+std::string key_of(const std::string& assignment) { return assignment.substr(0, assignment.find('=')); }
+
+std::vector<Variant> variants(const std::vector<Knob>& knobs, bool grid) {
+  std::vector<Variant> out;
+  if (!grid) {
+    for (const Knob& k : knobs)
+      for (const std::string& v : k.values) out.push_back({k.key + "=" + v, {k.key + "=" + v}, k.key, v});
+    return out;
+  }
+  out.push_back({"", {}, "grid", ""});
+  for (const Knob& k : knobs) {
+    std::vector<Variant> next;
+    for (const Variant& base : out)
+      for (const std::string& v : k.values) {
+        Variant x = base;
+        x.label += (x.label.empty() ? "" : ", ") + k.key + "=" + v;
+        x.settings.push_back(k.key + "=" + v);
+        x.value += (x.value.empty() ? "" : ",") + v;
+        next.push_back(x);
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+std::string last_component(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+
+std::string number_text(double x) {
+  std::ostringstream s;
+  s << std::setprecision(6) << x;
+  return s.str();
+}
+
+// The identity of a run: the case text and every override. A run folder whose study_run.json holds the
+// same is reused.
+nlohmann::json identity(const std::string& case_text, const std::vector<std::string>& overrides) {
+  return {{"case_text", case_text}, {"overrides", overrides}};
+}
+
+bool reusable(const fs::path& dir, const nlohmann::json& id) {
+  std::ifstream in(dir / "study_run.json");
+  if (!in || !fs::exists(dir / "summary.json")) return false;
+  try {
+    if (nlohmann::json::parse(in) != id) return false;
+    return !read_run_facts(dir.string()).interrupted;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string cell(const std::optional<double>& x) {
+  if (!x) return "";
+  std::ostringstream s;
+  s << std::setprecision(4) << *x;
+  return s.str();
+}
+
+void write_tables(const fs::path& out, const std::string& case_file, const Row& reference, const std::vector<Row>& rows) {
+  const std::string header =
+      "run,key,value,settings,status,wall_time [s],temperature_max_error [K],temperature_rms_error [K],mean_temperature_error [K],"
+      "mean_force_error [-],packing_fraction_error [-],steady_time_error [-],steady_time [s],macro_steps [-],"
+      "thermal_steps [-],mechanics_steps [-],frames_compared [-]";
+  auto csv_quote = [](const std::string& s) { return "\"" + s + "\""; };
+  {
+    std::ofstream csv(out / "study.csv.tmp");
+    csv << header << "\n";
+    auto line = [&](const std::string& name, const Row& r) {
+      csv << name << "," << csv_quote(r.variant.key) << "," << csv_quote(r.variant.value) << "," << csv_quote(r.variant.label)
+          << "," << r.status << ",";
+      if (r.facts) csv << std::setprecision(6) << r.facts->wall_time;
+      csv << ",";
+      if (r.errors)
+        csv << cell(r.errors->temperature_max) << "," << cell(r.errors->temperature_rms) << "," << cell(r.errors->mean_temperature)
+            << "," << cell(r.errors->mean_force)
+            << "," << cell(r.errors->packing_fraction) << "," << cell(r.errors->steady_time);
+      else
+        csv << ",,,,,";
+      csv << ",";
+      if (r.facts)
+        csv << cell(r.facts->steady_time) << "," << r.facts->macro_steps << "," << r.facts->thermal_steps << ","
+            << r.facts->mechanics_steps;
+      else
+        csv << ",,,";
+      csv << "," << (r.errors ? std::to_string(r.errors->frames_compared) : "") << "\n";
+    };
+    line("reference", reference);
+    for (std::size_t i = 0; i < rows.size(); ++i) line(fs::path(rows[i].dir).filename().string(), rows[i]);
+  }
+  fs::rename(out / "study.csv.tmp", out / "study.csv");
+
+  std::ofstream md(out / "study.md.tmp");
+  md << "# Study of " << case_file << "\n\nReference: " << reference.variant.label << " ("
+     << (reference.facts ? number_text(reference.facts->wall_time) + " s" : reference.status) << ")\n\n"
+     << "| settings | status | wall [s] | max dT [K] | RMS dT [K] | <T> [K] | <F> rel. | phi abs. | t_steady rel. | t_steady [s] | macro-steps | thermal steps |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows) {
+    md << "| " << r.variant.label << " | " << r.status << " | " << (r.facts ? number_text(r.facts->wall_time) : "") << " | ";
+    if (r.errors)
+      md << cell(r.errors->temperature_max) << " | " << cell(r.errors->temperature_rms) << " | "
+         << cell(r.errors->mean_temperature) << " | " << cell(r.errors->mean_force)
+         << " | " << cell(r.errors->packing_fraction) << " | " << cell(r.errors->steady_time) << " | ";
+    else
+      md << " | | | | | | ";
+    if (r.facts)
+      md << cell(r.facts->steady_time) << " | " << r.facts->macro_steps << " | " << r.facts->thermal_steps << " |\n";
+    else
+      md << " | | |\n";
+  }
+  // Observed orders: for each swept numeric key, the log-log slope of the error against the value
+  // between neighbouring values (error ~ value^p).
+  const std::vector<std::pair<std::string, std::optional<double> RunErrors::*>> measures = {
+      {"max dT", &RunErrors::temperature_max}, {"RMS dT", &RunErrors::temperature_rms},
+      {"<T>", &RunErrors::mean_temperature}, {"<F>", &RunErrors::mean_force}};
+  std::vector<std::string> keys;
+  for (const Row& r : rows)
+    if (r.variant.key != "grid" && std::find(keys.begin(), keys.end(), r.variant.key) == keys.end()) keys.push_back(r.variant.key);
+  bool header_written = false;
+  for (const std::string& key : keys) {
+    std::vector<std::pair<double, const Row*>> points;
+    for (const Row& r : rows) {
+      if (r.variant.key != key || !r.errors) continue;
+      char* end = nullptr;
+      const double v = std::strtod(r.variant.value.c_str(), &end);
+      if (end != r.variant.value.c_str() && *end == '\0' && v > 0.0) points.push_back({v, &r});
+    }
+    if (points.size() < 2) continue;
+    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (!header_written) {
+      md << "\nObserved orders p (error ~ value^p) between neighbouring values:\n\n| key | values | max dT | RMS dT | <T> | <F> |\n|---|---|---|---|---|---|\n";
+      header_written = true;
+    }
+    for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+      md << "| " << key << " | " << number_text(points[k].first) << " -> " << number_text(points[k + 1].first) << " |";
+      for (const auto& [name, field] : measures) {
+        const std::optional<double>& a = (*points[k].second->errors).*field;
+        const std::optional<double>& b = (*points[k + 1].second->errors).*field;
+        md << " ";
+        if (a && b && *a > 0.0 && *b > 0.0)
+          md << std::fixed << std::setprecision(2) << std::log(*b / *a) / std::log(points[k + 1].first / points[k].first)
+             << std::defaultfloat;
+        md << " |";
+      }
+      md << "\n";
+    }
+  }
+  md.close();
+  fs::rename(out / "study.md.tmp", out / "study.md");
+
+  nlohmann::json js;
+  js["case_file"] = case_file;
+  auto row_json = [](const Row& r) {
+    nlohmann::json j{{"settings", r.variant.settings}, {"label", r.variant.label}, {"key", r.variant.key},
+                     {"value", r.variant.value}, {"status", r.status}, {"dir", r.dir}};
+    if (r.facts)
+      j["facts"] = {{"wall_time", r.facts->wall_time}, {"simulated_time", r.facts->simulated_time},
+                    {"steady_time", r.facts->steady_time ? nlohmann::json(*r.facts->steady_time) : nlohmann::json()},
+                    {"macro_steps", r.facts->macro_steps}, {"thermal_steps", r.facts->thermal_steps},
+                    {"mechanics_steps", r.facts->mechanics_steps}};
+    if (r.errors) {
+      auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
+      j["errors"] = {{"frames_compared", r.errors->frames_compared}, {"temperature_max", opt(r.errors->temperature_max)},
+                     {"temperature_rms", opt(r.errors->temperature_rms)}, {"mean_temperature", opt(r.errors->mean_temperature)}, {"mean_force", opt(r.errors->mean_force)},
+                     {"packing_fraction", opt(r.errors->packing_fraction)}, {"steady_time", opt(r.errors->steady_time)}};
+    }
+    return j;
+  };
+  js["reference"] = row_json(reference);
+  js["runs"] = nlohmann::json::array();
+  for (const Row& r : rows) js["runs"].push_back(row_json(r));
+  std::ofstream(out / "study.json.tmp") << js.dump(1) << "\n";
+  fs::rename(out / "study.json.tmp", out / "study.json");
+}
+
+}  // namespace
+
+std::vector<std::string> default_reference(const std::string& case_file, const std::vector<std::string>& overrides,
+                                           const std::vector<std::string>& vary) {
+  const io::Case c = io::load_case(case_file, overrides);
+  std::vector<std::string> out;
+  if (coupling::has(c.effects, coupling::Effect::conduction))
+    out = {"conduction.integrator=\"cvode\"", "conduction.rtol=1e-9", "conduction.atol=1e-9"};
+  if (c.coupling) {
+    if (c.coupling->adaptive)
+      out.push_back("coupling.target_change=" + number_text(c.coupling->target_change / 4.0));
+    else
+      out.push_back("coupling.macro_step=" + number_text(c.coupling->macro_step / 4.0));
+    out.push_back("coupling.force_tolerance=" + number_text(c.coupling->force_tolerance / 10.0));
+  }
+  static const std::map<std::string, double> tightening = {
+      {"rtol", 0.1}, {"atol", 0.1}, {"target_change", 0.25}, {"macro_step", 0.25}, {"max_step", 0.25},
+      {"force_tolerance", 0.25}, {"time_step_fraction", 0.25}, {"euler_fraction", 0.25}};
+  for (const std::string& v : vary) {
+    const Knob k = parse_knob(v);
+    const auto t = tightening.find(last_component(k.key));
+    if (t == tightening.end()) continue;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const std::string& value : k.values) {
+      char* end = nullptr;
+      const double x = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0') throw io::CaseError("--vary " + v + ": \"" + value + "\" is not a number");
+      smallest = std::min(smallest, x);
+    }
+    const double tight = smallest * t->second;
+    const auto existing = std::find_if(out.begin(), out.end(), [&](const std::string& s) { return key_of(s) == k.key; });
+    if (existing == out.end()) {
+      out.push_back(k.key + "=" + number_text(tight));
+    } else if (tight < std::strtod(existing->substr(existing->find('=') + 1).c_str(), nullptr)) {
+      *existing = k.key + "=" + number_text(tight);
+    }
+  }
+  return out;
+}
+
+int run_study(const StudyOptions& options) {
+  Row reference;
+  std::vector<Row> rows;
+  fs::path out;
+  std::string case_text;
+  try {
+    if (options.vary.empty()) throw io::CaseError("tpd study: give at least one --vary KEY=V1,V2,...");
+    std::vector<Knob> knobs;
+    for (const std::string& v : options.vary) knobs.push_back(parse_knob(v));
+    for (const std::string& r : options.reference)
+      if (r.find('=') == std::string::npos || r.front() == '=') throw io::CaseError("--reference " + r + ": expected KEY=VALUE");
+    case_text = io::read_case_text(options.case_file);
+    const io::Case c = io::load_case(options.case_file, options.overrides);
+    out = options.out_dir.empty() ? fs::path("runs") / (c.name + "_study") : fs::path(options.out_dir);
+
+    // The reference: the defaults, then every --reference on top.
+    std::vector<std::string> ref_settings = default_reference(options.case_file, options.overrides, options.vary);
+    for (const std::string& r : options.reference) {
+      const auto same = std::find_if(ref_settings.begin(), ref_settings.end(), [&](const std::string& s) { return key_of(s) == key_of(r); });
+      if (same != ref_settings.end()) *same = r;
+      else ref_settings.push_back(r);
+    }
+    std::string ref_label;
+    for (const std::string& s : ref_settings) ref_label += (ref_label.empty() ? "" : ", ") + s;
+    reference.variant = {ref_label, ref_settings, "reference", ""};
+    reference.dir = (out / "reference").string();
+    for (const Variant& v : variants(knobs, options.grid)) {
+      Row r;
+      r.variant = v;
+      r.dir = (out / ("run_" + std::string(rows.size() < 9 ? "0" : "") + std::to_string(rows.size() + 1))).string();
+      rows.push_back(r);
+    }
+    // Every setting is checked before anything runs.
+    auto all_overrides = [&](const Variant& v) {
+      std::vector<std::string> o = options.overrides;
+      o.insert(o.end(), v.settings.begin(), v.settings.end());
+      return o;
+    };
+    io::load_case(options.case_file, all_overrides(reference.variant));
+    for (const Row& r : rows) io::load_case(options.case_file, all_overrides(r.variant));
+    fs::create_directories(out);
+
+    std::size_t done = 0;
+    const std::size_t total = rows.size() + 1;
+    auto run_one = [&](Row& r) -> int {
+      ++done;
+      const std::vector<std::string> o = all_overrides(r.variant);
+      const nlohmann::json id = identity(case_text, o);
+      std::cerr << "study: [" << done << "/" << total << "] " << (r.variant.label.empty() ? "as in the case" : r.variant.label)
+                << std::flush;
+      if (reusable(r.dir, id)) {
+        r.status = "reused";
+        r.facts = read_run_facts(r.dir);
+        std::cerr << ": reused (" << number_text(r.facts->wall_time) << " s)\n";
+        return 0;
+      }
+      std::cerr << "\n";
+      RunOptions ro;
+      ro.case_file = options.case_file;
+      ro.out_dir = r.dir;
+      ro.overrides = o;
+      ro.force = true;
+      ro.quiet = options.quiet;
+      fs::remove(fs::path(r.dir) / "study_run.json");
+      const int code = run_case(ro);
+      if (code == 130) {
+        r.status = "interrupted";
+        return code;
+      }
+      if (code != 0) {
+        r.status = "failed (exit " + std::to_string(code) + ")";
+        return code;
+      }
+      std::ofstream(fs::path(r.dir) / "study_run.json") << id.dump() << "\n";
+      r.status = "ok";
+      r.facts = read_run_facts(r.dir);
+      std::cerr << "study:   " << number_text(r.facts->wall_time) << " s wall\n";
+      return 0;
+    };
+
+    int code = run_one(reference);
+    if (code != 0) {
+      std::cerr << "tpd study: the reference run " << reference.status << "; nothing to compare with\n";
+      write_tables(out, options.case_file, reference, rows);
+      return code == 130 ? 130 : 1;
+    }
+    bool failures = false;
+    for (Row& r : rows) {
+      code = run_one(r);
+      if (code == 130) break;
+      if (code != 0) {
+        failures = true;
+        continue;
+      }
+      try {
+        r.errors = compare_runs(r.dir, reference.dir);
+      } catch (const io::CaseError& e) {
+        r.status = std::string("not comparable: ") + e.what();
+        failures = true;
+        continue;
+      }
+      std::cerr << "study:   max |T - T_ref| " << cell(r.errors->temperature_max) << " K, <T> "
+                << cell(r.errors->mean_temperature) << " K, <F> " << cell(r.errors->mean_force)
+                << ", phi " << cell(r.errors->packing_fraction) << "\n";
+    }
+    write_tables(out, options.case_file, reference, rows);
+    if (code == 130) {
+      std::cerr << "tpd study: interrupted; " << out.string() << "/study.csv holds the runs that finished\n";
+      return 130;
+    }
+    if (options.plot) {
+      const std::string script = std::string(TPD_SCRIPTS_DIR) + "/plot_study.py";
+      // Debian's python3 (python3-matplotlib, scripts/setup.sh) before whatever python3 the PATH finds first.
+      const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+      const std::string command = python + " '" + script + "' '" + (out / "study.csv").string() + "' '" +
+                                  (out / "study.png").string() + "'";
+      if (std::system(command.c_str()) != 0)
+        std::cerr << "tpd study: could not draw study.png (python3 with matplotlib needed); the tables are written. "
+                  << "Draw it with: " << command << "\n";
+    }
+    std::cout << "study: " << rows.size() << " runs against the reference (" << ref_label << ")\n"
+              << "tables: " << (out / "study.md").string() << ", " << (out / "study.csv").string() << "\n";
+    std::ifstream md(out / "study.md");
+    std::cout << md.rdbuf();
+    return failures ? 1 : 0;
+  } catch (const io::CaseError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace tpd::app
