@@ -471,7 +471,8 @@ int run_case(const RunOptions& options) {
                     {"solver", {{"steps", st.steps}, {"rhs_evaluations", st.rhs_evaluations},
                                 {"linear_setups", st.linear_setups}, {"linear_iterations", st.linear_iterations},
                                 {"error_test_failures", st.error_test_failures},
-                                {"nonlinear_failures", st.nonlinear_failures}, {"restarts", st.restarts}}}};
+                                {"nonlinear_failures", st.nonlinear_failures}, {"restarts", st.restarts},
+                                {"failed_carry_ons", st.failed_carry_ons}}}};
   }
   if (analysis && study.origin()) {
     j["analysis"] = study_json(study.result(), *study.origin());

@@ -46,8 +46,14 @@ long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
     e.stats.max_unbalanced = std::max(e.stats.max_unbalanced, r.unbalanced);
   } else {
     const double time = s.time;
-    const auto n = static_cast<std::uint64_t>(std::max(1.0, std::round(h / s.dt)));
+    // Exactly h of real time: n steps of h / n <= dt (rounding n instead would let the grains' clock drift
+    // from the stage's by up to dt / 2 per macro-step, so runs with other macro-steps would compare states
+    // at other times).
+    const auto n = static_cast<std::uint64_t>(std::max(1.0, std::ceil(h / s.dt * (1.0 - 1e-12))));
+    const double dt = s.dt;
+    s.dt = h / static_cast<double>(n);
     mechanics::advance(s, n);
+    s.dt = dt;
     s.time = time;  // the stage loop owns the clock
     substeps = static_cast<long>(n);
   }

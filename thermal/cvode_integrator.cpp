@@ -33,6 +33,7 @@ class CvodeIntegrator : public ThermalIntegrator {
   IntegratorStats stats() const override {
     IntegratorStats s = finished_;
     if (mem_) add_current(s);
+    s.failed_carry_ons = failed_carry_ons_;
     return s;
   }
 
@@ -56,6 +57,8 @@ class CvodeIntegrator : public ThermalIntegrator {
       if (!carry_on) throw;
       // The history did not fit the new graph (a large change): start afresh from t0 and try again.
       error_.clear();
+      cvode_message_.clear();
+      ++failed_carry_ons_;
       initialise(op, t0, T);
       integrate_to(t0, t1);
     }
@@ -77,6 +80,8 @@ class CvodeIntegrator : public ThermalIntegrator {
       const int flag = CVode(mem_.get(), t1, y_.get(), &t, CV_NORMAL);
       if (flag < 0 && !error_.empty())
         throw std::runtime_error("CVODE: CVode failed at t = " + std::to_string(t) + " s: " + error_);
+      if (flag < 0 && !cvode_message_.empty())
+        throw std::runtime_error("CVODE: CVode failed at t = " + std::to_string(t) + " s: " + cvode_message_);
       check(flag, "CVode", t);
       if (flag == CV_TSTOP_RETURN) break;
     }
@@ -148,6 +153,9 @@ class CvodeIntegrator : public ThermalIntegrator {
     check(CVodeSStolerances(m, spec_.rtol, spec_.atol), "CVodeSStolerances", t0);
     check(CVodeSetUserData(m, this), "CVodeSetUserData", t0);
     check(CVodeSetMaxNumSteps(m, 1000000), "CVodeSetMaxNumSteps", t0);
+    // CVODE's own messages go into the exception a failure throws (or are dropped when a carry-on is
+    // redone from a fresh start), not to stderr.
+    check(CVodeSetErrHandlerFn(m, &CvodeIntegrator::on_cvode_error, this), "CVodeSetErrHandlerFn", t0);
     switch (resolved_) {
       case LinearSolverKind::klu: {
         const auto nnz = static_cast<sunindextype>(op.laplacian().nonZeros());
@@ -282,6 +290,13 @@ class CvodeIntegrator : public ThermalIntegrator {
   double t_ = 0.0;
   bool needs_init_ = true;
   std::string error_;
+  std::string cvode_message_;  // the last message of CVODE's error handler
+  long failed_carry_ons_ = 0;
+
+  static void on_cvode_error(int, const char* module, const char* function, char* message, void* user_data) {
+    auto* me = static_cast<CvodeIntegrator*>(user_data);
+    me->cvode_message_ = std::string(module) + "." + function + ": " + message;
+  }
 };
 
 }  // namespace

@@ -37,6 +37,7 @@ struct IntegratorStats {
   long error_test_failures = 0;
   long nonlinear_failures = 0;
   long restarts = 0;             // (re)initialisations after the operator or state changed
+  long failed_carry_ons = 0;     // CVODE: steps on a new graph with the old history that failed and were redone afresh
 };
 
 class ThermalIntegrator {

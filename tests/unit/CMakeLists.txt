@@ -29,3 +29,16 @@ tpd_test(test_cycling_3d sanitize)
 tpd_test(test_case_fuzz sanitize)
 tpd_test(test_signals sanitize)
 tpd_test(test_resume sanitize)
+tpd_test(test_study sanitize)
+
+# The hard cases of cases/hard/: one ctest entry per case (so ctest -j runs them side by side), in the
+# Release run only (three runs each: 20-70 s per case in Release, too long under the sanitizers).
+add_executable(test_hard_cases test_hard_cases.cpp)
+target_link_libraries(test_hard_cases PRIVATE tpd_app tpd_coupling tpd_thermal GTest::gtest_main)
+target_include_directories(test_hard_cases PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_hard_cases PRIVATE TPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(hard_case polydisperse_2d mixture_2d fines_2d dT1000_2d heavy_load_2d wall_step_2d contact_churn_2d)
+  add_test(NAME test_hard_cases.${hard_case} COMMAND test_hard_cases --gtest_filter=Cases/HardCases.*/${hard_case})
+  set_tests_properties(test_hard_cases.${hard_case} PROPERTIES LABELS "hard")
+endforeach()
+
