@@ -7,6 +7,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402,F401
 
 MEASURES = [
     ("temperature_max_error [K]", "max |T - T_ref| [K]"),
@@ -40,19 +41,25 @@ def main():
     cols = min(3, len(measures))
     nrows = (len(measures) + cols - 1) // cols
     fig, axes = plt.subplots(nrows, cols, figsize=(4.6 * cols, 3.8 * nrows), squeeze=False)
+    # A line per varied key; in a --grid study a line per combination of the other keys, its points the
+    # first key's values.
+    def line_of(r):
+        if r["key"] != "grid":
+            return r["key"], r["value"]
+        parts = [p.strip() for p in r["settings"].split(", ")]
+        return ", ".join(parts[1:]) or "grid", parts[0].split("=", 1)[-1]
     keys = []
     for r in runs:
-        if r["key"] not in keys:
-            keys.append(r["key"])
+        if line_of(r)[0] not in keys:
+            keys.append(line_of(r)[0])
     for ax, (column, label) in zip(axes.flat, measures):
         for key in keys:
-            pts = [(number(r["wall_time [s]"]), number(r[column]), r["value"]) for r in runs if r["key"] == key]
-            pts = [(t, e, v) for t, e, v in pts if e is not None]
+            pts = [(number(r["wall_time [s]"]), number(r[column]), line_of(r)[1]) for r in runs if line_of(r)[0] == key]
+            pts = [(t, e, v) for t, e, v in pts if e is not None and e > 0]  # an error of 0 has no place on a log axis
             if not pts:
                 continue
-            floor = min([e for _, e, _ in pts if e > 0] or [1e-16]) * 0.1
             xs = [t for t, _, _ in pts]
-            ys = [max(e, floor) for _, e, _ in pts]
+            ys = [e for _, e, _ in pts]
             ax.plot(xs, ys, "o-", label=key)
             for x, y, v in zip(xs, ys, [v for _, _, v in pts]):
                 ax.annotate(v, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
@@ -60,6 +67,12 @@ def main():
             ax.axvline(number(reference["wall_time [s]"]), color="grey", lw=0.8, ls="--")
         ax.set_xscale("log")
         ax.set_yscale("log")
+        # Labels at 1, 2 and 5 times the powers of ten: a study often spans less than a decade.
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_minor_locator(matplotlib.ticker.LogLocator(subs=[2.0, 5.0]))
+            axis.set_minor_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+            axis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+        ax.tick_params(axis="both", which="both", labelsize=7)
         ax.set_xlabel("wall time [s]")
         ax.set_ylabel(label)
         ax.grid(True, which="both", lw=0.3)
@@ -67,7 +80,7 @@ def main():
         ax.set_visible(False)
     axes.flat[0].legend(fontsize=7)
     title = sys.argv[3] if len(sys.argv) > 3 else sys.argv[1]
-    fig.suptitle(f"{title} (dashed: the reference's wall time)", fontsize=9)
+    fig.suptitle(f"{title} (dashed: the reference's wall time; errors of 0 not drawn)", fontsize=9)
     fig.tight_layout()
     fig.savefig(sys.argv[2], dpi=130)
     print(f"figure: {sys.argv[2]}")
