@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -105,6 +106,13 @@ int check_case(const RunOptions& options) {
     std::cout << options.case_file << ": ok\n  case " << c.name << ", " << c.dimension << "D, effects: " << effects
               << "\n  " << s.particles.size() << " particles, " << s.walls.count() << " walls, " << c.stages.size()
               << " stages, dt = " << s.dt << " s\n";
+    if (c.particles.materials.size() > 1) {
+      std::cout << "  materials:";
+      for (std::size_t m = 0; m < c.particles.materials.size(); ++m)
+        std::cout << (m ? "," : "") << " " << c.particles.materials[m] << " "
+                  << std::count(s.particles.material.begin(), s.particles.material.end(), m);
+      std::cout << " grains\n";
+    }
     if (scene.thermal)
       std::cout << "  conduction: " << scene.thermal->integrator->describe() << ", "
                 << scene.thermal->make_operator(s, s.time).network().edges.size() << " conducting contacts now\n";
