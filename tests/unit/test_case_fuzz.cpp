@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> case_files() {
   std::vector<fs::path> out;
-  for (const char* dir : {"cases", "cases/paper2007", "tests/cases"})
+  for (const char* dir : {"cases", "cases/paper2007", "cases/accuracy", "cases/hard", "tests/cases"})
     for (const auto& e : fs::directory_iterator(fs::path(TPD_SOURCE_DIR) / dir))
       if (e.path().extension() == ".toml") out.push_back(e.path());
   std::sort(out.begin(), out.end());
@@ -124,12 +124,13 @@ Outcome load(const std::string& text, const fs::path& as) {
 
 TEST(CaseFuzz, MutantsLoadOrAreRejectedWithAMessage) {
   std::mt19937_64 rng(20071);
-  const int per_case = 250;
   long accepted = 0, rejected = 0;
   std::vector<std::pair<fs::path, std::string>> sample;  // rejected mutants for the exit-code check
   for (const fs::path& file : case_files()) {
     const auto started = std::chrono::steady_clock::now();
     const std::string text = text_of(file);
+    // The hard cases build slower scenes (fine lattices, mixtures): fewer mutants each.
+    const int per_case = file.parent_path().filename() == "hard" ? 50 : 250;
     for (int k = 0; k < per_case; ++k) {
       const std::string mutant = mutate(text, rng);
       Outcome o = Outcome::rejected;
