@@ -128,7 +128,7 @@ void mixture_has_half_of_each_and_its_conductivity_ratio(const fs::path&) {
   const io::Case c = io::load_case(case_path("mixture_2d"));
   ASSERT_EQ(c.particles.materials.size(), 2u);
   const io::InitialPacking p = io::initial_packing(c);
-  EXPECT_EQ(std::count(p.material.begin(), p.material.end(), 1), 35);
+  EXPECT_EQ(std::count(p.material.begin(), p.material.end(), 1), 25);
   EXPECT_NEAR(c.materials.at("steel").conductivity / c.materials.at("glass").conductivity, 13.4, 0.1);
   // The scene gives each grain its material's density and heat capacity.
   const coupling::Scene scene = coupling::build_scene(c);
