@@ -60,9 +60,9 @@ def main():
                 continue
             xs = [t for t, _, _ in pts]
             ys = [e for _, e, _ in pts]
-            ax.plot(xs, ys, "o-", label=key)
+            ax.plot(xs, ys, "o-", label=key.replace('"', ""))
             for x, y, v in zip(xs, ys, [v for _, _, v in pts]):
-                ax.annotate(v, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
+                ax.annotate(v.replace('"', ""), (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
         if reference is not None and number(reference["wall_time [s]"]) is not None:
             ax.axvline(number(reference["wall_time [s]"]), color="grey", lw=0.8, ls="--")
         ax.set_xscale("log")
