@@ -52,6 +52,16 @@ void check_walls_enclose_grains(const toml::table& doc, const Case& c, const Ini
 
 // A macro-step shorter than the mechanics step [s] (a fraction of the Rayleigh time of the smallest grain)
 // cannot hold a mechanics step: the operator split would be meaningless.
+void check_time_step(const toml::table& doc, const Case& c, const InitialPacking& packing) {
+  if (!c.time_step || packing.radii.empty()) return;
+  const double limit = 0.5 * smallest_rayleigh_time(c, packing);
+  if (*c.time_step <= limit) return;
+  std::ostringstream msg;
+  msg << "is " << *c.time_step << " s, above half the smallest grain's Rayleigh time (" << limit
+      << " s): the explicit mechanics would be unstable; use at most that";
+  TomlReader(*doc["contact"].as_table(), "contact").fail("time_step", msg.str());
+}
+
 void check_macro_step(const toml::table& doc, const Case& c, const InitialPacking& packing) {
   if (packing.radii.empty()) return;
   const double dt = mechanics_time_step(c, packing);
@@ -63,7 +73,7 @@ void check_macro_step(const toml::table& doc, const Case& c, const InitialPackin
     if (std::string(key) == "min_step" && !cp.adaptive) continue;
     std::ostringstream msg;
     msg << "is " << value << " s, below the mechanics time step " << dt
-        << " s (contact.time_step_fraction of the smallest grain's Rayleigh time): a macro-step must hold mechanics steps";
+        << " s (contact.time_step, or time_step_fraction of the smallest grain's Rayleigh time): a macro-step must hold mechanics steps";
     if (table) reader.fail(key, msg.str());
     reader.fail("coupling", std::string("the default ") + key + " " + msg.str());
   }

@@ -10,6 +10,8 @@
 namespace tpd::io {
 
 void check_walls_enclose_grains(const toml::table& doc, const Case& c, const InitialPacking& packing);
+// contact.time_step, when set, is at most half the smallest Rayleigh time (as time_step_fraction <= 0.5).
+void check_time_step(const toml::table& doc, const Case& c, const InitialPacking& packing);
 void check_macro_step(const toml::table& doc, const Case& c, const InitialPacking& packing);
 
 }  // namespace tpd::io

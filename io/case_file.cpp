@@ -133,7 +133,10 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   }
   if (auto t = section_for("contact", contact, "contact")) {
     c.restitution = t->number("restitution", 0.5, Range{0.0, 1.0, true, false});
+    if (t->has("time_step") && t->has("time_step_fraction"))
+      t->fail("time_step", "give either time_step [s] or time_step_fraction [-] of the Rayleigh time, not both");
     c.time_step_fraction = t->number("time_step_fraction", 0.15, Range{0.0, 0.5, true, false});
+    if (t->has("time_step")) c.time_step = t->number("time_step", std::nullopt, Range{0.0, 1.0, true, false});
     c.skin = t->number("skin", 0.0, non_negative);  // 0: a tenth of the mean diameter (set below)
     t->finish();
   }
@@ -441,6 +444,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     TomlReader(*doc["particles"].as_table(), "particles").fail("count", e.what());
   }
   check_walls_enclose_grains(doc, c, packing);
+  check_time_step(doc, c, packing);
   if (c.coupling) check_macro_step(doc, c, packing);
   if (c.stages.empty()) root.fail_here("no [[stages]]: a case needs at least one stage (type \"settle\" or \"run\")");
 

@@ -149,6 +149,7 @@ struct Case {
   std::vector<WallSpec> walls;
   double restitution = 0.5;         // [-]
   double time_step_fraction = 0.15; // [-] of the Rayleigh time
+  std::optional<double> time_step;  // [s] set directly instead (at most half the smallest Rayleigh time)
   double skin = 0.0;                // [m] neighbour-list skin
   std::vector<StageSpec> stages;
   std::optional<ConductionSpec> conduction;  // present exactly when the effect is on
@@ -172,9 +173,11 @@ InitialPacking initial_packing(const Case& c);
 // case that takes its packing from an earlier run's frames gets the materials that run had.
 std::vector<std::uint16_t> assign_materials(const ParticleSpec& ps, const std::vector<double>& radii);
 
-// [s] the mechanics time step: contact.time_step_fraction of the smallest Rayleigh time over the grains
-// (each with its own material's density and shear modulus).
+// [s] the mechanics time step: contact.time_step if set, else contact.time_step_fraction of the smallest
+// Rayleigh time over the grains (each with its own material's density and shear modulus).
 double mechanics_time_step(const Case& c, const InitialPacking& packing);
+// [s] the smallest Rayleigh time over the grains.
+double smallest_rayleigh_time(const Case& c, const InitialPacking& packing);
 
 // Reads and checks the case; throws CaseError with file:line, key and what is allowed.
 std::string read_case_text(const std::string& file);  // throws CaseError if it cannot be read

@@ -1,6 +1,6 @@
 // The packing a case describes: an earlier run's frame or seeded lattice sites and radii; which material
 // each grain gets (a seeded draw of exactly round(f N) each, or by size); and the mechanics time step,
-// dt = time_step_fraction x min_i pi r_i sqrt(rho_i / G_i) / (0.1631 nu_i + 0.8766).
+// dt = contact.time_step, or time_step_fraction x min_i pi r_i sqrt(rho_i / G_i) / (0.1631 nu_i + 0.8766).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -77,13 +77,18 @@ std::vector<std::uint16_t> assign_materials(const ParticleSpec& ps, const std::v
   return labels;
 }
 
-double mechanics_time_step(const Case& c, const InitialPacking& packing) {
-  double dt = std::numeric_limits<double>::infinity();
+double smallest_rayleigh_time(const Case& c, const InitialPacking& packing) {
+  double t = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < packing.radii.size(); ++i) {
     const mechanics::Material& m = c.materials.at(c.particles.materials.at(packing.material.at(i)));
-    dt = std::min(dt, c.time_step_fraction * mechanics::rayleigh_time(packing.radii[i], m.density, m.shear_modulus(), m.poisson_ratio));
+    t = std::min(t, mechanics::rayleigh_time(packing.radii[i], m.density, m.shear_modulus(), m.poisson_ratio));
   }
-  return dt;
+  return t;
+}
+
+double mechanics_time_step(const Case& c, const InitialPacking& packing) {
+  if (c.time_step) return *c.time_step;
+  return c.time_step_fraction * smallest_rayleigh_time(c, packing);
 }
 
 }  // namespace tpd::io

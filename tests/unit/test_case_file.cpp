@@ -174,6 +174,20 @@ TEST(CaseFile, MixtureTimeStepIsTheSmallestOverItsMaterials) {
   EXPECT_DOUBLE_EQ(dt_mixed, std::min(dt_glass, io::mechanics_time_step(steel, io::initial_packing(steel))));
 }
 
+TEST(CaseFile, TimeStepSetDirectlyIsCheckedAgainstTheRayleighTime) {
+  // Steel, d = 3 mm: the Rayleigh time is about 1.6e-6 s, so 1e-7 s is allowed and 1e-6 s is not (> half).
+  const io::Case c = io::parse_case(replaced(base, "restitution = 0.5", "restitution = 0.5\ntime_step = 1e-7"), "case.toml");
+  ASSERT_TRUE(c.time_step.has_value());
+  EXPECT_DOUBLE_EQ(io::mechanics_time_step(c, io::initial_packing(c)), 1e-7);
+  const std::string too_big = error_of(replaced(base, "restitution = 0.5", "restitution = 0.5\ntime_step = 1e-6"));
+  EXPECT_NE(too_big.find("case.toml:10"), std::string::npos) << too_big;
+  EXPECT_NE(too_big.find("contact.time_step"), std::string::npos) << too_big;
+  EXPECT_NE(too_big.find("half the smallest grain's Rayleigh time"), std::string::npos) << too_big;
+  const std::string both =
+      error_of(replaced(base, "restitution = 0.5", "restitution = 0.5\ntime_step = 1e-7\ntime_step_fraction = 0.1"));
+  EXPECT_NE(both.find("not both"), std::string::npos) << both;
+}
+
 TEST(CaseFile, InvalidToml) {
   const std::string e = error_of(replaced(base, "count = 20", "count = = 20"));
   EXPECT_NE(e.find("case.toml:13:"), std::string::npos) << e;
