@@ -14,6 +14,9 @@ option(TPD_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TPD_NATIVE "Tune for the build machine (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra)
+# sqrt of a negative number never happens in the kernels (overlaps and squares are checked first); without
+# errno, sqrt is one instruction instead of a test and a library call in the contact loop.
+add_compile_options(-fno-math-errno)
 if(TPD_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -25,6 +28,7 @@ endif()
 
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvodes nvecserial sunlinsolklu sunmatrixsparse sunmatrixdense sunlinsolspgmr)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(OpenMP REQUIRED)  # the force computation's threads (mechanics/contact_forces.cpp)
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(tomlplusplus REQUIRED CONFIG)

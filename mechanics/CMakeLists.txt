@@ -1,4 +1,5 @@
 add_library(tpd_mechanics
-  material.cpp particles.cpp contact_law.cpp neighbor_list.cpp contact_forces.cpp
+  material.cpp particles.cpp contact_law.cpp neighbor_list.cpp wall_neighbors.cpp contact_forces.cpp
   verlet_stepper.cpp mechanics_system.cpp observables.cpp packing.cpp relaxation.cpp)
 target_include_directories(tpd_mechanics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tpd_mechanics PUBLIC OpenMP::OpenMP_CXX)

@@ -1,56 +1,72 @@
 // Pair and wall contact forces (physics.md section 2). Each contact: overlap d = r_i + r_j - |x_j - x_i|,
 // normal n = (x_j - x_i)/|x_j - x_i|, contact-point velocity of j relative to i
 // v_rel = v_j - v_i + w_j x (-r_j' n) - w_i x (r_i' n) with r' = r - d/2; torque on i: (r_i' n) x F_t.
-// The model variant (friction, gravity, dimension) is resolved once outside the loops.
+// The model variant (friction, gravity, dimension) is resolved once outside the loops. With T threads the
+// rows of the half list are cut into T blocks of equal pair counts; block t adds its pair forces into its
+// own buffer (block 0 into the particles' arrays) and the buffers are summed in block order, so a run with
+// a given T gives the same bits every time.
 #include "mechanics/contact_forces.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace tpd::mechanics {
 namespace {
 
+// Pair forces of the rows i0 <= i < i1 of the half list, added into force[] and torque[] (all N entries).
 template <bool Friction>
-void pair_forces(MechanicsSystem& s) {
+void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force, Vec3* torque) {
   Particles& p = s.particles;
   NeighborList& nl = s.neighbors;
-  const std::size_t n = p.size();
   const double dt = s.dt;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = p.position[i];
-    const double ri = p.radius[i];
-    const double mi = p.mass[i];
-    const std::uint16_t mat_i = p.material[i];
+  const Vec3* x = p.position.data();
+  const Vec3* v = p.velocity.data();
+  const Vec3* w = p.angular_velocity.data();
+  const double* r = p.radius.data();
+  const double* m = p.mass.data();
+  const std::uint16_t* mat = p.material.data();
+  const std::uint32_t* partner = nl.partner.data();
+  Vec3* history = Friction ? nl.history.data() : nullptr;
+  for (std::size_t i = i0; i < i1; ++i) {
+    const Vec3 xi = x[i];
+    const double ri = r[i];
+    const double mi = m[i];
+    const std::uint16_t mat_i = mat[i];
     Vec3 fi{}, ti{};
     for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.partner[k];
-      const Vec3 d = p.position[j] - xi;
-      const double sum = ri + p.radius[j];
+      const std::uint32_t j = partner[k];
+      const Vec3 d = x[j] - xi;
+      const double sum = ri + r[j];
       const double dist2 = dot(d, d);
       if (dist2 >= sum * sum) {
-        if constexpr (Friction) nl.history[k] = Vec3{};
+        if constexpr (Friction) history[k] = Vec3{};
         continue;
       }
       const double dist = std::sqrt(dist2);
       const Vec3 nrm = (1.0 / dist) * d;
       const double overlap = sum - dist;
-      const double rj = p.radius[j];
+      const double rj = r[j];
       const double ri_c = ri - 0.5 * overlap, rj_c = rj - 0.5 * overlap;  // [m] centre to contact point
-      Vec3 v_rel = p.velocity[j] - p.velocity[i];
-      if constexpr (Friction) {
-        v_rel += cross(p.angular_velocity[j], -rj_c * nrm) - cross(p.angular_velocity[i], ri_c * nrm);
-      }
-      const double mj = p.mass[j];
+      Vec3 v_rel = v[j] - v[i];
+      if constexpr (Friction) v_rel += cross(w[j], -rj_c * nrm) - cross(w[i], ri_c * nrm);
+      const double mj = m[j];
       const double r_star = ri * rj / sum;
       const double m_star = mi * mj / (mi + mj);
-      const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, p.material[j]), overlap, r_star, m_star,
-                                                     nrm, v_rel, dt, Friction ? &nl.history[k] : nullptr);
+      const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, mat[j]), overlap, r_star, m_star, nrm, v_rel, dt,
+                                                     Friction ? history + k : nullptr);
       fi += c.on_i;
-      p.force[j] -= c.on_i;
+      force[j] -= c.on_i;
       if constexpr (Friction) {
         ti += cross(ri_c * nrm, c.tangential_on_i);
-        p.torque[j] += cross(rj_c * nrm, c.tangential_on_i);
+        torque[j] += cross(rj_c * nrm, c.tangential_on_i);
       }
     }
-    p.force[i] += fi;
-    p.torque[i] += ti;
+    force[i] += fi;
+    torque[i] += ti;
   }
 }
 
@@ -69,17 +85,27 @@ inline Vec3 wall_contact(MechanicsSystem& s, std::size_t i, const PairLaw& law, 
   return c.on_i;
 }
 
+// Wall forces on the particles i0 <= i < i1 (of each wall's candidates, those in that range); on_wall[w]
+// gets the force of these particles on wall w.
 template <bool Friction>
-void wall_forces(MechanicsSystem& s) {
+void wall_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* on_wall) {
   Particles& p = s.particles;
   const std::size_t n = p.size();
+  const WallNeighbors& near = s.wall_neighbors;
+  auto candidates = [&](std::size_t w) {
+    const auto begin = near.candidate.begin() + near.offset[w], end = near.candidate.begin() + near.offset[w + 1];
+    return std::pair{std::lower_bound(begin, end, static_cast<std::uint32_t>(i0)),
+                     std::lower_bound(begin, end, static_cast<std::uint32_t>(i1))};
+  };
   std::size_t w = 0;
-  for (PlaneWall& wall : s.walls.planes) {
-    Vec3 on_wall{};
+  for (const PlaneWall& wall : s.walls.planes) {
+    Vec3 sum{};
     const Vec3 wall_velocity = wall.normal_velocity * wall.normal;
     const Vec3 nrm = -wall.normal;
     Vec3* hist = Friction ? s.wall_history.data() + w * n : nullptr;
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto [first, last] = candidates(w);
+    for (auto it = first; it != last; ++it) {
+      const std::size_t i = *it;
       const double h = dot(p.position[i] - wall.point, wall.normal);
       const double overlap = p.radius[i] - h;
       if (overlap <= 0.0) {
@@ -87,15 +113,16 @@ void wall_forces(MechanicsSystem& s) {
         continue;
       }
       const PairLaw& law = s.laws(p.material[i], wall.law_index);
-      on_wall -= wall_contact<Friction>(s, i, law, overlap, nrm, wall_velocity, Friction ? hist + i : nullptr);
+      sum -= wall_contact<Friction>(s, i, law, overlap, nrm, wall_velocity, Friction ? hist + i : nullptr);
     }
-    wall.force = on_wall;
-    ++w;
+    on_wall[w++] = sum;
   }
-  for (CylinderWall& wall : s.walls.cylinders) {
-    Vec3 on_wall{};
+  for (const CylinderWall& wall : s.walls.cylinders) {
+    Vec3 sum{};
     Vec3* hist = Friction ? s.wall_history.data() + w * n : nullptr;
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto [first, last] = candidates(w);
+    for (auto it = first; it != last; ++it) {
+      const std::size_t i = *it;
       const Vec3 rho{p.position[i].x - wall.axis_x, p.position[i].y - wall.axis_y, 0.0};
       const double rho_len = norm(rho);
       const double overlap = rho_len + p.radius[i] - wall.radius;
@@ -104,11 +131,100 @@ void wall_forces(MechanicsSystem& s) {
         continue;
       }
       const PairLaw& law = s.laws(p.material[i], wall.law_index);
-      on_wall -= wall_contact<Friction>(s, i, law, overlap, (1.0 / rho_len) * rho, Vec3{},
-                                        Friction ? hist + i : nullptr);
+      sum -= wall_contact<Friction>(s, i, law, overlap, (1.0 / rho_len) * rho, Vec3{}, Friction ? hist + i : nullptr);
     }
-    wall.force = on_wall;
-    ++w;
+    on_wall[w++] = sum;
+  }
+}
+
+// The first row of block t of T: blocks of about equal numbers of listed pairs.
+std::size_t block_begin(const NeighborList& nl, std::size_t n, std::size_t t, std::size_t blocks) {
+  if (t == 0) return 0;
+  if (t >= blocks) return n;
+  const std::uint64_t target = static_cast<std::uint64_t>(nl.offset[n]) * t / blocks;
+  return static_cast<std::size_t>(std::lower_bound(nl.offset.begin(), nl.offset.begin() + static_cast<long>(n), target) -
+                                  nl.offset.begin());
+}
+
+// Block t's share of the work, between the barriers the caller puts around the phases.
+template <bool Friction>
+void pair_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks) {
+  Particles& p = s.particles;
+  const std::size_t n = p.size();
+  Vec3* force = t == 0 ? p.force.data() : s.thread_force[t - 1].data();
+  Vec3* torque = t == 0 ? p.torque.data() : s.thread_torque[t - 1].data();
+  if (t > 0) {
+    std::fill(force, force + n, Vec3{});
+    std::fill(torque, torque + n, Vec3{});
+  }
+  pair_forces<Friction>(s, block_begin(s.neighbors, n, t, blocks), block_begin(s.neighbors, n, t + 1, blocks), force,
+                        torque);
+}
+
+template <bool Friction>
+void particle_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks, Vec3* on_wall) {
+  Particles& p = s.particles;
+  const std::size_t n = p.size();
+  const std::size_t i0 = n * t / blocks, i1 = n * (t + 1) / blocks;
+  for (std::size_t b = 1; b < blocks; ++b) {
+    const Vec3* f = s.thread_force[b - 1].data();
+    const Vec3* q = s.thread_torque[b - 1].data();
+    for (std::size_t i = i0; i < i1; ++i) {
+      p.force[i] += f[i];
+      p.torque[i] += q[i];
+    }
+  }
+  wall_forces<Friction>(s, i0, i1, on_wall);
+  if (s.model.gravity) {
+    for (std::size_t i = i0; i < i1; ++i) p.force[i] += p.mass[i] * s.gravity;
+  }
+  if (s.model.dimension == 2) {
+    for (std::size_t i = i0; i < i1; ++i) {
+      p.force[i].z = 0.0;
+      p.torque[i].x = 0.0;
+      p.torque[i].y = 0.0;
+    }
+  }
+}
+
+template <bool Friction>
+void all_forces(MechanicsSystem& s) {
+  Particles& p = s.particles;
+  const std::size_t n = p.size();
+  const std::size_t walls = s.walls.count();
+  std::fill(p.force.begin(), p.force.end(), Vec3{});
+  std::fill(p.torque.begin(), p.torque.end(), Vec3{});
+  const std::size_t blocks = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(s.threads), n));
+  s.wall_partials.assign(blocks * walls, Vec3{});
+  if (blocks == 1) {
+    pair_phase<Friction>(s, 0, 1);
+    particle_phase<Friction>(s, 0, 1, s.wall_partials.data());
+  } else {
+    s.thread_force.resize(blocks - 1);
+    s.thread_torque.resize(blocks - 1);
+    for (std::size_t b = 0; b + 1 < blocks; ++b) {
+      s.thread_force[b].resize(n);
+      s.thread_torque[b].resize(n);
+    }
+#pragma omp parallel num_threads(static_cast<int>(blocks))
+    {
+#ifdef _OPENMP
+      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+#else
+      const std::size_t t = 0, team = 1;
+#endif
+      // Fewer threads than asked (a nested or limited runtime): the blocks are still done, by whom there is.
+      for (std::size_t b = t; b < blocks; b += team) pair_phase<Friction>(s, b, blocks);
+#pragma omp barrier
+      for (std::size_t b = t; b < blocks; b += team) particle_phase<Friction>(s, b, blocks, s.wall_partials.data() + b * walls);
+    }
+  }
+  for (std::size_t w = 0; w < walls; ++w) {
+    Vec3 sum{};
+    for (std::size_t b = 0; b < blocks; ++b) sum += s.wall_partials[b * walls + w];
+    if (w < s.walls.planes.size()) s.walls.planes[w].force = sum;
+    else s.walls.cylinders[w - s.walls.planes.size()].force = sum;
   }
 }
 
@@ -117,26 +233,34 @@ void wall_forces(MechanicsSystem& s) {
 void compute_forces(MechanicsSystem& s) {
   Particles& p = s.particles;
   const std::size_t n = p.size();
-  s.neighbors.update(p);
-  std::fill(p.force.begin(), p.force.end(), Vec3{});
-  std::fill(p.torque.begin(), p.torque.end(), Vec3{});
-  if (s.model.friction) {
-    if (s.wall_history.size() != s.walls.count() * n) s.wall_history.assign(s.walls.count() * n, Vec3{});
-    pair_forces<true>(s);
-    wall_forces<true>(s);
-  } else {
-    pair_forces<false>(s);
-    wall_forces<false>(s);
+  const std::size_t walls = s.walls.count();
+  if (s.model.friction && s.wall_history.size() != walls * n) s.wall_history.assign(walls * n, Vec3{});
+  bool rebuilt = s.neighbors.update(p);
+  if (!rebuilt && !s.wall_neighbors.valid(p, s.walls, s.neighbors.skin(), s.neighbors.stamp())) {
+    // A wall has moved by half the skin, or the neighbour list was restored from a checkpoint, or the wall
+    // list is new: both lists start again from here, so that
+    // the particles' displacement since the build is again what the neighbour list's test bounds.
+    s.neighbors.rebuild(p);
+    rebuilt = true;
   }
-  if (s.model.gravity) {
-    for (std::size_t i = 0; i < n; ++i) p.force[i] += p.mass[i] * s.gravity;
-  }
-  if (s.model.dimension == 2) {
-    for (std::size_t i = 0; i < n; ++i) {
-      p.force[i].z = 0.0;
-      p.torque[i].x = 0.0;
-      p.torque[i].y = 0.0;
+  if (rebuilt) {
+    s.wall_neighbors.build(p, s.walls, s.neighbors.skin(), s.neighbors.stamp());
+    if (s.model.friction) {
+      // The springs of grains left out are zero (they do not touch); make sure of it.
+      for (std::size_t w = 0; w < walls; ++w) {
+        std::uint32_t c = s.wall_neighbors.offset[w];
+        const std::uint32_t end = s.wall_neighbors.offset[w + 1];
+        for (std::size_t i = 0; i < n; ++i) {
+          if (c < end && s.wall_neighbors.candidate[c] == i) ++c;
+          else s.wall_history[w * n + i] = Vec3{};
+        }
+      }
     }
+  }
+  if (s.model.friction) {
+    all_forces<true>(s);
+  } else {
+    all_forces<false>(s);
   }
   s.forces_valid = true;
 }

@@ -65,18 +65,18 @@ inline ContactForce hertz_mindlin(const PairLaw& law, double overlap, double r_s
   const double gamma_n = law.damping_factor * std::sqrt(s_n * m_star);  // [kg/s]
   const double v_n = dot(v_rel, n);                                   // [m/s] < 0 approaching
   double fn = fn_el - gamma_n * v_n;
-  if (fn < 0.0) fn = 0.0;  // no adhesion: damping never pulls the grains together
+  fn = fn < 0.0 ? 0.0 : fn;  // no adhesion: damping never pulls the grains together
   ContactForce out{-fn * n, Vec3{}, fn_el};
   if constexpr (Friction) {
     const Vec3 v_t = v_rel - v_n * n;
     Vec3 h = *xi;
-    // Rotate the stored displacement into the current tangent plane, keeping its length.
+    // Rotate the stored displacement into the current tangent plane, keeping its length (a zero spring
+    // stays zero: the projection leaves it and the scale is 1). Selects, not branches: a mispredicted
+    // branch here costs more than the root it would save.
     const double h2_old = dot(h, h);
-    if (h2_old > 0.0) {
-      h -= dot(h, n) * n;
-      const double h2_new = dot(h, h);
-      if (h2_new > 0.0) h *= std::sqrt(h2_old / h2_new);
-    }
+    h -= dot(h, n) * n;
+    const double h2_new = dot(h, h);
+    h *= (h2_old > 0.0 && h2_new > 0.0) ? std::sqrt(h2_old / h2_new) : 1.0;
     h += dt * v_t;
     const double k_t = 8.0 * law.g_star * a;                            // [N/m]
     const double gamma_t = law.damping_factor * std::sqrt(k_t * m_star);  // [kg/s]
@@ -84,7 +84,8 @@ inline ContactForce hertz_mindlin(const PairLaw& law, double overlap, double r_s
     const double cap = law.friction * fn;
     const double ft2 = dot(ft, ft);
     if (ft2 > cap * cap) {
-      // Sliding: F_t on the Coulomb cone, and the spring set so that it alone would give that force.
+      // Sliding (rare in a bed at rest, so a well-predicted branch): F_t on the Coulomb cone, and the
+      // spring set so that it alone would give that force.
       ft *= cap / std::sqrt(ft2);
       h = (1.0 / k_t) * (ft - gamma_t * v_t);
     }

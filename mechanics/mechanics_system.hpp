@@ -7,6 +7,7 @@
 #include "mechanics/contact_law.hpp"
 #include "mechanics/neighbor_list.hpp"
 #include "mechanics/particles.hpp"
+#include "mechanics/wall_neighbors.hpp"
 #include "mechanics/walls.hpp"
 
 namespace tpd::mechanics {
@@ -27,12 +28,19 @@ struct MechanicsSystem {
   Walls walls;
   ContactTable laws;    // rows 0..M-1 particle materials, then one row per wall (see Walls::law_index)
   NeighborList neighbors;
+  WallNeighbors wall_neighbors;  // rebuilt with `neighbors`
   std::vector<Vec3> wall_history;  // [m] tangential history, wall w and particle i at w N + i; friction only
   Vec3 gravity;         // [m/s^2]
   double dt = 1e-7;     // [s] mechanics time step
   double time = 0.0;    // [s] simulated time
   std::uint64_t steps = 0;
   bool forces_valid = false;  // particles.force/torque hold the forces of the current state
+  int threads = 1;            // [-] threads of the force computation; results are the same bits for the same count
+
+  // Scratch of the force computation with more than one thread: the pair forces and torques of blocks
+  // 1..T-1 ([N], [N m]) and every block's force on each wall ([N]); empty with one thread.
+  std::vector<std::vector<Vec3>> thread_force, thread_torque;
+  std::vector<Vec3> wall_partials;
 
   std::size_t bytes() const;
 };

@@ -3,10 +3,16 @@
 #include "mechanics/neighbor_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
 namespace tpd::mechanics {
+
+std::uint64_t NeighborList::next_stamp() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
 
 bool NeighborList::update(const Particles& p) {
   const std::size_t n = p.size();
@@ -27,6 +33,7 @@ bool NeighborList::update(const Particles& p) {
 
 void NeighborList::rebuild(const Particles& p) {
   ++rebuilds_;
+  stamp_ = next_stamp();
   const std::size_t n = p.size();
   position_at_build_ = p.position;
   radius_at_build_ = p.radius;

@@ -34,13 +34,19 @@ class NeighborList {
     position_at_build_ = std::move(positions);
     radius_at_build_ = std::move(radii);
     rebuilds_ = rebuilds;
+    stamp_ = next_stamp();
   }
+  // Changes whenever the list is rebuilt or restored (unique over the process): what lists derived from
+  // this one (the walls' candidates) compare to know they belong to the current list.
+  std::uint64_t stamp() const { return stamp_; }
   std::size_t bytes() const;
 
  private:
   double skin_;  // [m]
   bool keep_history_;
   std::size_t rebuilds_ = 0;
+  std::uint64_t stamp_ = 0;
+  static std::uint64_t next_stamp();
   std::vector<Vec3> position_at_build_;  // [m]
   std::vector<double> radius_at_build_;  // [m]
   // Cell-list scratch, kept between rebuilds to avoid reallocation.

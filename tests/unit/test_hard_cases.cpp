@@ -249,7 +249,11 @@ class HardCases : public ::testing::TestWithParam<HardCase> {
     EXPECT_FALSE(s["interrupted"].get<bool>());
     const auto& solver = s["thermal"]["solver"];
     EXPECT_LE(solver["nonlinear_failures"].get<double>(), 0.01 * solver["steps"].get<double>());
-    EXPECT_EQ(s["coupling"]["unconverged_relaxations"].get<long>(), 0);
+    // A relaxation may stop at its cap, as long as that stays rare: the beds are chaotic, and which macro-steps
+    // end with a grain still rattling depends on round-off (the size-ratio-10 bed, as written, left 0 of 77
+    // macro-steps unconverged with one build and 1 of 84 with another that differs from it in the last bits
+    // only; with the restitution changed by 1e-10 it left 16 of 125).
+    EXPECT_LE(s["coupling"]["unconverged_relaxations"].get<double>(), 0.05 * s["coupling"]["macro_steps"].get<double>());
     // A carry-on whose old history fails on the new graph is redone afresh: allowed, but not as the rule.
     EXPECT_LE(solver["failed_carry_ons"].get<double>(), 0.05 * s["coupling"]["macro_steps"].get<double>());
     EXPECT_LT(max_relative_overlap(frames), GetParam().overlap_limit);

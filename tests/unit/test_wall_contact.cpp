@@ -4,6 +4,7 @@
 // tan(theta) < 7/2 mu), and the moving and load-driven plane walls.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mechanics/verlet_stepper.hpp"
@@ -119,6 +120,33 @@ TEST(WallContact, VelocityWallMovesAtItsSpeed) {
   s.dt = 1e-6;
   advance(s, 1000);
   EXPECT_NEAR(s.walls.planes[0].point.z, 0.2 * s.time, 1e-12);
+}
+
+TEST(WallContact, ApproachingWallFromBeyondTheSkinPushesTheGrain) {
+  // The walls' candidate lists (mechanics/wall_neighbors.hpp) are built once per neighbour list; a piston
+  // that starts 3 skins away from a free grain must still meet it: the grain, at rest and alone (its
+  // neighbour list never breaks), is pushed to the piston's speed (2 v for an elastic collision with a
+  // wall of infinite mass, rebounding at e v + v in the wall's frame) and never overlaps more than the
+  // Hertz overlap of the impact, d = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5).
+  const Material m = steel();
+  const double skin = 1e-4, r = 1e-3, v = 0.2;  // [m], [m], [m/s]
+  MechanicsSystem s = make_system(m, 0.9, 0.0, ForceModel{3, false, false}, 1, skin);
+  PlaneWall w = plane("piston", {0, 0, 0}, {0, 0, 1}, 1);
+  w.motion = WallMotion::velocity;
+  w.speed = v;
+  s.walls.planes.push_back(w);
+  s.particles.add({0, 0, r + 3 * skin}, r, m.density, 0);
+  s.dt = 1e-8;
+  double deepest = 0.0;  // [m]
+  for (int k = 0; k < 20000; ++k) {  // 2 ms: the piston travels 4 skins
+    advance(s, 10);
+    deepest = std::max(deepest, r - (s.particles.position[0].z - s.walls.planes[0].point.z));
+  }
+  const double e_star = m.youngs_modulus / (1 - m.poisson_ratio * m.poisson_ratio);
+  const double d_impact = std::pow(15.0 * s.particles.mass[0] * v * v / (16.0 * e_star * std::sqrt(r)), 0.4);
+  EXPECT_GT(s.particles.velocity[0].z, 1.5 * v);  // pushed off and moving away faster than the piston
+  EXPECT_GT(deepest, 0.5 * d_impact);
+  EXPECT_LT(deepest, 1.01 * d_impact);
 }
 
 TEST(WallContact, LoadDrivenWallComesToRestOnTheLoad) {
