@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", options.out_dir, "output folder (default: runs/<case name>)");
   run->add_option("--set", options.overrides, "override a key of the case, e.g. --set stages.0.max_time=0.5");
   run->add_flag("--quiet", options.quiet, "no progress lines on stderr");
+  run->add_option("--threads", options.threads, "threads of the contact forces (deterministic for a given count)")
+      ->check(CLI::Range(1, 256));
 
   CLI::App* check = app.add_subcommand("check", "check a case file and print what it sets up");
   check->add_option("case", options.case_file, "case file (TOML)")->required();
@@ -64,6 +66,8 @@ int main(int argc, char** argv) {
   CLI::App* bench_mechanics = bench->add_subcommand("mechanics", "particle-steps per second of the DEM on a settled bed");
   bench_mechanics->add_option("--sizes", sizes, "particle counts")->delimiter(',');
   bench_mechanics->add_option("--particle-steps", target, "particle-steps to time per size (at least 200 steps)");
+  int bench_threads = 1;
+  bench_mechanics->add_option("--threads", bench_threads, "threads of the contact forces")->check(CLI::Range(1, 256));
   std::size_t scene_particles = 4000, scene_steps = 5000;
   CLI::App* bench_scene = bench->add_subcommand("scene", "a scene without thermal effects against the stepper alone");
   bench_scene->add_option("--particles", scene_particles, "grains");
@@ -99,7 +103,7 @@ int main(int argc, char** argv) {
   if (*check) return tpd::app::check_case(options);
   if (*analyze) return tpd::app::analyze_run(analyze_options);
   if (*fit) return tpd::app::fit_series(fit_options);
-  if (*bench_mechanics) return tpd::bench::run_mechanics_bench(sizes, target);
+  if (*bench_mechanics) return tpd::bench::run_mechanics_bench(sizes, target, bench_threads);
   if (*bench_thermal) return tpd::bench::run_thermal_bench(thermal_options);
   if (*bench_scene) return tpd::bench::run_scene_bench(scene_particles, scene_steps);
   return 2;

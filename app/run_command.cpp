@@ -159,6 +159,7 @@ int run_case(const RunOptions& options) {
   }
   coupling::Scene& scene = *system;
   MechanicsSystem& s = scene.mechanics;
+  s.threads = options.threads;
   const std::filesystem::path out = resuming ? std::filesystem::path(options.resume_dir)
                                     : options.out_dir.empty() ? std::filesystem::path("runs") / c.name
                                                               : std::filesystem::path(options.out_dir);
@@ -421,6 +422,7 @@ int run_case(const RunOptions& options) {
   j["effects"] = effects;
   j["counts"] = {{"particles", s.particles.size()}, {"walls", s.walls.count()}, {"stages", c.stages.size()}};
   j["time_step"] = s.dt;
+  j["threads"] = s.threads;
   j["simulated_time"] = s.time;
   j["wall_time"] = wall_seconds;
   j["steps"] = s.steps;

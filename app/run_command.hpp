@@ -16,6 +16,7 @@ struct RunOptions {
   std::string resume_dir;  // go on with the run in this folder from its checkpoint.h5 (case_file unused)
   double checkpoint_seconds = 60.0;  // [s] of wall time between checkpoints inside a mechanics stage
   long stop_after_checkpoints = 0;   // tests: ask the run to stop at its N-th checkpoint (0: never)
+  int threads = 1;  // threads of the contact forces: the same count gives the same bits, another count differs by round-off
 };
 
 int run_case(const RunOptions& options);    // exit code: 0, 2 bad input or an earlier run in the way, 130 interrupted

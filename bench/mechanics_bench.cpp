@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "mechanics/mechanics_system.hpp"
 #include "mechanics/observables.hpp"
@@ -16,8 +18,26 @@ namespace tpd::bench {
 
 using namespace mechanics;
 
-MechanicsBenchRow bench_settled_bed(std::size_t n, double target_particle_steps) {
+namespace {
+// [B] the process's resident set (VmRSS of /proc/self/status); 0 where there is none.
+double resident_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      double kib = 0.0;
+      status >> kib;
+      return 1024.0 * kib;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return 0.0;
+}
+}  // namespace
+
+MechanicsBenchRow bench_settled_bed(std::size_t n, double target_particle_steps, int threads) {
   MechanicsSystem s = settled_glass_bed(n);
+  s.threads = threads;
   const std::size_t rebuilds_before = s.neighbors.rebuilds();
 
   MechanicsBenchRow row;
@@ -31,18 +51,20 @@ MechanicsBenchRow bench_settled_bed(std::size_t n, double target_particle_steps)
   row.contacts_per_particle = static_cast<double>(counts.particle_pairs) / row.particles;
   row.bytes_per_particle = static_cast<double>(s.bytes()) / row.particles;
   row.rebuilds = s.neighbors.rebuilds() - rebuilds_before;
+  row.resident_bytes_per_particle = resident_bytes() / static_cast<double>(row.particles);
   return row;
 }
 
-int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_particle_steps) {
-  std::printf("# settled hcp bed of glass grains, d = 2 mm, Hertz-Mindlin + Coulomb friction, dt = 1e-7 s, 1 core\n");
-  std::printf("%10s %8s %10s %16s %14s %14s %12s %9s\n", "N", "steps", "seconds", "particle-steps/s",
-              "ns/part-step", "contacts/N", "bytes/part", "rebuilds");
+int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_particle_steps, int threads) {
+  std::printf("# settled hcp bed of glass grains, d = 2 mm, Hertz-Mindlin + Coulomb friction, dt = 1e-7 s, %d thread%s\n",
+              threads, threads == 1 ? "" : "s");
+  std::printf("%10s %8s %10s %16s %14s %12s %12s %12s %9s\n", "N", "steps", "seconds", "particle-steps/s",
+              "ns/part-step", "contacts/N", "bytes/part", "RSS B/part", "rebuilds");
   for (std::size_t n : sizes) {
-    const MechanicsBenchRow r = bench_settled_bed(n, target_particle_steps);
-    std::printf("%10zu %8zu %10.3f %16.4g %14.1f %14.2f %12.0f %9zu\n", r.particles, r.steps, r.seconds,
+    const MechanicsBenchRow r = bench_settled_bed(n, target_particle_steps, threads);
+    std::printf("%10zu %8zu %10.3f %16.4g %14.1f %12.2f %12.0f %12.0f %9zu\n", r.particles, r.steps, r.seconds,
                 r.particle_steps_per_second, 1e9 / r.particle_steps_per_second, r.contacts_per_particle,
-                r.bytes_per_particle, r.rebuilds);
+                r.bytes_per_particle, r.resident_bytes_per_particle, r.rebuilds);
     std::fflush(stdout);
   }
   return 0;

@@ -15,10 +15,11 @@ struct MechanicsBenchRow {
   double contacts_per_particle = 0.0;  // particle-particle contacts (each counted once) / N
   double bytes_per_particle = 0.0;
   std::size_t rebuilds = 0;
+  double resident_bytes_per_particle = 0.0;  // the process's resident memory now / N (every size built so far included)
 };
 
-MechanicsBenchRow bench_settled_bed(std::size_t particles, double target_particle_steps);
-int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_particle_steps);
+MechanicsBenchRow bench_settled_bed(std::size_t particles, double target_particle_steps, int threads = 1);
+int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_particle_steps, int threads = 1);
 
 }  // namespace tpd::bench
 
