@@ -6,8 +6,9 @@
 
 namespace tpd::mechanics {
 
-// Zeroes and recomputes particles.force/torque and every wall's force. Rebuilds the neighbour list if
-// it has become invalid. In 2D the out-of-plane force and in-plane torques are removed.
+// Zeroes and recomputes particles.force/torque and every wall's force (with s.threads threads). Rebuilds the
+// neighbour list and the walls' candidate lists when they have become invalid. In 2D the out-of-plane
+// force and in-plane torques are removed.
 void compute_forces(MechanicsSystem& s);
 
 }  // namespace tpd::mechanics
