@@ -37,6 +37,7 @@ find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark REQUIRED CONFIG)
 
+add_subdirectory(numerics)
 add_subdirectory(mechanics)
 add_subdirectory(thermal)
 add_subdirectory(analysis)

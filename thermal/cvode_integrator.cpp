@@ -11,14 +11,25 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <cmath>
+#include <stdexcept>
 
-#include "thermal/spd_solver.hpp"
+#include "numerics/spd_solver.hpp"
+#include "thermal/shifted_laplacian.hpp"
 #include "thermal/sundials_handles.hpp"
 
 namespace tpd::thermal {
 namespace {
 
 using namespace sundials;
+
+numerics::SpdSolverKind spd_kind_of(LinearSolverKind kind) {
+  switch (kind) {
+    case LinearSolverKind::ldlt: return numerics::SpdSolverKind::ldlt;
+    case LinearSolverKind::cholmod: return numerics::SpdSolverKind::cholmod;
+    case LinearSolverKind::pcg: return numerics::SpdSolverKind::pcg;
+    default: throw std::logic_error("CVODE: " + name_of(kind) + " is not one of our SPD solvers");
+  }
+}
 
 class CvodeIntegrator : public ThermalIntegrator {
  public:
@@ -174,7 +185,7 @@ class CvodeIntegrator : public ThermalIntegrator {
       }
       default: {
         if (!spd_ || spd_kind_ != resolved_) {
-          spd_ = make_spd_solver(resolved_, spec_.pcg_tolerance);
+          spd_ = numerics::make_spd_solver(spd_kind_of(resolved_), spec_.pcg_tolerance);
           spd_kind_ = resolved_;
           shifted_ = ShiftedLaplacian();
         }
@@ -280,7 +291,7 @@ class CvodeIntegrator : public ThermalIntegrator {
   Matrix matrix_;
   LinearSolver linear_solver_;
   CvodeMemory mem_;
-  std::unique_ptr<SpdSolver> spd_;
+  std::unique_ptr<numerics::SpdSolver> spd_;
   LinearSolverKind spd_kind_ = LinearSolverKind::automatic;
   ShiftedLaplacian shifted_;
   Eigen::VectorXd scratch_r_, scratch_x_;

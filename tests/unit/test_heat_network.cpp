@@ -8,7 +8,8 @@
 #include "mechanics/verlet_stepper.hpp"
 #include "test_support.hpp"
 #include "thermal/conductance_network.hpp"
-#include "thermal/spd_solver.hpp"
+#include "numerics/spd_solver.hpp"
+#include "thermal/shifted_laplacian.hpp"
 #include "thermal_support.hpp"
 
 namespace tpd::test {
@@ -67,12 +68,12 @@ TEST(HeatNetwork, SpdSolversMatchADenseSolve) {
     const Eigen::MatrixXd expected = Eigen::MatrixXd(op.capacity().asDiagonal()) + gamma * Eigen::MatrixXd(op.laplacian());
     EXPECT_LT((dense - expected).norm(), 1e-14 * expected.norm());
     const Eigen::VectorXd reference = dense.llt().solve(r);
-    for (auto kind : {thermal::LinearSolverKind::ldlt, thermal::LinearSolverKind::cholmod, thermal::LinearSolverKind::pcg}) {
-      auto solver = thermal::make_spd_solver(kind, 1e-12);
+    for (auto kind : {numerics::SpdSolverKind::ldlt, numerics::SpdSolverKind::cholmod, numerics::SpdSolverKind::pcg}) {
+      auto solver = numerics::make_spd_solver(kind, 1e-12);
       solver->factorize(a.matrix(), false);
       Eigen::VectorXd x;
       solver->solve(r, x);
-      EXPECT_LT((x - reference).norm(), 1e-8 * reference.norm()) << thermal::name_of(kind) << " gamma " << gamma;
+      EXPECT_LT((x - reference).norm(), 1e-8 * reference.norm()) << static_cast<int>(kind) << " gamma " << gamma;
     }
   }
 }
