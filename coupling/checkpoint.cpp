@@ -100,7 +100,8 @@ void capture_scene(const Scene& scene, io::CheckpointData& out) {
   }
   if (scene.expansion) {
     const SplitStats& st = scene.expansion->stats;
-    n["split/counts"] = {st.macro_steps, st.substeps, st.max_substeps, st.unconverged, st.thermal_steps};
+    n["split/counts"] = {st.macro_steps, st.substeps,      st.max_substeps,  st.unconverged, st.thermal_steps,
+                         st.relaxations, st.iterations, st.linear_solves, st.fire_finishes};
     r["split/values"] = {st.max_unbalanced, st.min_step, st.max_step};
   }
 }
@@ -173,6 +174,12 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
     st.max_substeps = c.at(2);
     st.unconverged = c.at(3);
     st.thermal_steps = c.at(4);
+    if (c.size() >= 9) {  // written since the relaxation methods came
+      st.relaxations = c[5];
+      st.iterations = c[6];
+      st.linear_solves = c[7];
+      st.fire_finishes = c[8];
+    }
     st.max_unbalanced = v.at(0);
     st.min_step = v.at(1);
     st.max_step = v.at(2);

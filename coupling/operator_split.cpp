@@ -35,6 +35,11 @@ long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
   long substeps = 0;
   if (e.spec.mechanics == "quasi_static") {
     mechanics::RelaxOptions o;
+    o.method = e.spec.relaxation == "newton" ? mechanics::RelaxMethod::newton
+               : e.spec.relaxation == "fire" ? mechanics::RelaxMethod::fire
+                                             : mechanics::RelaxMethod::damped;
+    o.max_iterations = static_cast<std::uint64_t>(e.spec.max_iterations);
+    o.density_scaling = e.spec.density_scaling;
     o.force_tolerance = e.spec.force_tolerance;
     o.criterion = e.spec.force_criterion == "every_grain" ? mechanics::ForceCriterion::every_grain : mechanics::ForceCriterion::mean;
     o.max_substeps = static_cast<std::uint64_t>(e.spec.max_substeps);
@@ -42,6 +47,10 @@ long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
     o.contact_step_fraction = e.spec.relaxation_step_fraction;
     const mechanics::RelaxResult r = mechanics::relax(s, o);
     substeps = static_cast<long>(r.substeps);
+    ++e.stats.relaxations;
+    e.stats.iterations += static_cast<long>(r.iterations);
+    e.stats.linear_solves += static_cast<long>(r.linear_solves);
+    e.stats.fire_finishes += r.finished_by_fire ? 1 : 0;
     e.stats.unconverged += r.converged ? 0 : 1;
     e.stats.max_unbalanced = std::max(e.stats.max_unbalanced, r.unbalanced);
   } else {

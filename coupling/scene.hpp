@@ -15,6 +15,10 @@ struct SplitStats {
   long macro_steps = 0;
   long substeps = 0;            // mechanics steps (relaxation or dynamics) over all macro-steps
   long max_substeps = 0;        // in one macro-step
+  long relaxations = 0;         // quasi-static relaxations (one per macro-step, one before each heat stage)
+  long iterations = 0;          // Newton steps of the quasi-static relaxations (relaxation "newton")
+  long linear_solves = 0;       // factorisations of the tangent stiffness
+  long fire_finishes = 0;       // Newton relaxations that FIRE finished
   long unconverged = 0;         // relaxations stopped by the cap
   double max_unbalanced = 0.0;  // [-] worst unbalanced-force ratio left after a relaxation
   double min_step = 0.0, max_step = 0.0;  // [s] macro-step lengths taken

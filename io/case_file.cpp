@@ -358,9 +358,28 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     cp.max_step = t->number("max_step", 1e3, positive);
     if (cp.max_step < cp.min_step) t->fail("max_step", "must be >= min_step");
     cp.target_change = t->number("target_change", 0.5, positive);
+    cp.relaxation = t->choice("relaxation", "fire", {"fire", "newton", "damped"});
     cp.force_tolerance = t->number("force_tolerance", 1e-4, positive);
     cp.force_criterion = t->choice("force_criterion", "every_grain", {"every_grain", "mean"});
     cp.max_substeps = t->integer("max_substeps", 200000, 1, 1000000000);
+    // Keys of one relaxation method only are errors with another: a setting that does nothing is a mistake.
+    auto only_with = [&](const char* key, std::initializer_list<const char*> methods) {
+      if (!t->has(key)) return;
+      std::string allowed;
+      for (const char* m : methods) {
+        if (cp.relaxation == m) return;
+        allowed += (allowed.empty() ? "relaxation = \"" : "\" or \"") + std::string(m);
+      }
+      t->fail(key, "applies to " + allowed + "\" only (this case has relaxation = \"" + cp.relaxation + "\")");
+    };
+    only_with("max_iterations", {"newton"});
+    only_with("density_scaling", {"fire", "newton"});
+    only_with("local_damping", {"damped"});
+    only_with("relaxation_step_fraction", {"damped", "fire"});
+    cp.max_iterations = t->integer("max_iterations", 4, 0, 1000);
+    cp.density_scaling = t->boolean("density_scaling", true);
+    if (cp.relaxation == "fire" && cp.density_scaling && t->has("relaxation_step_fraction"))
+      t->fail("relaxation_step_fraction", "sets FIRE's first step without density scaling only (set density_scaling = false)");
     cp.local_damping = t->number("local_damping", 0.7, Range{0.0, 1.0, false, true});
     cp.relaxation_step_fraction = t->number("relaxation_step_fraction", 0.0, Range{0.0, 1.0, false, false});
     cp.reinit_after_rebuild = t->choice("cvode_after_rebuild", "carry_on", {"reinit", "carry_on"}) == "reinit";

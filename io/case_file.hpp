@@ -98,13 +98,21 @@ struct CouplingSpec {
   bool adaptive = false;
   double min_step = 1e-3, max_step = 1e3; // [s] adaptive bounds
   double target_change = 0.5;             // [K] adaptive: wanted max_i |dT_i| per macro-step
+  // quasi-static: how the packing is brought to equilibrium (mechanics/relaxation.hpp): "fire" (FIRE 2.0 with
+  // density scaling), "newton" (global steps on the tangent stiffness, then FIRE) or "damped" (Cundall-damped
+  // Verlet, the reference). docs/accuracy.md measures the three: fire is the fastest at the same error.
+  std::string relaxation = "fire";
   double force_tolerance = 1e-4;          // [-] quasi-static: unbalanced-force ratio
   // quasi-static: which ratio (mechanics/relaxation.hpp): "every_grain" (each grain against its own weight
   // and contact forces, so that no rattler is left floating) or "mean" (Yade's, over the bed). Measured on
   // the paper's 2D bed (docs/accuracy.md): the mean leaves grains floating off the hot wall, 73 K max and
   // 8 K RMS error in T, 31 % in the time to steady state, at 1/35 of the cost.
   std::string force_criterion = "every_grain";
-  long max_substeps = 200000;             // quasi-static: cap per macro-step
+  long max_substeps = 200000;             // quasi-static: cap on DEM steps per macro-step (fire, damped, newton's FIRE finish)
+  long max_iterations = 4;                // quasi-static newton: cap on global steps before FIRE finishes
+  // quasi-static fire (and newton's FIRE): density scaling, each grain's inertia raised to its own contacts'
+  // stiffness (mechanics/density_scaling.hpp); the damped reference never scales.
+  bool density_scaling = true;
   double local_damping = 0.7;             // [-] quasi-static relaxation
   // > 0: relaxation substeps of this fraction of the contacts' own stability limit (at most 20 mechanics
   // steps; mechanics/relaxation.hpp); 0: the mechanics step. Gravity-loaded beds have soft contacts.

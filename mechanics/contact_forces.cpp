@@ -4,10 +4,12 @@
 // The model variant (friction, gravity, dimension) is resolved once outside the loops. With T threads the
 // rows of the half list are cut into T blocks of equal pair counts; block t adds its pair forces into its
 // own buffer (block 0 into the particles' arrays) and the buffers are summed in block order, so a run with
-// a given T gives the same bits every time.
+// a given T gives the same bits every time. The at-rest pass (compute_rest_forces) runs the same loops with
+// every velocity zero and the springs read, not written: the true net force of a packing brought to rest.
 #include "mechanics/contact_forces.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <utility>
 
 #ifdef _OPENMP
@@ -17,9 +19,34 @@
 namespace tpd::mechanics {
 namespace {
 
+// What the at-rest pass adds up besides the forces: each grain's elastic normal contact load.
+struct RestTally {
+  double* load;       // [N] per grain
+  double* stiffness;  // [N/m] per grain
+  double* wall_stiffness;  // [N/m] per wall
+  double normal_sum = 0.0;  // [N] over all contacts
+  std::size_t contacts = 0;
+  // fn: elastic normal force [N], kn = dF_n/dd = 3/2 F_n / d [N/m]; j < 0: wall -(j + 1).
+  void add(std::size_t i, std::int64_t j, double fn, double kn) {
+    load[i] += fn;
+    stiffness[i] += kn;
+    if (j >= 0) {
+      load[static_cast<std::size_t>(j)] += fn;
+      stiffness[static_cast<std::size_t>(j)] += kn;
+    } else {
+      wall_stiffness[static_cast<std::size_t>(-(j + 1))] += kn;
+    }
+    normal_sum += fn;
+    ++contacts;
+  }
+};
+
 // Pair forces of the rows i0 <= i < i1 of the half list, added into force[] and torque[] (all N entries).
-template <bool Friction>
-void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force, Vec3* torque) {
+// AtRest: the forces with every velocity zero (elastic normal force, the springs as they stand, capped),
+// the springs left as they are, and each contact's elastic normal force added into load[] of both grains.
+template <bool Friction, bool AtRest = false>
+void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force, Vec3* torque,
+                 RestTally* tally = nullptr) {
   Particles& p = s.particles;
   NeighborList& nl = s.neighbors;
   const double dt = s.dt;
@@ -43,7 +70,7 @@ void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force
       const double sum = ri + r[j];
       const double dist2 = dot(d, d);
       if (dist2 >= sum * sum) {
-        if constexpr (Friction) history[k] = Vec3{};
+        if constexpr (Friction && !AtRest) history[k] = Vec3{};
         continue;
       }
       const double dist = std::sqrt(dist2);
@@ -51,13 +78,19 @@ void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force
       const double overlap = sum - dist;
       const double rj = r[j];
       const double ri_c = ri - 0.5 * overlap, rj_c = rj - 0.5 * overlap;  // [m] centre to contact point
-      Vec3 v_rel = v[j] - v[i];
-      if constexpr (Friction) v_rel += cross(w[j], -rj_c * nrm) - cross(w[i], ri_c * nrm);
+      Vec3 v_rel{};
+      if constexpr (!AtRest) {
+        v_rel = v[j] - v[i];
+        if constexpr (Friction) v_rel += cross(w[j], -rj_c * nrm) - cross(w[i], ri_c * nrm);
+      }
       const double mj = m[j];
       const double r_star = ri * rj / sum;
       const double m_star = mi * mj / (mi + mj);
+      Vec3 spring{};
+      if constexpr (Friction && AtRest) spring = history[k];
       const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, mat[j]), overlap, r_star, m_star, nrm, v_rel, dt,
-                                                     Friction ? history + k : nullptr);
+                                                     !Friction ? nullptr : AtRest ? &spring : history + k);
+      if constexpr (AtRest) tally->add(i, j, c.normal_elastic, 1.5 * c.normal_elastic / overlap);
       fi += c.on_i;
       force[j] -= c.on_i;
       if constexpr (Friction) {
@@ -71,24 +104,32 @@ void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force
 }
 
 // Contact of particle i with a wall whose contact normal (particle -> wall) is nrm.
-template <bool Friction>
+template <bool Friction, bool AtRest>
 inline Vec3 wall_contact(MechanicsSystem& s, std::size_t i, const PairLaw& law, double overlap, const Vec3& nrm,
-                         const Vec3& wall_velocity, Vec3* history) {
+                         const Vec3& wall_velocity, Vec3* history, Vec3* force, Vec3* torque, RestTally* tally,
+                         std::size_t wall) {
   Particles& p = s.particles;
   const double r_c = p.radius[i] - 0.5 * overlap;
-  Vec3 v_rel = wall_velocity - p.velocity[i];
-  if constexpr (Friction) v_rel -= cross(p.angular_velocity[i], r_c * nrm);
-  const ContactForce c =
-      hertz_mindlin<Friction>(law, overlap, p.radius[i], p.mass[i], nrm, v_rel, s.dt, history);
-  p.force[i] += c.on_i;
-  if constexpr (Friction) p.torque[i] += cross(r_c * nrm, c.tangential_on_i);
+  Vec3 v_rel{};
+  if constexpr (!AtRest) {
+    v_rel = wall_velocity - p.velocity[i];
+    if constexpr (Friction) v_rel -= cross(p.angular_velocity[i], r_c * nrm);
+  }
+  Vec3 spring{};
+  if constexpr (Friction && AtRest) spring = *history;
+  const ContactForce c = hertz_mindlin<Friction>(law, overlap, p.radius[i], p.mass[i], nrm, v_rel, s.dt,
+                                                 !Friction ? nullptr : AtRest ? &spring : history);
+  force[i] += c.on_i;
+  if constexpr (Friction) torque[i] += cross(r_c * nrm, c.tangential_on_i);
+  if constexpr (AtRest) tally->add(i, -1 - static_cast<std::int64_t>(wall), c.normal_elastic, 1.5 * c.normal_elastic / overlap);
   return c.on_i;
 }
 
-// Wall forces on the particles i0 <= i < i1 (of each wall's candidates, those in that range); on_wall[w]
-// gets the force of these particles on wall w.
-template <bool Friction>
-void wall_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* on_wall) {
+// Wall forces on the particles i0 <= i < i1 (of each wall's candidates, those in that range), added into
+// force[] and torque[]; on_wall[w] gets the force of these particles on wall w.
+template <bool Friction, bool AtRest = false>
+void wall_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* on_wall, Vec3* force, Vec3* torque,
+                 RestTally* tally = nullptr) {
   Particles& p = s.particles;
   const std::size_t n = p.size();
   const WallNeighbors& near = s.wall_neighbors;
@@ -109,11 +150,12 @@ void wall_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* on_wa
       const double h = dot(p.position[i] - wall.point, wall.normal);
       const double overlap = p.radius[i] - h;
       if (overlap <= 0.0) {
-        if constexpr (Friction) hist[i] = Vec3{};
+        if constexpr (Friction && !AtRest) hist[i] = Vec3{};
         continue;
       }
       const PairLaw& law = s.laws(p.material[i], wall.law_index);
-      sum -= wall_contact<Friction>(s, i, law, overlap, nrm, wall_velocity, Friction ? hist + i : nullptr);
+      sum -= wall_contact<Friction, AtRest>(s, i, law, overlap, nrm, wall_velocity, Friction ? hist + i : nullptr, force,
+                                            torque, tally, w);
     }
     on_wall[w++] = sum;
   }
@@ -127,11 +169,12 @@ void wall_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* on_wa
       const double rho_len = norm(rho);
       const double overlap = rho_len + p.radius[i] - wall.radius;
       if (overlap <= 0.0 || rho_len == 0.0) {
-        if constexpr (Friction) hist[i] = Vec3{};
+        if constexpr (Friction && !AtRest) hist[i] = Vec3{};
         continue;
       }
       const PairLaw& law = s.laws(p.material[i], wall.law_index);
-      sum -= wall_contact<Friction>(s, i, law, overlap, (1.0 / rho_len) * rho, Vec3{}, Friction ? hist + i : nullptr);
+      sum -= wall_contact<Friction, AtRest>(s, i, law, overlap, (1.0 / rho_len) * rho, Vec3{},
+                                            Friction ? hist + i : nullptr, force, torque, tally, w);
     }
     on_wall[w++] = sum;
   }
@@ -174,7 +217,7 @@ void particle_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks, Vec3*
       p.torque[i] += q[i];
     }
   }
-  wall_forces<Friction>(s, i0, i1, on_wall);
+  wall_forces<Friction>(s, i0, i1, on_wall, p.force.data(), p.torque.data());
   if (s.model.gravity) {
     for (std::size_t i = i0; i < i1; ++i) p.force[i] += p.mass[i] * s.gravity;
   }
@@ -230,7 +273,7 @@ void all_forces(MechanicsSystem& s) {
 
 }  // namespace
 
-void compute_forces(MechanicsSystem& s) {
+void refresh_contact_lists(MechanicsSystem& s) {
   Particles& p = s.particles;
   const std::size_t n = p.size();
   const std::size_t walls = s.walls.count();
@@ -257,12 +300,55 @@ void compute_forces(MechanicsSystem& s) {
       }
     }
   }
+}
+
+void compute_forces(MechanicsSystem& s) {
+  refresh_contact_lists(s);
   if (s.model.friction) {
     all_forces<true>(s);
   } else {
     all_forces<false>(s);
   }
   s.forces_valid = true;
+}
+
+namespace {
+
+template <bool Friction>
+void rest_forces(MechanicsSystem& s, RestForces& out) {
+  Particles& p = s.particles;
+  const std::size_t n = p.size();
+  out.force.assign(n, Vec3{});
+  out.torque.assign(n, Vec3{});
+  out.contact_load.assign(n, 0.0);
+  out.contact_stiffness.assign(n, 0.0);
+  out.wall_force.assign(s.walls.count(), Vec3{});
+  out.wall_stiffness.assign(s.walls.count(), 0.0);
+  RestTally tally{out.contact_load.data(), out.contact_stiffness.data(), out.wall_stiffness.data()};
+  pair_forces<Friction, true>(s, 0, n, out.force.data(), out.torque.data(), &tally);
+  wall_forces<Friction, true>(s, 0, n, out.wall_force.data(), out.force.data(), out.torque.data(), &tally);
+  if (s.model.gravity)
+    for (std::size_t i = 0; i < n; ++i) out.force[i] += p.mass[i] * s.gravity;
+  if (s.model.dimension == 2) {
+    for (std::size_t i = 0; i < n; ++i) {
+      out.force[i].z = 0.0;
+      out.torque[i].x = 0.0;
+      out.torque[i].y = 0.0;
+    }
+  }
+  out.normal_force_sum = tally.normal_sum;
+  out.contacts = tally.contacts;
+}
+
+}  // namespace
+
+void compute_rest_forces(MechanicsSystem& s, RestForces& out) {
+  refresh_contact_lists(s);
+  if (s.model.friction) {
+    rest_forces<true>(s, out);
+  } else {
+    rest_forces<false>(s, out);
+  }
 }
 
 }  // namespace tpd::mechanics

@@ -54,6 +54,17 @@ struct ContactForce {
   double normal_elastic;   // [N]
 };
 
+// The stored tangential displacement xi [m] rotated into the tangent plane of the normal n, keeping its
+// length (a zero spring stays zero: the projection leaves it and the scale is 1). Selects, not branches: a
+// mispredicted branch here costs more than the root it would save.
+inline Vec3 into_tangent_plane(Vec3 h, const Vec3& n) {
+  const double h2_old = dot(h, h);
+  h -= dot(h, n) * n;
+  const double h2_new = dot(h, h);
+  h *= (h2_old > 0.0 && h2_new > 0.0) ? std::sqrt(h2_old / h2_new) : 1.0;
+  return h;
+}
+
 // One contact. n: unit normal from i towards j; v_rel: velocity of j's contact point relative to
 // i's [m/s]; xi: the tangential history [m], updated in place when Friction is on.
 template <bool Friction>
@@ -69,14 +80,7 @@ inline ContactForce hertz_mindlin(const PairLaw& law, double overlap, double r_s
   ContactForce out{-fn * n, Vec3{}, fn_el};
   if constexpr (Friction) {
     const Vec3 v_t = v_rel - v_n * n;
-    Vec3 h = *xi;
-    // Rotate the stored displacement into the current tangent plane, keeping its length (a zero spring
-    // stays zero: the projection leaves it and the scale is 1). Selects, not branches: a mispredicted
-    // branch here costs more than the root it would save.
-    const double h2_old = dot(h, h);
-    h -= dot(h, n) * n;
-    const double h2_new = dot(h, h);
-    h *= (h2_old > 0.0 && h2_new > 0.0) ? std::sqrt(h2_old / h2_new) : 1.0;
+    Vec3 h = into_tangent_plane(*xi, n);
     h += dt * v_t;
     const double k_t = 8.0 * law.g_star * a;                            // [N/m]
     const double gamma_t = law.damping_factor * std::sqrt(k_t * m_star);  // [kg/s]

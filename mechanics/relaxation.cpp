@@ -1,4 +1,5 @@
-// Relaxation by damped velocity Verlet; U tested every check_every substeps.
+// The relaxation slot: the method asked for, then the common end (velocities zero, the at-rest forces in
+// particles.force/torque and the walls' forces, the mechanics clock given back).
 #include "mechanics/relaxation.hpp"
 
 #include <algorithm>
@@ -6,38 +7,21 @@
 #include <limits>
 #include <vector>
 
+#include "mechanics/contact_forces.hpp"
+#include "mechanics/damped_relaxation.hpp"
+#include "mechanics/fire_relaxation.hpp"
+#include "mechanics/newton_relaxation.hpp"
 #include "mechanics/observables.hpp"
-#include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::mechanics {
 
-double unbalanced_force_ratio(const MechanicsSystem& s, ForceCriterion criterion) {
-  const Particles& p = s.particles;
-  const std::vector<ContactRecord> contacts = collect_contacts(s);
-  double u = 0.0;
-  if (criterion == ForceCriterion::mean) {
-    double net = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) net += norm(p.force[i]);
-    double contact = 0.0;
-    for (const ContactRecord& c : contacts) contact += c.normal_force;
-    if (contacts.empty() || p.size() == 0) return net > 0.0 ? 1.0 : 0.0;
-    u = (net / static_cast<double>(p.size())) / (contact / static_cast<double>(contacts.size()));
-  } else {
-    std::vector<double> scale(p.size(), 0.0);  // [N] m_i |g| + sum of the grain's contact forces
-    const double g = norm(s.gravity);
-    for (std::size_t i = 0; i < p.size(); ++i) scale[i] = p.mass[i] * g;
-    for (const ContactRecord& c : contacts) {
-      scale[c.i] += c.normal_force;
-      if (c.j >= 0) scale[static_cast<std::size_t>(c.j)] += c.normal_force;
-    }
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double f = norm(p.force[i]);
-      if (f > 0.0) u = std::max(u, scale[i] > 0.0 ? f / scale[i] : 1.0);
-    }
+std::string name_of(RelaxMethod m) {
+  switch (m) {
+    case RelaxMethod::newton: return "newton";
+    case RelaxMethod::fire: return "fire";
+    case RelaxMethod::damped: return "damped";
   }
-  for (const PlaneWall& w : s.walls.planes)
-    if (w.motion == WallMotion::load && w.load != 0.0) u = std::max(u, std::abs(w.load + dot(w.force, w.normal)) / std::abs(w.load));
-  return u;
+  return "?";
 }
 
 double relaxation_time_step(const MechanicsSystem& s) {
@@ -61,29 +45,25 @@ double relaxation_time_step(const MechanicsSystem& s) {
 }
 
 RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options) {
-  RelaxResult r;
   const double time = s.time;
   const std::uint64_t steps = s.steps;
   const double dt = s.dt;
-  if (!s.forces_valid) advance(s, 0, StepOptions{options.local_damping});
-  while (true) {
-    if (options.contact_step_fraction > 0.0)
-      s.dt = std::min(options.max_step_ratio * dt, std::max(dt, options.contact_step_fraction * relaxation_time_step(s)));
-    r.unbalanced = unbalanced_force_ratio(s, options.criterion);
-    if (r.unbalanced <= options.force_tolerance) {
-      r.converged = true;
+  RelaxResult r;
+  switch (options.method) {
+    case RelaxMethod::newton: r = relax_newton(s, options); break;
+    case RelaxMethod::fire:
+      r = relax_fire(s, options, options.max_substeps);
       break;
-    }
-    if (r.substeps >= options.max_substeps) break;
-    advance(s, options.check_every, StepOptions{options.local_damping});
-    r.substeps += options.check_every;
+    case RelaxMethod::damped: r = relax_damped(s, options, options.max_substeps); break;
   }
+  r.method = options.method;
   std::fill(s.particles.velocity.begin(), s.particles.velocity.end(), Vec3{});
   std::fill(s.particles.angular_velocity.begin(), s.particles.angular_velocity.end(), Vec3{});
   for (PlaneWall& w : s.walls.planes) w.normal_velocity = 0.0;
   s.time = time;
   s.steps = steps;
   s.dt = dt;
+  compute_forces(s);  // at rest: what the test judged, now in particles.force and the walls' forces
   return r;
 }
 

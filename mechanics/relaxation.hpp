@@ -1,38 +1,53 @@
-// Quasi-static relaxation: advance with Cundall's local damping until the packing is in static
-// equilibrium, judged by the unbalanced-force ratio (Yade's unbalancedForce):
-//   U = mean_i |F_i| / mean_c |F_n,c|  (F_i: net force on grain i incl. gravity; F_n,c: contact forces)
-// or, every grain on its own, U = max_i |F_i| / (m_i |g| + sum_c |F_n,c|) over the grain's contacts
-// (a grain falling freely has U = 1, so no rattler is left floating: the mean criterion misses one that
-// weighs 1e-5 of a contact force); plus, for load-driven walls, |load + F_wall . n| / load.
-// Stops when U <= tolerance or at a cap.
+// Quasi-static relaxation: the packing's answer to a change of radii (or loads), brought to static
+// equilibrium by one of three methods behind one slot, each ending on the same test of the true,
+// undamped forces (mechanics/equilibrium.hpp):
+//   newton: Newton steps on the tangent stiffness K of the current contacts (mechanics/newton_relaxation.hpp),
+//           (K + lambda D) q = R, while they halve the skeleton's imbalance, then FIRE with density scaling;
+//   fire:   FIRE 2.0 (Guenole et al., Comput. Mater. Sci. 175, 109584, 2020): the explicit DEM stepper with
+//           velocity mixing and an adaptive step, driven to the nearest minimum; with density scaling
+//           (mechanics/density_scaling.hpp) by default;
+//   damped: velocity Verlet with Cundall's local damping F -= alpha |F| sign(v) (the reference).
+// Velocities are zero at the end, and particles.force/torque and the walls' forces hold the at-rest forces.
+// The mechanics clock (s.time, s.steps, s.dt) does not advance: relaxation is not physical time.
 #pragma once
 #include <cstdint>
+#include <string>
 
+#include "mechanics/equilibrium.hpp"
 #include "mechanics/mechanics_system.hpp"
 
 namespace tpd::mechanics {
 
-enum class ForceCriterion { mean, every_grain };
+enum class RelaxMethod { newton, fire, damped };
+std::string name_of(RelaxMethod m);
 
 struct RelaxOptions {
-  double force_tolerance = 1e-4;     // [-] on U
-  ForceCriterion criterion = ForceCriterion::mean;
-  std::uint64_t max_substeps = 200000;
-  double local_damping = 0.7;        // [-] Cundall alpha
-  std::uint64_t check_every = 50;    // substeps between tests of U
-  // > 0: the substep is this fraction of the contacts' own stability limit (see relaxation_time_step),
-  // at most max_step_ratio times the mechanics step; 0: the mechanics step (a fraction of the Rayleigh time).
+  RelaxMethod method = RelaxMethod::newton;
+  double force_tolerance = 1e-4;  // [-] on U
+  ForceCriterion criterion = ForceCriterion::every_grain;
+  std::uint64_t max_substeps = 200000;  // fire and damped (and newton's FIRE finish): cap on DEM steps
+  std::uint64_t max_iterations = 4;     // newton: cap on global steps before FIRE finishes
+  double local_damping = 0.7;           // [-] damped: Cundall alpha
+  std::uint64_t check_every = 50;       // damped: substeps between tests of U (fire tests every 20)
+  // > 0: the substep (damped) or FIRE's first step is this fraction of the contacts' own stability limit
+  // (see relaxation_time_step), at most max_step_ratio times the mechanics step; 0: the mechanics step.
   double contact_step_fraction = 0.0;
   double max_step_ratio = 20.0;
+  // fire and damped: density scaling (mechanics/density_scaling.hpp), each grain's inertia raised to its
+  // own contacts' stiffness so the step follows the softest contacts; contact_step_fraction is then unused.
+  bool density_scaling = false;
 };
 
 struct RelaxResult {
-  std::uint64_t substeps = 0;
-  double unbalanced = 0.0;  // [-] U at the end
+  RelaxMethod method = RelaxMethod::newton;  // the method asked for
+  std::uint64_t substeps = 0;       // DEM steps (fire, damped, and FIRE finishing a Newton solve)
+  std::uint64_t iterations = 0;     // Newton iterations
+  std::uint64_t linear_solves = 0;  // factorisations of K + lambda D
+  bool finished_by_fire = false;    // newton stalled and FIRE finished
+  double unbalanced = 0.0;          // [-] U at the end
+  std::size_t unbalanced_count = 0; // grains and load walls above the tolerance at the end
   bool converged = false;
 };
-
-double unbalanced_force_ratio(const MechanicsSystem& s, ForceCriterion criterion = ForceCriterion::mean);
 
 // The stability limit of velocity Verlet on the current contacts [s]: min over grains of
 // sqrt(m_eff / K_i), m_eff = m / 3.5 (a grain's translation and rotation together at a tangential
@@ -41,8 +56,7 @@ double unbalanced_force_ratio(const MechanicsSystem& s, ForceCriterion criterion
 // and over load-driven walls of sqrt(M / sum_c k_n,c). Infinite without contacts. Under gravity alone the
 // contacts are soft (overlaps of nanometres) and this is many times the Rayleigh-time step.
 double relaxation_time_step(const MechanicsSystem& s);
-// Relaxes to equilibrium; velocities are zeroed at the end (a quasi-static state has none).
-// The mechanics clock (s.time) does not advance: relaxation is not physical time.
+
 RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options);
 
 }  // namespace tpd::mechanics

@@ -1,6 +1,6 @@
 // Coupling: thermal expansion and the operator split. A column of equal spheres between fixed walls
 // heated uniformly by dT carries the Hertz force of the grown radii; under a load-driven wall the force
-// stays and the wall rises by 2 N dr; a free grain keeps its mass; Lie splitting converges with order
+// stays and the wall rises by 2 N dr (each with every relaxation method); a free grain keeps its mass; Lie splitting converges with order
 // about 1 and (midpoint) Strang with order about 2; a contact-only scene has no thermal data or stage;
 // the relaxation's contact-based substep is the closed-form stability limit and reaches the same state.
 #include <gtest/gtest.h>
@@ -51,45 +51,54 @@ double analytic_column_force(double r, double total) {
   return 0.5 * (lo + hi);
 }
 
-RelaxOptions tight_relaxation() {
+RelaxOptions tight_relaxation(RelaxMethod method = RelaxMethod::newton) {
   RelaxOptions o;
+  o.method = method;
   o.force_tolerance = 1e-7;
   o.max_substeps = 2000000;
   o.local_damping = 0.5;
   return o;
 }
 
+constexpr RelaxMethod every_method[] = {RelaxMethod::newton, RelaxMethod::fire, RelaxMethod::damped};
+
 TEST(Coupling, HeatedColumnBetweenFixedWallsCarriesTheHertzForceOfTheGrownRadii) {
-  const double gap = 2 * r0 * column_grains - 20e-6;  // 20 um of total overlap at T_ref
-  MechanicsSystem s = column(gap, WallMotion::fixed, 0.0);
-  const RelaxResult before = relax(s, tight_relaxation());
-  ASSERT_TRUE(before.converged);
-  EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / analytic_column_force(r0, 20e-6), 1.0, 0.01);
-  const double beta = glass().thermal_expansion, dT = 100.0;
-  const Eigen::VectorXd T = Eigen::VectorXd::Constant(column_grains, 293.15 + dT);
-  coupling::apply_expansion(s.particles, T, {beta}, 293.15);
-  s.forces_valid = false;
-  ASSERT_TRUE(relax(s, tight_relaxation()).converged);
-  const double r = r0 * (1 + beta * dT);
-  const double expected = analytic_column_force(r, 2 * r * column_grains - gap);
-  EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / expected, 1.0, 0.01);
-  EXPECT_NEAR(-dot(s.walls.planes[0].force, s.walls.planes[0].normal) / expected, 1.0, 0.01);
-  EXPECT_GT(expected, 1.5 * analytic_column_force(r0, 20e-6));  // the heating really loads the column
+  for (RelaxMethod method : every_method) {
+    SCOPED_TRACE(name_of(method));
+    const double gap = 2 * r0 * column_grains - 20e-6;  // 20 um of total overlap at T_ref
+    MechanicsSystem s = column(gap, WallMotion::fixed, 0.0);
+    const RelaxResult before = relax(s, tight_relaxation(method));
+    ASSERT_TRUE(before.converged);
+    EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / analytic_column_force(r0, 20e-6), 1.0, 0.01);
+    const double beta = glass().thermal_expansion, dT = 100.0;
+    const Eigen::VectorXd T = Eigen::VectorXd::Constant(column_grains, 293.15 + dT);
+    coupling::apply_expansion(s.particles, T, {beta}, 293.15);
+    s.forces_valid = false;
+    ASSERT_TRUE(relax(s, tight_relaxation(method)).converged);
+    const double r = r0 * (1 + beta * dT);
+    const double expected = analytic_column_force(r, 2 * r * column_grains - gap);
+    EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / expected, 1.0, 0.01);
+    EXPECT_NEAR(-dot(s.walls.planes[0].force, s.walls.planes[0].normal) / expected, 1.0, 0.01);
+    EXPECT_GT(expected, 1.5 * analytic_column_force(r0, 20e-6));  // the heating really loads the column
+  }
 }
 
 TEST(Coupling, HeatedColumnUnderALoadKeepsItsForceAndLiftsTheWallByTwoNdr) {
-  const double load = 5.0;  // [N]
-  MechanicsSystem s = column(2 * r0 * column_grains, WallMotion::load, load);
-  ASSERT_TRUE(relax(s, tight_relaxation()).converged);
-  const double z0 = s.walls.planes[1].point.z;
-  const double beta = glass().thermal_expansion, dT = 100.0;
-  coupling::apply_expansion(s.particles, Eigen::VectorXd::Constant(column_grains, 293.15 + dT), {beta}, 293.15);
-  s.forces_valid = false;
-  ASSERT_TRUE(relax(s, tight_relaxation()).converged);
-  EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / load, 1.0, 0.01);
-  EXPECT_NEAR(-dot(s.walls.planes[0].force, s.walls.planes[0].normal) / load, 1.0, 0.01);
-  const double dr = r0 * beta * dT;
-  EXPECT_NEAR((s.walls.planes[1].point.z - z0) / (2 * column_grains * dr), 1.0, 0.01);
+  for (RelaxMethod method : every_method) {
+    SCOPED_TRACE(name_of(method));
+    const double load = 5.0;  // [N]
+    MechanicsSystem s = column(2 * r0 * column_grains, WallMotion::load, load);
+    ASSERT_TRUE(relax(s, tight_relaxation(method)).converged);
+    const double z0 = s.walls.planes[1].point.z;
+    const double beta = glass().thermal_expansion, dT = 100.0;
+    coupling::apply_expansion(s.particles, Eigen::VectorXd::Constant(column_grains, 293.15 + dT), {beta}, 293.15);
+    s.forces_valid = false;
+    ASSERT_TRUE(relax(s, tight_relaxation(method)).converged);
+    EXPECT_NEAR(-dot(s.walls.planes[1].force, s.walls.planes[1].normal) / load, 1.0, 0.01);
+    EXPECT_NEAR(-dot(s.walls.planes[0].force, s.walls.planes[0].normal) / load, 1.0, 0.01);
+    const double dr = r0 * beta * dT;
+    EXPECT_NEAR((s.walls.planes[1].point.z - z0) / (2 * column_grains * dr), 1.0, 0.01);
+  }
 }
 
 // The relaxation substep from the contacts' stiffness: min over grains of sqrt(m / 3.5 / (2 sum k_n)),
@@ -98,7 +107,7 @@ TEST(Coupling, HeatedColumnUnderALoadKeepsItsForceAndLiftsTheWallByTwoNdr) {
 TEST(Coupling, RelaxationStepFromTheContactStiffness) {
   const double gap = 2 * r0 * column_grains - 20e-6;
   MechanicsSystem s = column(gap, WallMotion::fixed, 0.0);
-  ASSERT_TRUE(relax(s, tight_relaxation()).converged);
+  ASSERT_TRUE(relax(s, tight_relaxation(RelaxMethod::damped)).converged);
   const auto contacts = collect_contacts(s);
   double k_pair = 0.0, k_wall = 0.0;
   for (const auto& c : contacts) (c.j >= 0 ? k_pair : k_wall) = 1.5 * c.normal_force / c.overlap;
@@ -116,7 +125,7 @@ TEST(Coupling, ContactBasedSubstepReachesTheSameEquilibriumSooner) {
   std::uint64_t substeps[2];
   for (int k = 0; k < 2; ++k) {
     MechanicsSystem s = column(2 * r0 * column_grains, WallMotion::load, load);
-    RelaxOptions o = tight_relaxation();
+    RelaxOptions o = tight_relaxation(RelaxMethod::damped);  // the damped reference's own substep rule
     o.contact_step_fraction = k == 0 ? 0.0 : 0.5;
     ASSERT_TRUE(relax(s, o).converged);
     const double z0 = s.walls.planes[1].point.z, dt = s.dt;

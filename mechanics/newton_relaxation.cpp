@@ -1,0 +1,244 @@
+// Newton steps on the tangent stiffness (mechanics/newton_relaxation.hpp): SimplicialLDLT up to 20000
+// coordinates, CHOLMOD's supernodal Cholesky beyond, the symbolic analysis kept while K's pattern holds.
+#include "mechanics/newton_relaxation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "mechanics/contact_stiffness.hpp"
+#include "mechanics/fire_relaxation.hpp"
+#include "numerics/spd_solver.hpp"
+
+namespace tpd::mechanics {
+namespace {
+
+constexpr double regularisation = 1e-6;  // [-] lambda D against the softest touching coordinate's K_ii
+constexpr double weak_load = 20.0;        // [-] contact load below this many weights: not skeleton
+
+// The overlap [m] at which a Hertz contact carries the force f [N]: d = (3 f / (4 E* sqrt(R*)))^(2/3).
+double overlap_for(const PairLaw& law, double r_star, double f) {
+  return std::pow(3.0 * f / (4.0 * law.e_star * std::sqrt(r_star)), 2.0 / 3.0);
+}
+
+struct PatternCache {
+  std::vector<int> outer, inner;
+  bool same(const Eigen::SparseMatrix<double>& K) {
+    const bool equal = static_cast<Eigen::Index>(outer.size()) == K.outerSize() + 1 &&
+                       static_cast<Eigen::Index>(inner.size()) == K.nonZeros() &&
+                       std::equal(outer.begin(), outer.end(), K.outerIndexPtr()) &&
+                       std::equal(inner.begin(), inner.end(), K.innerIndexPtr());
+    if (!equal) {
+      outer.assign(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1);
+      inner.assign(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros());
+    }
+    return equal;
+  }
+};
+
+// Scales q grain by grain (and wall by wall) as the header says. The scales only fall, and a pair's closing
+// is judged with the scales already set, so a grain held back by one neighbour also holds back those that
+// were to move with it: repeated until no pair closes by more than its limit.
+void limit_step(const MechanicsSystem& s, const StaticDofs& dofs, const Eigen::VectorXd& R, Eigen::VectorXd& q) {
+  const Particles& p = s.particles;
+  const std::size_t n = p.size();
+  const auto& comps = dofs.components();
+  const std::size_t planes = s.walls.planes.size();
+  const double max_move = 0.25 * s.neighbors.skin();  // [m]
+  std::vector<double> scale(n, 1.0), wall_scale(planes, 1.0);
+  std::vector<Vec3> u(n);
+  std::vector<double> drive(n);  // [N] |F_i|
+  for (std::size_t i = 0; i < n; ++i) {
+    double g[6] = {0, 0, 0, 0, 0, 0}, f[6] = {0, 0, 0, 0, 0, 0};
+    for (std::size_t c = 0; c < comps.size(); ++c) {
+      g[comps[c]] = q[static_cast<Eigen::Index>(dofs.grain_offset(i) + c)];
+      f[comps[c]] = R[static_cast<Eigen::Index>(dofs.grain_offset(i) + c)];
+    }
+    u[i] = {g[0], g[1], g[2]};
+    drive[i] = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    const double move = std::max(norm(u[i]), p.radius[i] * std::sqrt(g[3] * g[3] + g[4] * g[4] + g[5] * g[5]));
+    if (move > max_move) scale[i] = max_move / move;
+  }
+  std::vector<double> wall_s(planes, 0.0);  // [m] along the wall's normal
+  for (std::size_t w = 0; w < planes; ++w) {
+    if (dofs.wall(w) < 0) continue;
+    wall_s[w] = q[dofs.wall(w)];
+    if (std::abs(wall_s[w]) > max_move) wall_scale[w] = max_move / std::abs(wall_s[w]);
+  }
+  // The closing allowed to a pair at distance gap (< 0: overlap) whose driving force would need drive_overlap.
+  auto allowed = [](double gap, double drive_overlap) {
+    return gap > 0.0 ? gap + drive_overlap : std::numeric_limits<double>::infinity();
+  };
+  const NeighborList& nl = s.neighbors;
+  const WallNeighbors& near = s.wall_neighbors;
+  for (int pass = 0; pass < 50; ++pass) {
+    bool changed = false;
+    auto hold = [&](double& a, double& b, double closing, double limit) {
+      if (closing <= limit * (1.0 + 1e-9)) return;
+      const double f = limit / closing;
+      a *= f;
+      b *= f;
+      changed = true;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+        const std::uint32_t j = nl.partner[k];
+        const Vec3 d = p.position[j] - p.position[i];
+        const double dist = norm(d);
+        const double closing = -dot(d, scale[j] * u[j] - scale[i] * u[i]) / dist;  // [m]
+        if (!(closing > 0.0)) continue;
+        const double sum = p.radius[i] + p.radius[j];
+        const double r_star = p.radius[i] * p.radius[j] / sum;
+        const double limit =
+            allowed(dist - sum, overlap_for(s.laws(p.material[i], p.material[j]), r_star, std::max(drive[i], drive[j])));
+        hold(scale[i], scale[j], closing, limit);
+      }
+    }
+    for (std::size_t w = 0; w < s.walls.count(); ++w) {
+      for (std::uint32_t c = near.offset[w]; c < near.offset[w + 1]; ++c) {
+        const std::size_t i = near.candidate[c];
+        double gap = 0.0, closing = 0.0;
+        std::uint16_t law_index = 0;
+        if (w < planes) {
+          const PlaneWall& wall = s.walls.planes[w];
+          gap = dot(p.position[i] - wall.point, wall.normal) - p.radius[i];
+          closing = -dot(scale[i] * u[i], wall.normal) + wall_scale[w] * wall_s[w];
+          law_index = wall.law_index;
+        } else {
+          const CylinderWall& wall = s.walls.cylinders[w - planes];
+          const Vec3 rho{p.position[i].x - wall.axis_x, p.position[i].y - wall.axis_y, 0.0};
+          const double rho_len = norm(rho);
+          if (rho_len == 0.0) continue;
+          gap = wall.radius - rho_len - p.radius[i];
+          closing = dot(scale[i] * u[i], (1.0 / rho_len) * rho);
+          law_index = wall.law_index;
+        }
+        if (!(closing > 0.0)) continue;
+        const double limit = allowed(gap, overlap_for(s.laws(p.material[i], law_index), p.radius[i], drive[i]));
+        double fixed_wall = 1.0;
+        hold(scale[i], w < planes && dofs.wall(w) >= 0 ? wall_scale[w] : fixed_wall, closing, limit);
+      }
+    }
+    if (!changed) break;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (scale[i] < 1.0) q.segment(static_cast<Eigen::Index>(dofs.grain_offset(i)), dofs.per_grain()) *= scale[i];
+  for (std::size_t w = 0; w < planes; ++w)
+    if (dofs.wall(w) >= 0) q[dofs.wall(w)] *= wall_scale[w];
+}
+
+// How many bodies (grains and walls) each grain touches now.
+std::vector<int> touching_counts(const MechanicsSystem& s) {
+  const Particles& p = s.particles;
+  std::vector<int> touching(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = s.neighbors.offset[i]; k < s.neighbors.offset[i + 1]; ++k) {
+      const std::uint32_t j = s.neighbors.partner[k];
+      const double sum = p.radius[i] + p.radius[j];
+      const Vec3 d = p.position[j] - p.position[i];
+      if (dot(d, d) < sum * sum) {
+        ++touching[i];
+        ++touching[j];
+      }
+    }
+  const std::size_t planes = s.walls.planes.size();
+  for (std::size_t w = 0; w < s.walls.count(); ++w)
+    for (std::uint32_t c = s.wall_neighbors.offset[w]; c < s.wall_neighbors.offset[w + 1]; ++c) {
+      const std::size_t i = s.wall_neighbors.candidate[c];
+      double overlap = 0.0;
+      if (w < planes) {
+        overlap = p.radius[i] - dot(p.position[i] - s.walls.planes[w].point, s.walls.planes[w].normal);
+      } else {
+        const CylinderWall& cyl = s.walls.cylinders[w - planes];
+        overlap = std::hypot(p.position[i].x - cyl.axis_x, p.position[i].y - cyl.axis_y) + p.radius[i] - cyl.radius;
+      }
+      if (overlap > 0.0) ++touching[i];
+    }
+  return touching;
+}
+
+}  // namespace
+
+RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options) {
+  RelaxResult r;
+  Particles& p = s.particles;
+  std::fill(p.velocity.begin(), p.velocity.end(), Vec3{});
+  std::fill(p.angular_velocity.begin(), p.angular_velocity.end(), Vec3{});
+  for (PlaneWall& w : s.walls.planes) w.normal_velocity = 0.0;
+  const double tol = options.force_tolerance;
+  const StaticDofs dofs(s);
+  RestForces rest;
+  Eigen::VectorXd D, R, q;
+  Eigen::SparseMatrix<double> K;
+  std::vector<Eigen::Triplet<double>> triplets;
+  SlipRecord slips;
+  PatternCache pattern;
+  generalised_mass(s, dofs, D);
+  auto solver = numerics::make_spd_solver(dofs.size() <= 20000 ? numerics::SpdSolverKind::ldlt : numerics::SpdSolverKind::cholmod, 1e-10);
+  const double g = norm(s.gravity);
+  std::vector<int> touching;
+  // The skeleton: grains touching two bodies or more whose contacts carry more than weak_load weights, and the
+  // load-driven walls. Its largest ratio is what the global steps are judged by.
+  auto skeleton_ratio = [&]() {
+    double u = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (touching[i] >= 2 && rest.contact_load[i] >= weak_load * p.mass[i] * g) u = std::max(u, grain_ratio(s, rest, i));
+    for (std::size_t w = 0; w < s.walls.planes.size(); ++w) u = std::max(u, wall_ratio(s, rest, w));
+    return u;
+  };
+  while (true) {
+    const Balance b = unbalanced_forces(s, options.criterion, tol, rest);
+    r.unbalanced = b.ratio;
+    r.unbalanced_count = b.unbalanced;
+    if (b.ratio <= tol) {
+      r.converged = true;
+      return r;
+    }
+    touching = touching_counts(s);
+    const double skeleton = skeleton_ratio();
+    if (skeleton <= tol || r.iterations >= options.max_iterations) break;
+    ++r.iterations;
+    assemble_stiffness(s, dofs, slips, triplets, K);
+    const Eigen::VectorXd diagonal = K.diagonal();
+    double softest = std::numeric_limits<double>::infinity(), stiffest = 0.0;  // [1/s^2] K_ii / D_ii where K_ii > 0
+    for (Eigen::Index k = 0; k < diagonal.size(); ++k)
+      if (diagonal[k] > 0.0) {
+        softest = std::min(softest, diagonal[k] / D[k]);
+        stiffest = std::max(stiffest, diagonal[k] / D[k]);
+      }
+    if (!std::isfinite(softest)) softest = stiffest = 1.0 / (s.dt * s.dt);
+    Eigen::VectorXd shift = (regularisation * softest) * D;
+    // A grain touching one body or none has a mechanism the linearisation cannot place: held in this step.
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (touching[i] < 2)
+        shift.segment(static_cast<Eigen::Index>(dofs.grain_offset(i)), dofs.per_grain()) =
+            (1e6 * stiffest) * D.segment(static_cast<Eigen::Index>(dofs.grain_offset(i)), dofs.per_grain());
+    K.diagonal() += shift;
+    generalised_forces(s, dofs, rest, R);
+    try {
+      solver->factorize(K, pattern.same(K));
+    } catch (const std::runtime_error&) {
+      break;  // not positive definite to the solver: FIRE finishes from here
+    }
+    solver->solve(R, q);
+    ++r.linear_solves;
+    limit_step(s, dofs, R, q);
+    apply_displacement(s, dofs, q, slips);
+    compute_rest_forces(s, rest);
+    touching = touching_counts(s);
+    if (skeleton_ratio() > 0.5 * skeleton) break;  // no longer converging fast: sliding and light contacts left
+  }
+  // What the global steps leave (light and sliding contacts, falls, rolling) is FIRE's, with density scaling.
+  RelaxOptions finish = options;
+  finish.density_scaling = true;
+  const RelaxResult f = relax_fire(s, finish, options.max_substeps);
+  r.finished_by_fire = true;
+  r.substeps += f.substeps;
+  r.unbalanced = f.unbalanced;
+  r.unbalanced_count = f.unbalanced_count;
+  r.converged = f.converged;
+  return r;
+}
+
+}  // namespace tpd::mechanics
