@@ -39,7 +39,7 @@ long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
                : e.spec.relaxation == "fire" ? mechanics::RelaxMethod::fire
                                              : mechanics::RelaxMethod::damped;
     o.max_iterations = static_cast<std::uint64_t>(e.spec.max_iterations);
-    o.density_scaling = e.spec.density_scaling;
+    o.density_scaling = e.spec.density_scaling && o.method != mechanics::RelaxMethod::damped;  // the reference never scales
     o.force_tolerance = e.spec.force_tolerance;
     o.criterion = e.spec.force_criterion == "every_grain" ? mechanics::ForceCriterion::every_grain : mechanics::ForceCriterion::mean;
     o.max_substeps = static_cast<std::uint64_t>(e.spec.max_substeps);

@@ -3,7 +3,7 @@
 # steel bed (the 150-grain bed of cases/paper2007/settle_2d_steel_small.toml, fixed lid, dT = 100 K) and on
 # the 3D glass bed of the cycling study (cases/accuracy/heat_3d_glass.toml, 1500 grains). Settles the beds
 # if they are missing. Output: RUNS_DIR/accuracy_2d*/ and RUNS_DIR/accuracy_3d/ (study.md, study.csv,
-# study.png each). Usage: [WHICH="2d 2d_fixed 3d"] scripts/accuracy_study.sh [RUNS_DIR]   (2D about 20 min, 3D about 25 min)
+# study.png each). Usage: [WHICH="2d 2d_fixed 3d"] scripts/accuracy_study.sh [RUNS_DIR]   (2D about 15 min, 3D about 45 min)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 runs=${1:-"$root/runs"}
@@ -33,6 +33,7 @@ for w in $which; do
         --vary 'conduction.integrator="euler","dopri5"' \
         --vary contact.time_step_fraction=0.3,0.2,0.15 --reference contact.time_step_fraction=0.1 \
         --vary coupling.force_tolerance=1e-2,1e-3,1e-4 \
+        --vary 'coupling.relaxation="newton","damped"' \
         --vary 'coupling.force_criterion="mean"' ;;
     2d_fixed)  # fixed macro-steps, Lie and Strang
       "$tpd" study "$case2d" --out "$runs/accuracy_2d_fixed" --quiet --grid \
@@ -44,7 +45,8 @@ for w in $which; do
         --set "particles.from_frames=$bed3d/frames.h5" \
         --vary conduction.rtol=1e-4,1e-6 \
         --vary coupling.target_change=20,10,5 \
-        --vary 'coupling.force_criterion="every_grain"' ;;
+        --vary coupling.force_tolerance=3e-2,1e-2 \
+        --vary 'coupling.force_criterion="mean"' ;;
     *) echo "accuracy_study.sh: unknown study $w (2d, 2d_fixed, 3d)"; exit 2 ;;
   esac
 done
