@@ -274,6 +274,10 @@ TEST_P(HardCases, StayStableBoundedBalancedAndConverge) {
   const app::RunErrors loose = app::compare_runs(dir("loose").string(), dir("tight").string());
   const app::RunErrors as_written = app::compare_runs(dir("as_written").string(), dir("tight").string());
   ASSERT_TRUE(loose.mean_temperature && as_written.mean_temperature);
+  // A comparison needs frames inside the heating, not only the first ones (t = 0 and the relaxed start,
+  // which every run shares): at least two more.
+  EXPECT_GE(as_written.frames_compared, 6u) << "too few frame times in common: lower output.frame_interval";
+  EXPECT_GE(loose.frames_compared, 6u) << "too few frame times in common: lower output.frame_interval";
   std::cout << hc.name << ": |<T> - <T>_tight| loose " << *loose.mean_temperature << " K, as written "
             << *as_written.mean_temperature << " K; RMS " << *loose.temperature_rms << " K, " << *as_written.temperature_rms
             << " K; max " << *loose.temperature_max << " K, " << *as_written.temperature_max << " K\n";
