@@ -99,11 +99,20 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     cursor.peak = 0.0;
     cursor.dt_macro = split ? std::min(cp.macro_step, cp.adaptive ? cp.max_step : cp.macro_step)
                             : std::numeric_limits<double>::infinity();
+    cursor.done = 0;  // a heat stage counts its integrator steps here
     cursor.mid_stage = true;
   }
   double& peak = cursor.peak;          // [W] largest wall heat flow seen in this stage
   double& dt_macro = cursor.dt_macro;  // [s]
-  const long thermal_steps_before = th.integrator->stats().steps;
+  // The integrator steps of this stage, counted into the cursor (and the split's statistics) before every
+  // checkpoint, so a resumed stage goes on counting from there.
+  long counted = th.integrator->stats().steps;
+  auto account = [&] {
+    const long now = th.integrator->stats().steps;
+    cursor.done += static_cast<std::uint64_t>(now - counted);
+    if (split) scene.expansion->stats.thermal_steps += now - counted;
+    counted = now;
+  };
   std::vector<double> q(op->walls());
   Eigen::VectorXd before, predicted;
   std::vector<double> scratch;
@@ -170,6 +179,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       // A restart point: the integrator starts afresh from the state here in every run, so that a run
       // resumed from this checkpoint goes on exactly as the original did (CVODE's history cannot be saved).
       th.integrator->reset();
+      account();
       if (observer.checkpoint) observer.checkpoint(scene, cursor, done, stop_requested());
       if (stop_requested()) {
         r.ended_by = "interrupted";
@@ -177,9 +187,8 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       }
     }
   }
-  const long thermal_steps = th.integrator->stats().steps - thermal_steps_before;
-  if (split) scene.expansion->stats.thermal_steps += thermal_steps;
-  r.steps = static_cast<std::uint64_t>(thermal_steps);
+  account();
+  r.steps = cursor.done;
 }
 
 }  // namespace tpd::coupling

@@ -29,7 +29,7 @@ struct StageCursor {
   std::size_t stage = 0;             // index into Case::stages
   bool mid_stage = false;
   double start_time = 0.0;           // [s] when the stage began
-  std::uint64_t done = 0;            // mechanics stage: steps taken
+  std::uint64_t done = 0;            // mechanics stage: steps taken; heat stage: integrator steps taken
   int quiet_checks = 0;              // mechanics stage: consecutive checks below the E_k tolerance
   double dt_macro = 0.0;             // [s] heat stage: the next macro-step the controller chose
   double peak = 0.0;                 // [W] heat stage: the largest wall heat flow seen

@@ -22,6 +22,8 @@ struct ThermalState {
   std::vector<thermal::WallConduction> wall_conduction;     // per wall, planes first then cylinders
   std::vector<std::optional<io::WallTemperature>> program;  // per wall; none: insulated
   std::unique_ptr<thermal::ThermalIntegrator> integrator;
+  thermal::IntegratorStats resumed_stats;  // the integrator's statistics before the run was last resumed
+  thermal::IntegratorStats total_stats() const { return resumed_stats + integrator->stats(); }
   std::vector<double> wall_energy;   // [J] heat that has entered through each wall since the start
   double initial_energy = 0.0;       // [J] sum C T at the start
   std::optional<double> steady_time; // [s] when a heat stage last found the steady state

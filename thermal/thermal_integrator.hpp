@@ -40,6 +40,19 @@ struct IntegratorStats {
   long failed_carry_ons = 0;     // CVODE: steps on a new graph with the old history that failed and were redone afresh
 };
 
+// Sums two runs' statistics (a run resumed from a checkpoint counts what it did before, too).
+inline IntegratorStats operator+(IntegratorStats a, const IntegratorStats& b) {
+  a.steps += b.steps;
+  a.rhs_evaluations += b.rhs_evaluations;
+  a.linear_setups += b.linear_setups;
+  a.linear_iterations += b.linear_iterations;
+  a.error_test_failures += b.error_test_failures;
+  a.nonlinear_failures += b.nonlinear_failures;
+  a.restarts += b.restarts;
+  a.failed_carry_ons += b.failed_carry_ons;
+  return a;
+}
+
 class ThermalIntegrator {
  public:
   virtual ~ThermalIntegrator() = default;

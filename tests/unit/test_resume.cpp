@@ -76,6 +76,15 @@ void expect_same_run(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(sa["stages"].size(), sb["stages"].size());
   EXPECT_EQ(sa["thermal"]["temperature"], sb["thermal"]["temperature"]);
   EXPECT_EQ(sa["coupling"]["macro_steps"], sb["coupling"]["macro_steps"]);
+  // The counters cover the whole run, not the resumed segment alone.
+  EXPECT_EQ(sa["coupling"]["thermal_steps"], sb["coupling"]["thermal_steps"]);
+  for (const char* key : {"steps", "rhs_evaluations", "linear_setups", "error_test_failures"})
+    EXPECT_EQ(sa["thermal"]["solver"][key], sb["thermal"]["solver"][key]) << key;
+  // The resumed integrator's first start is its initialisation, not a restart: one fewer at most.
+  EXPECT_NEAR(sa["thermal"]["solver"]["restarts"].get<double>(), sb["thermal"]["solver"]["restarts"].get<double>(), 1.0);
+  for (std::size_t k = 0; k < sa["stages"].size() && k < sb["stages"].size(); ++k)
+    EXPECT_EQ(sa["stages"][k]["steps"], sb["stages"][k]["steps"]) << "stage " << k;
+  EXPECT_EQ(sb["status"], "done");
   EXPECT_FALSE(sa["resumed"].get<bool>());
   EXPECT_TRUE(sb["resumed"].get<bool>());
 }
