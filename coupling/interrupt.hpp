@@ -1,4 +1,4 @@
-// Ctrl-C (SIGINT) and SIGTERM ask a run to stop: the stage loop ends at the next check, the last
+// Ctrl-C (SIGINT), SIGTERM and SIGHUP ask a run to stop: the stage loop ends at the next check, the last
 // frame and the summary are written, and the run exits with code 130.
 #pragma once
 

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "coupling/health_check.hpp"
 #include "coupling/interrupt.hpp"
 #include "coupling/operator_split.hpp"
 #include "mechanics/observables.hpp"
@@ -101,19 +103,37 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
   MechanicsSystem& s = scene.mechanics;
   StageCursor cursor = resume ? *resume : StageCursor{};
   // Remember when the last sample and frame were taken, so the end of a stage is recorded once.
+  // Nothing is written of a broken state: every sample, frame and checkpoint is checked first.
+  const io::StageSpec* running = nullptr;
+  auto check_health = [&](const Scene& sc) {
+    if (const auto problem = find_health_problem(sc, c.max_overlap)) {
+      char when[96];
+      std::snprintf(when, sizeof when, "t = %.9g s", sc.mechanics.time);
+      throw Diverged(std::string("the run diverged at ") + when + (running ? " in stage " + running->name : std::string()) +
+                     ": " + *problem);
+    }
+  };
   StageObserver observer = given;
   observer.sample = [&](const Scene& sc) {
+    check_health(sc);
     cursor.last_sample = sc.mechanics.time;
     if (given.sample) given.sample(sc);
   };
   observer.frame = [&](const Scene& sc) {
+    check_health(sc);
     cursor.last_frame = sc.mechanics.time;
     if (given.frame) given.frame(sc);
   };
+  if (given.checkpoint)
+    observer.checkpoint = [&](const Scene& sc, const StageCursor& at, const std::vector<StageResult>& done, bool urgent) {
+      check_health(sc);
+      given.checkpoint(sc, at, done, urgent);
+    };
   std::vector<StageResult> results = std::move(before);
   bool first = !resume;
   for (std::size_t k = cursor.stage; k < c.stages.size(); ++k) {
     const io::StageSpec& stage = c.stages[k];
+    running = &stage;
     cursor.stage = k;
     StageResult r;
     r.name = stage.name;
@@ -141,6 +161,7 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
     r.start_time = cursor.start_time;
     if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r, cursor, results);
     else run_mechanics_stage(scene, c, stage, observer, r, cursor, results);
+    check_health(scene);
     r.end_time = s.time;
     r.kinetic_energy = kinetic_energy(s);
     if (cursor.last_sample != s.time) observer.sample(scene);

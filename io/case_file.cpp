@@ -2,12 +2,15 @@
 #include "io/case_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "io/case_checks.hpp"
 #include "io/frames_reader.hpp"
@@ -82,6 +85,23 @@ std::vector<std::pair<std::string, double>> read_wall_temperatures(TomlReader& t
   return out;
 }
 
+// [B] the machine's physical memory (0 when unknown).
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+// A name that becomes part of a path (the case's: runs/NAME) or of a CSV header (a wall's): letters,
+// digits, '_', '-' and '.', not starting with '.', at most 64 characters.
+std::string checked_name(TomlReader& t, const std::string& key, const std::string& name) {
+  const bool allowed_chars = std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+  });
+  if (name.empty() || name.size() > 64 || name[0] == '.' || !allowed_chars)
+    t.fail(key, "\"" + name + "\" is not a valid name: use 1 to 64 letters, digits, '_', '-' or '.', not starting with '.'");
+  return name;
+}
+
 }  // namespace
 
 Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
@@ -97,7 +117,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   c.file = file;
   c.overrides = overrides;
   TomlReader root(doc, "");
-  c.name = root.string("name", std::nullopt);
+  c.name = checked_name(root, "name", root.string("name", std::nullopt));
   c.dimension = static_cast<int>(root.integer("dimension", std::nullopt, 2, 3));
 
   const std::vector<std::string> effect_names = root.strings("effects");
@@ -138,6 +158,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     c.time_step_fraction = t->number("time_step_fraction", 0.15, Range{0.0, 0.5, true, false});
     if (t->has("time_step")) c.time_step = t->number("time_step", std::nullopt, Range{0.0, 1.0, true, false});
     c.skin = t->number("skin", 0.0, non_negative);  // 0: a tenth of the mean diameter (set below)
+    c.max_overlap = t->number("max_overlap", 0.2, Range{0.0, 1.0, true, false});
     t->finish();
   }
 
@@ -217,6 +238,13 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
       p->string("from_frames", "");
       p->integer("frame", 0, 0, 0);
       ps.count = static_cast<std::size_t>(p->integer("count", std::nullopt, 1, 100000000));
+      // A run holds about 0.5 KiB per grain (docs/performance.md); refuse before allocating what the
+      // machine does not have.
+      const double need = 600.0 * static_cast<double>(ps.count), have = physical_memory_bytes();
+      if (have > 0.0 && need > 0.8 * have)
+        p->fail("count", std::to_string(ps.count) + " grains need about " + std::to_string(std::llround(need / 1e9)) +
+                             " GB; this machine has " + std::to_string(std::llround(have / 1e9)) +
+                             " GB (at most about " + std::to_string(std::llround(0.8 * have / 600.0)) + " grains)");
       ps.seed = static_cast<std::uint64_t>(p->integer("seed", 1, 0, std::numeric_limits<long>::max()));
       ps.radii.mean_diameter = p->number("diameter", std::nullopt, positive);
       const std::string dist = p->choice("distribution", "monodisperse", {"monodisperse", "uniform", "normal"});
@@ -264,7 +292,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   std::set<std::string> wall_names;
   for (TomlReader& w : root.tables("walls")) {
     WallSpec ws;
-    ws.name = w.string("name", std::nullopt);
+    ws.name = checked_name(w, "name", w.string("name", std::nullopt));
     if (!wall_names.insert(ws.name).second) w.fail("name", "wall name \"" + ws.name + "\" is used twice");
     const std::string type = w.choice("type", "plane", {"plane", "cylinder"});
     if (type == "plane") {

@@ -159,6 +159,9 @@ struct Case {
   double time_step_fraction = 0.15; // [-] of the Rayleigh time
   std::optional<double> time_step;  // [s] set directly instead (at most half the smallest Rayleigh time)
   double skin = 0.0;                // [m] neighbour-list skin
+  // [-] the health check's limit (coupling/health_check.hpp): a contact overlapping more than this
+  // fraction of the smaller radius, or a grain this far into a wall, stops the run as diverged (exit 3).
+  double max_overlap = 0.2;
   std::vector<StageSpec> stages;
   std::optional<ConductionSpec> conduction;  // present exactly when the effect is on
   std::optional<CouplingSpec> coupling;      // present exactly when effect expansion is on

@@ -49,12 +49,15 @@ void NeighborList::rebuild(const Particles& p) {
   double r_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = p.position[i];
+    // A diverged grain (not finite) is binned into cell 0 and left to the run's health check.
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) continue;
     lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
     hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
     r_max = std::max(r_max, p.radius[i]);
   }
   double h = 2.0 * r_max + skin_;  // [m] cell edge
-  auto cells_along = [&](double extent) { return std::max<long>(1, static_cast<long>(extent / h)); };
+  if (lo.x > hi.x) lo = hi = Vec3{};  // no finite position at all
+  auto cells_along = [&](double extent) { return std::max<long>(1, static_cast<long>(std::min(extent / h, 1e9))); };
   long nx = cells_along(hi.x - lo.x), ny = cells_along(hi.y - lo.y), nz = cells_along(hi.z - lo.z);
   // A scattered few particles must not allocate a huge grid: cap the cell count at 8 N.
   while (static_cast<double>(nx) * ny * nz > 8.0 * static_cast<double>(n) + 64.0) {
@@ -63,8 +66,8 @@ void NeighborList::rebuild(const Particles& p) {
   }
   const double ex = (hi.x - lo.x) / nx, ey = (hi.y - lo.y) / ny, ez = (hi.z - lo.z) / nz;
   auto index_along = [](double v, double lo_v, double edge, long count) {
-    if (edge <= 0.0) return 0L;
-    return std::clamp(static_cast<long>((v - lo_v) / edge), 0L, count - 1);
+    if (!(edge > 0.0) || !std::isfinite(v)) return 0L;
+    return std::clamp(static_cast<long>(std::clamp((v - lo_v) / edge, 0.0, 1e12)), 0L, count - 1);
   };
   const std::size_t cells = static_cast<std::size_t>(nx * ny * nz);
   cell_start_.assign(cells + 1, 0);

@@ -79,6 +79,7 @@ TEST_P(Signals, StopTheRunCleanly) {
   ASSERT_TRUE(js.good());
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_EQ(j["status"], "interrupted");
   EXPECT_LT(j["simulated_time"].get<double>(), 100.0);
   // The last frame is the moment it stopped; the series ends there too.
   const io::Frame last = io::read_frame((out / "frames.h5").string(), -1);
@@ -89,7 +90,7 @@ TEST_P(Signals, StopTheRunCleanly) {
   fs::remove_all(out);
 }
 
-INSTANTIATE_TEST_SUITE_P(TermAndInt, Signals, ::testing::Values(SIGTERM, SIGINT));
+INSTANTIATE_TEST_SUITE_P(TermIntAndHup, Signals, ::testing::Values(SIGTERM, SIGINT, SIGHUP));
 
 // Killed at several moments (a kill can land inside a frame's write): the file always reads.
 class Sigkill : public ::testing::TestWithParam<std::size_t> {};
