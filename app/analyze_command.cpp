@@ -3,6 +3,7 @@
 // writes into series.csv and summary.json).
 #include "app/analyze_command.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -21,6 +22,15 @@ int analyze_run(const AnalyzeOptions& o) {
   const fs::path frames = dir / "frames.h5";
   nlohmann::json summary;
   std::vector<double> frame_times;
+  if (o.bins < 1 || o.bins > 100000) {
+    std::cerr << "error: --bins " << o.bins << ": give a number of histogram bins from 1 to 100000\n";
+    return 2;
+  }
+  for (double t : o.times)
+    if (!std::isfinite(t) || t < 0.0) {
+      std::cerr << "error: --times " << t << ": times are seconds after --from, finite and >= 0\n";
+      return 2;
+    }
   try {
     std::ifstream js(dir / "summary.json");
     if (!js) throw io::CaseError((dir / "summary.json").string() + ": missing; is this a finished tpd run folder?");

@@ -80,7 +80,15 @@ int fit_series(const FitOptions& o) {
   }
   std::filesystem::path file = o.out;
   if (file.empty()) file = std::filesystem::path(o.series).replace_extension(".fit.json");
-  std::ofstream(file) << out.dump(2) << '\n';
+  {
+    std::ofstream f(file);
+    f << out.dump(2) << '\n';
+    f.flush();
+    if (!f) {
+      std::fprintf(stderr, "error: cannot write %s (does its folder exist?)\n", file.string().c_str());
+      return 2;
+    }
+  }
   std::printf("written: %s\n", file.string().c_str());
   return 0;
 }

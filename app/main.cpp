@@ -1,7 +1,10 @@
 // The `tpd` command line (CLI11): run, check, analyze, fit, study and bench.
 #include <CLI/CLI.hpp>
 
+#include <H5Cpp.h>
+
 #include <iostream>
+#include <new>
 
 #include "app/analyze_command.hpp"
 #include "app/fit_command.hpp"
@@ -9,6 +12,8 @@
 #include "app/study_command.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/thermal_bench.hpp"
+#include "io/case_error.hpp"
+#include "io/write_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"tpd: thermal particle dynamics (Vargas & McCarthy 2007), a DEM of heated, expanding grains"};
@@ -88,23 +93,45 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (*run) {
-    if (options.case_file.empty() && options.resume_dir.empty()) {
-      std::cerr << "tpd run: give a case file, or --resume DIR\n";
-      return 2;
+  auto dispatch = [&]() -> int {
+    if (*run) {
+      if (options.case_file.empty() && options.resume_dir.empty()) {
+        std::cerr << "tpd run: give a case file, or --resume DIR\n";
+        return 2;
+      }
+      if (!options.resume_dir.empty() && (!options.overrides.empty() || !options.out_dir.empty())) {
+        std::cerr << "tpd run --resume: the run goes on with its own case, overrides and folder; drop --set and --out\n";
+        return 2;
+      }
+      return tpd::app::run_case(options);
     }
-    if (!options.resume_dir.empty() && (!options.overrides.empty() || !options.out_dir.empty())) {
-      std::cerr << "tpd run --resume: the run goes on with its own case, overrides and folder; drop --set and --out\n";
-      return 2;
-    }
-    return tpd::app::run_case(options);
+    if (*study) return tpd::app::run_study(study_options);
+    if (*check) return tpd::app::check_case(options);
+    if (*analyze) return tpd::app::analyze_run(analyze_options);
+    if (*fit) return tpd::app::fit_series(fit_options);
+    if (*bench_mechanics) return tpd::bench::run_mechanics_bench(sizes, target, bench_threads);
+    if (*bench_thermal) return tpd::bench::run_thermal_bench(thermal_options);
+    if (*bench_scene) return tpd::bench::run_scene_bench(scene_particles, scene_steps);
+    return 2;
+  };
+  // Every subcommand's failure is a message and an exit code, never an abort: 2 for what the input or the
+  // machine does not allow (a write that failed, memory), 1 for anything else.
+  try {
+    return dispatch();
+  } catch (const tpd::io::WriteError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const tpd::io::CaseError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory (the run needs more than this machine has)\n";
+    return 2;
+  } catch (const H5::Exception& e) {
+    std::cerr << "error: HDF5: " << e.getDetailMsg() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
   }
-  if (*study) return tpd::app::run_study(study_options);
-  if (*check) return tpd::app::check_case(options);
-  if (*analyze) return tpd::app::analyze_run(analyze_options);
-  if (*fit) return tpd::app::fit_series(fit_options);
-  if (*bench_mechanics) return tpd::bench::run_mechanics_bench(sizes, target, bench_threads);
-  if (*bench_thermal) return tpd::bench::run_thermal_bench(thermal_options);
-  if (*bench_scene) return tpd::bench::run_scene_bench(scene_particles, scene_steps);
-  return 2;
 }

@@ -12,11 +12,13 @@
 #include <optional>
 #include <sstream>
 
+#include <H5Cpp.h>
 #include <nlohmann/json.hpp>
 
 #include "analysis/cylinder_packing.hpp"
 #include "app/bed_study_output.hpp"
 #include "coupling/checkpoint.hpp"
+#include "coupling/health_check.hpp"
 #include "coupling/interrupt.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
@@ -26,6 +28,7 @@
 #include "io/frames_writer.hpp"
 #include "io/series_reader.hpp"
 #include "io/series_writer.hpp"
+#include "io/write_error.hpp"
 #include "mechanics/observables.hpp"
 
 namespace tpd::app {
@@ -81,6 +84,13 @@ void write_json_atomically(const std::filesystem::path& path, const nlohmann::js
   {
     std::ofstream out(tmp);
     out << j.dump(2) << '\n';
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw io::WriteError("cannot write " + path.string() + " (is the disk full?)");
+    }
   }
   std::filesystem::rename(tmp, path);
 }
@@ -130,10 +140,17 @@ int run_case(const RunOptions& options) {
   io::CheckpointData resumed;
   std::vector<std::string> overrides = options.overrides;
   std::string case_file = options.case_file, case_text;
+  std::string from_frames_digest;  // of the frame the packing comes from (io::frame_digest), "" without one
   try {
     if (resuming) {
       // The case as the run read it (its text, file name and --set overrides), whatever the file says now.
-      resumed = io::read_checkpoint((std::filesystem::path(options.resume_dir) / "checkpoint.h5").string());
+      const std::filesystem::path checkpoint = std::filesystem::path(options.resume_dir) / "checkpoint.h5";
+      std::error_code exists_ec;
+      if (!std::filesystem::exists(checkpoint, exists_ec))
+        throw io::CaseError(options.resume_dir + " holds no checkpoint.h5: the run was stopped before its first checkpoint "
+                            "(or this is not a run folder), so there is nothing to go on from. Start it again: tpd run "
+                            "CASE.toml --out " + options.resume_dir + " --force");
+      resumed = io::read_checkpoint(checkpoint.string());
       if (std::filesystem::exists(std::filesystem::path(options.resume_dir) / "summary.json")) {
         std::ifstream js(std::filesystem::path(options.resume_dir) / "summary.json");
         const nlohmann::json j = nlohmann::json::parse(js, nullptr, false);
@@ -151,6 +168,12 @@ int run_case(const RunOptions& options) {
       case_text = io::read_case_text(case_file);
     }
     c = io::parse_case(case_text, case_file, overrides);
+    if (!c.particles.from_frames.empty())
+      from_frames_digest = io::frame_digest(io::read_frame(c.particles.from_frames, c.particles.frame));
+    if (resuming && resumed.texts.count("from_frames_digest") && resumed.text("from_frames_digest") != from_frames_digest)
+      throw io::CaseError(c.particles.from_frames + " (particles.from_frames) has changed since the run began: the frame it "
+                          "started from is not the same, so the resumed run would not continue it. Put the file back, "
+                          "or start the run again (tpd run " + case_file + " --force)");
     system.emplace(coupling::build_scene(c));
     if (resuming) coupling::restore_scene(*system, resumed);
   } catch (const io::CaseError& e) {
@@ -166,7 +189,9 @@ int run_case(const RunOptions& options) {
   std::error_code ec;
   // An earlier run's outputs are never replaced silently: only with --force, and then only those files.
   const char* outputs[] = {"summary.json", "series.csv", "frames.h5", "frames.xmf", "cycles.csv", "cycles.fit.json",
-                           "cycles.phi.fit.json", "cycles.phi_bed.fit.json", "series.fit.json", "checkpoint.h5"};
+                           "cycles.phi.fit.json", "cycles.phi_bed.fit.json", "series.fit.json", "checkpoint.h5", "analysis.csv", "analysis.json",
+                           // what a killed run can leave half-written
+                           "checkpoint.h5.tmp", "summary.json.tmp", "frames.xmf.tmp", "series.csv.tmp"};
   for (const char* name : outputs) {
     if (resuming) break;
     const std::filesystem::path f = out / name;
@@ -363,6 +388,7 @@ int run_case(const RunOptions& options) {
   // options.checkpoint_seconds of wall time inside mechanics stages, where the state alone decides).
   long checkpoints = 0;
   auto last_checkpoint = Clock::now();
+  std::optional<double> last_checkpoint_time;  // [s] simulated time of the last checkpoint written
   observer.checkpoint = [&](const coupling::Scene& sc, const coupling::StageCursor& cursor,
                             const std::vector<coupling::StageResult>& done, bool urgent) {
     const auto now = Clock::now();
@@ -374,6 +400,7 @@ int run_case(const RunOptions& options) {
     coupling::capture_progress(cursor, done, d);
     d.texts["case_file"] = case_file;
     d.texts["case_text"] = case_text;
+    d.texts["from_frames_digest"] = from_frames_digest;
     std::string joined;
     for (const std::string& o : overrides) joined += o + "\n";
     d.texts["overrides"] = joined;
@@ -387,6 +414,7 @@ int run_case(const RunOptions& options) {
                                 static_cast<std::int64_t>(cycles ? cycles->rows() : 0)};
     io::write_checkpoint((out / "checkpoint.h5").string(), d);
     last_checkpoint = now;
+    last_checkpoint_time = sc.mechanics.time;
     if (options.stop_after_checkpoints > 0 && ++checkpoints == options.stop_after_checkpoints) coupling::request_stop();
   };
 
@@ -401,10 +429,40 @@ int run_case(const RunOptions& options) {
   try {
     results = coupling::run_stages(scene, c, observer, cursor ? &*cursor : nullptr,
                                    resuming ? coupling::restore_results(resumed) : std::vector<coupling::StageResult>{});
+  } catch (const coupling::Diverged& e) {
+    // A broken state: nothing of it was written; summary.json says so and the last good checkpoint stays.
+    const double wall = wall_before + std::chrono::duration<double>(Clock::now() - wall_clock_start).count();
+    nlohmann::json j;
+    j["case"] = c.name;
+    j["case_file"] = c.file;
+    j["overrides"] = c.overrides;
+    j["status"] = "diverged";
+    j["error"] = e.what();
+    j["interrupted"] = false;
+    j["resumed"] = resuming;
+    j["wall_time"] = wall;
+    j["last_good_checkpoint_time"] = last_checkpoint_time ? nlohmann::json(*last_checkpoint_time) : nlohmann::json(nullptr);
+    j["outputs"] = {{"series", "series.csv"}, {"series_rows", series.rows()}, {"frames", "frames.h5"},
+                    {"frame_count", frames.frames()}, {"xdmf", "frames.xmf"}, {"checkpoint", "checkpoint.h5"}};
+    write_json_atomically(out / "summary.json", j);
+    std::cerr << "error: " << e.what() << '\n';
+    if (last_checkpoint_time)
+      std::fprintf(stderr, "the outputs in %s hold the run up to its last healthy state; checkpoint.h5 is from t = %.6g s\n",
+                   out.string().c_str(), *last_checkpoint_time);
+    return 3;
+  } catch (const io::WriteError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
   } catch (const std::runtime_error& e) {
     // A solver failure: say what failed and when; what was written so far stays.
     std::cerr << "error: " << e.what() << '\n';
     return 1;
+  } catch (const H5::Exception& e) {
+    std::cerr << "error: writing the outputs in " << out.string() << " failed: " << e.getDetailMsg() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
   }
   const double wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - wall_clock_start).count();
   const bool interrupted = !results.empty() && results.back().ended_by == "interrupted";
@@ -431,6 +489,7 @@ int run_case(const RunOptions& options) {
   j["final_kinetic_energy"] = mechanics::kinetic_energy(s);
   j["contacts"] = {{"particle_pairs", counts.particle_pairs}, {"wall_contacts", counts.wall_contacts}};
   j["mean_coordination"] = counts.mean_coordination;
+  j["status"] = interrupted ? "interrupted" : "done";
   j["interrupted"] = interrupted;
   j["resumed"] = resuming;
   nlohmann::json walls = nlohmann::json::object();
@@ -475,7 +534,7 @@ int run_case(const RunOptions& options) {
   if (scene.thermal) {
     const coupling::ThermalState& th = *scene.thermal;
     const coupling::ThermalSample t = coupling::sample_thermal(th, th.make_operator(s, s.time));
-    const thermal::IntegratorStats st = th.integrator->stats();
+    const thermal::IntegratorStats st = th.total_stats();
     nlohmann::json heat = nlohmann::json::object();
     const auto names = coupling::wall_names(s);
     for (std::size_t w = 0; w < names.size(); ++w)

@@ -317,7 +317,10 @@ int run_study(const StudyOptions& options) {
     };
     io::load_case(options.case_file, all_overrides(reference.variant));
     for (const Row& r : rows) io::load_case(options.case_file, all_overrides(r.variant));
-    fs::create_directories(out);
+    if (fs::exists(out) && !fs::is_directory(out)) throw io::CaseError("--out " + out.string() + ": a file, not a folder");
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw io::CaseError("--out " + out.string() + ": cannot create the folder (" + ec.message() + ")");
 
     std::size_t done = 0;
     const std::size_t total = rows.size() + 1;

@@ -97,6 +97,9 @@ void capture_scene(const Scene& scene, io::CheckpointData& out) {
     std::vector<double> overrides;
     for (const auto& o : th.override_temperature) overrides.push_back(o ? *o : none);
     r["thermal/override_temperature"] = overrides;
+    const thermal::IntegratorStats st = th.total_stats();
+    n["thermal/solver_stats"] = {st.steps,      st.rhs_evaluations,  st.linear_setups, st.linear_iterations,
+                                 st.error_test_failures, st.nonlinear_failures, st.restarts, st.failed_carry_ons};
   }
   if (scene.expansion) {
     const SplitStats& st = scene.expansion->stats;
@@ -146,6 +149,16 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
   s.neighbors.restore_reference(vectors(in.real("neighbors/position_at_build"), N, "neighbors/position_at_build"),
                                 sized(in.real("neighbors/radius_at_build"), N, "neighbors/radius_at_build"),
                                 static_cast<std::size_t>(in.integer("neighbors/rebuilds").at(0)));
+  // A list that does not fit the particles would send the force loop out of bounds: refuse it.
+  const auto& nb = s.neighbors;
+  bool lists_ok = nb.offset.size() == N + 1 && nb.offset.front() == 0 && nb.offset.back() == nb.partner.size() &&
+                  (nb.history.empty() || nb.history.size() == nb.partner.size()) && p.material.size() == N;
+  for (std::size_t i = 0; lists_ok && i < N; ++i) lists_ok = nb.offset[i] <= nb.offset[i + 1];
+  for (std::size_t k = 0; lists_ok && k < nb.partner.size(); ++k) lists_ok = nb.partner[k] < N;
+  for (std::int64_t m : motion) lists_ok = lists_ok && m >= 0 && m <= 2;
+  if (!lists_ok)
+    throw io::CaseError("the checkpoint's neighbour lists, materials or wall motions do not fit its " + std::to_string(N) +
+                        " particles (the file is damaged; start the run again)");
   const auto& clock = in.real("clock");
   s.time = clock.at(0);
   s.dt = clock.at(1);
@@ -164,6 +177,11 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
     for (std::size_t w = 0; w < overrides.size(); ++w)
       th.override_temperature[w] = std::isnan(overrides[w]) ? std::nullopt : std::optional<double>(overrides[w]);
     th.integrator->reset();
+    if (in.integers.count("thermal/solver_stats")) {  // written since resumed runs count their whole history
+      const auto& v = in.integer("thermal/solver_stats");
+      if (v.size() != 8) throw io::CaseError("checkpoint: thermal/solver_stats holds " + std::to_string(v.size()) + " values, not 8");
+      th.resumed_stats = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
+    }
   }
   if (scene.expansion) {
     SplitStats& st = scene.expansion->stats;

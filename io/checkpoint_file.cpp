@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "io/case_error.hpp"
+#include "io/write_error.hpp"
 
 namespace tpd::io {
 
@@ -36,8 +37,9 @@ void write_array(H5::Group& g, const std::string& name, const std::vector<T>& v,
 }
 
 template <class T>
-std::vector<T> read_array(H5::Group& g, const std::string& name, const H5::PredType& type) {
+std::vector<T> read_array(H5::Group& g, const std::string& name, const H5::PredType& type, const std::string& path) {
   H5::DataSet set = g.openDataSet(name);
+  if (set.getSpace().getSimpleExtentNdims() != 1) throw CaseError(path + ": the checkpoint's " + name + " is not a list");
   hsize_t n = 0;
   set.getSpace().getSimpleExtentDims(&n);
   std::vector<T> v(n);
@@ -83,7 +85,9 @@ void write_checkpoint(const std::string& path, const CheckpointData& data) {
     }
     std::filesystem::rename(tmp, path);
   } catch (const H5::Exception& e) {
-    throw std::runtime_error("cannot write the checkpoint " + tmp + ": " + e.getDetailMsg());
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw WriteError("cannot write the checkpoint " + path + " (is the disk full?): " + e.getDetailMsg());
   }
 }
 
@@ -94,9 +98,9 @@ CheckpointData read_checkpoint(const std::string& path) {
     H5::H5File file(path, H5F_ACC_RDONLY);
     H5::Group reals = file.openGroup("reals"), integers = file.openGroup("integers"), texts = file.openGroup("texts");
     for (const std::string& name : members(reals))
-      data.reals[loaded(name)] = read_array<double>(reals, name, H5::PredType::NATIVE_DOUBLE);
+      data.reals[loaded(name)] = read_array<double>(reals, name, H5::PredType::NATIVE_DOUBLE, path);
     for (const std::string& name : members(integers))
-      data.integers[loaded(name)] = read_array<std::int64_t>(integers, name, H5::PredType::NATIVE_INT64);
+      data.integers[loaded(name)] = read_array<std::int64_t>(integers, name, H5::PredType::NATIVE_INT64, path);
     for (int k = 0; k < texts.getNumAttrs(); ++k) {
       H5::Attribute a = texts.openAttribute(static_cast<unsigned>(k));
       std::string s;

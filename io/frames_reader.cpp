@@ -3,6 +3,10 @@
 
 #include <H5Cpp.h>
 
+#include <cmath>
+#include <cstdio>
+#include <string>
+
 #include "io/case_error.hpp"
 
 namespace tpd::io {
@@ -25,6 +29,46 @@ void read_row(H5::DataSet set, hsize_t frame, std::vector<double>& out) {
   set.read(out.data(), H5::PredType::NATIVE_DOUBLE, memory, space);
 }
 
+// Rows of a dataset along axis 0.
+hsize_t rows_of(const H5::DataSet& set) {
+  H5::DataSpace space = set.getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  if (rank < 1) return 0;
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  space.getSimpleExtentDims(dims.data());
+  return dims[0];
+}
+
+// What is wrong with a frame's contents, or "": shapes that agree, finite positions, positive radii and
+// temperatures, contact rows inside their datasets and naming existing grains.
+std::string problem_of(const Frame& f, std::size_t values_per_position) {
+  const std::size_t n = f.position.size();
+  if (values_per_position % 3 != 0) return "/position does not hold 3 coordinates per grain";
+  if (f.radius.size() != n)
+    return "/radius holds " + std::to_string(f.radius.size()) + " values for " + std::to_string(n) + " grains";
+  if (!f.temperature.empty() && f.temperature.size() != n)
+    return "/temperature holds " + std::to_string(f.temperature.size()) + " values for " + std::to_string(n) + " grains";
+  for (std::size_t i = 0; i < n; ++i) {
+    const mechanics::Vec3& x = f.position[i];
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+      return "grain " + std::to_string(i) + ": its position is not finite";
+    if (!std::isfinite(f.radius[i]) || f.radius[i] <= 0.0)
+      return "grain " + std::to_string(i) + ": its radius " + std::to_string(f.radius[i]) + " m is not a positive number";
+    if (!f.temperature.empty() && (!std::isfinite(f.temperature[i]) || f.temperature[i] <= 0.0))
+      return "grain " + std::to_string(i) + ": its temperature " + std::to_string(f.temperature[i]) +
+             " K is not a positive number";
+  }
+  for (const mechanics::Vec3& x : f.wall_point)
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) return "/wall_point: a wall's point is not finite";
+  for (const mechanics::Vec3& x : f.wall_normal)
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) return "/wall_normal: a wall's normal is not finite";
+  for (const auto& [i, j] : f.contact_pair)
+    if (i < 0 || static_cast<std::size_t>(i) >= n || (j >= 0 && static_cast<std::size_t>(j) >= n))
+      return "/contacts/pair names grain " + std::to_string(i) + " or " + std::to_string(j) + " of " + std::to_string(n);
+  if (!std::isfinite(f.time)) return "/time is not finite";
+  return "";
+}
+
 std::vector<mechanics::Vec3> as_vectors(const std::vector<double>& flat) {
   std::vector<mechanics::Vec3> v(flat.size() / 3);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
@@ -32,8 +76,9 @@ std::vector<mechanics::Vec3> as_vectors(const std::vector<double>& flat) {
 }
 
 // /time: one entry per frame [s].
-std::vector<double> times_of(H5::H5File& file) {
+std::vector<double> times_of(H5::H5File& file, const std::string& path) {
   H5::DataSet time = file.openDataSet("time");
+  if (time.getSpace().getSimpleExtentNdims() != 1) throw CaseError(path + ": /time is not a list of times");
   hsize_t frames = 0;
   time.getSpace().getSimpleExtentDims(&frames);
   std::vector<double> t(frames);
@@ -45,10 +90,11 @@ std::vector<double> times_of(H5::H5File& file) {
 
 Frame read_frame(const std::string& path, long frame) {
   Frame f;
+  std::size_t values_per_position = 0;  // of the frame's row of /position
   try {
     H5::Exception::dontPrint();
     H5::H5File file(path, H5F_ACC_RDONLY);
-    const std::vector<double> times = times_of(file);
+    const std::vector<double> times = times_of(file, path);
     const hsize_t frames = times.size();
     f.frame_count = static_cast<long>(frames);
     const long index = frame < 0 ? static_cast<long>(frames) + frame : frame;
@@ -57,9 +103,18 @@ Frame read_frame(const std::string& path, long frame) {
                       std::to_string(frames) + " frames");
     std::vector<double> row;
     f.time = times[static_cast<std::size_t>(index)];
+    for (const char* name : {"position", "radius"})
+      if (rows_of(file.openDataSet(name)) != frames)
+        throw CaseError(path + ": /" + name + " holds " + std::to_string(rows_of(file.openDataSet(name))) + " frames, /time " +
+                        std::to_string(frames));
     read_row(file.openDataSet("position"), static_cast<hsize_t>(index), row);
+    values_per_position = row.size();
     f.position = as_vectors(row);
     read_row(file.openDataSet("radius"), static_cast<hsize_t>(index), f.radius);
+    for (const char* name : {"wall_point", "temperature"})
+      if (file.nameExists(name) && rows_of(file.openDataSet(name)) != frames)
+        throw CaseError(path + ": /" + name + " holds " + std::to_string(rows_of(file.openDataSet(name))) + " frames, /time " +
+                        std::to_string(frames));
     if (file.nameExists("wall_point")) {
       read_row(file.openDataSet("wall_point"), static_cast<hsize_t>(index), row);
       f.wall_point = as_vectors(row);
@@ -68,7 +123,9 @@ Frame read_frame(const std::string& path, long frame) {
     if (file.nameExists("wall_normal")) {
       H5::DataSet wn = file.openDataSet("wall_normal");
       hsize_t dims[2] = {0, 0};
+      if (wn.getSpace().getSimpleExtentNdims() != 2) throw CaseError(path + ": /wall_normal is not a table of normals");
       wn.getSpace().getSimpleExtentDims(dims);
+      if (dims[1] != 3) throw CaseError(path + ": /wall_normal does not hold 3 components per wall");
       std::vector<double> flat(dims[0] * dims[1]);
       if (!flat.empty()) wn.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
       f.wall_normal = as_vectors(flat);
@@ -76,9 +133,19 @@ Frame read_frame(const std::string& path, long frame) {
     file.openGroup("/").openAttribute("dimension").read(H5::PredType::NATIVE_INT, &f.dimension);
     // Contacts of this frame: rows offset[index] .. offset[index + 1] of /contacts/pair and normal_force.
     H5::DataSet offset = file.openDataSet("contacts/offset");
+    if (rows_of(offset) != frames + 1 || offset.getSpace().getSimpleExtentNdims() != 1)
+      throw CaseError(path + ": /contacts/offset holds " + std::to_string(rows_of(offset)) + " entries; " +
+                      std::to_string(frames) + " frames need " + std::to_string(frames + 1));
     std::vector<std::uint64_t> off(frames + 1);
     offset.read(off.data(), H5::PredType::NATIVE_UINT64);
-    const hsize_t first = off[static_cast<std::size_t>(index)], count = off[static_cast<std::size_t>(index) + 1] - first;
+    const hsize_t first = off[static_cast<std::size_t>(index)], last = off[static_cast<std::size_t>(index) + 1];
+    const hsize_t pair_rows = rows_of(file.openDataSet("contacts/pair")),
+                  force_rows = rows_of(file.openDataSet("contacts/normal_force"));
+    if (last < first || last > pair_rows || last > force_rows)
+      throw CaseError(path + ": frame " + std::to_string(index) + ": /contacts/offset points at rows " + std::to_string(first) +
+                      " to " + std::to_string(last) + ", outside /contacts/pair (" + std::to_string(pair_rows) +
+                      " rows) or /contacts/normal_force (" + std::to_string(force_rows) + ")");
+    const hsize_t count = last - first;
     f.contact_pair.resize(count);
     f.contact_force.resize(count);
     if (count > 0) {
@@ -97,14 +164,32 @@ Frame read_frame(const std::string& path, long frame) {
   } catch (const H5::Exception& e) {
     throw CaseError(path + ": cannot read frames (" + e.getDetailMsg() + ")");
   }
+  if (const std::string problem = problem_of(f, values_per_position); !problem.empty())
+    throw CaseError(path + ": frame " + std::to_string(frame) + ": " + problem);
   return f;
+}
+
+std::string frame_digest(const Frame& f) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, std::size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  mix(&f.time, sizeof f.time);
+  mix(f.position.data(), f.position.size() * sizeof(mechanics::Vec3));
+  mix(f.radius.data(), f.radius.size() * sizeof(double));
+  mix(f.wall_point.data(), f.wall_point.size() * sizeof(mechanics::Vec3));
+  mix(f.temperature.data(), f.temperature.size() * sizeof(double));
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
 }
 
 std::vector<double> read_frame_times(const std::string& path) {
   try {
     H5::Exception::dontPrint();
     H5::H5File file(path, H5F_ACC_RDONLY);
-    return times_of(file);
+    return times_of(file, path);
   } catch (const H5::Exception& e) {
     throw CaseError(path + ": cannot read frames (" + e.getDetailMsg() + ")");
   }

@@ -24,6 +24,9 @@ struct Frame {
 
 // frame: index from 0, or negative from the end (-1: the last). Throws CaseError naming the file.
 Frame read_frame(const std::string& path, long frame);
+// A fingerprint of what a run takes from a frame (time, positions, radii, wall points, temperatures):
+// 16 hex digits of FNV-1a over their bytes. A resumed run compares it with its checkpoint's.
+std::string frame_digest(const Frame& f);
 // The time of every frame [s], without reading the frames.
 std::vector<double> read_frame_times(const std::string& path);
 

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/write_error.hpp"
+
 namespace tpd::io {
 
 struct FramesWriter::Impl {
@@ -157,6 +159,20 @@ void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<
                          const double* temperature) {
   if (with_temperature_ != (temperature != nullptr))
     throw std::logic_error("FramesWriter: temperature given for a run without conduction, or missing with it");
+  try {
+    append_frame(s, contacts, temperature);
+  } catch (const H5::Exception& e) {
+    throw WriteError("cannot write a frame to " + (std::filesystem::path(xmf_path_).parent_path() / h5_name_).string() +
+                     " (is the disk full?): " + e.getDetailMsg());
+  }
+  times_.push_back(s.time);
+  // The index lists every frame, so rewriting it costs O(frames): every frame while there are few,
+  // every tenth beyond a hundred, and once more when the writer closes.
+  if (times_.size() <= 100 || times_.size() % 10 == 0) write_xmf();
+}
+
+void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
+                                const double* temperature) {
   const mechanics::Particles& p = s.particles;
   append(impl_->time, &s.time, H5::PredType::NATIVE_DOUBLE, 1);
   static_assert(sizeof(mechanics::Vec3) == 3 * sizeof(double));
@@ -180,10 +196,6 @@ void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<
   const std::uint64_t end = impl_->contact_total;
   append(impl_->offset, &end, H5::PredType::NATIVE_UINT64, 1);
   impl_->file.flush(H5F_SCOPE_GLOBAL);
-  times_.push_back(s.time);
-  // The index lists every frame, so rewriting it costs O(frames): every frame while there are few,
-  // every tenth beyond a hundred, and once more when the writer closes.
-  if (times_.size() <= 100 || times_.size() % 10 == 0) write_xmf();
 }
 
 void FramesWriter::write_xmf() const {
@@ -229,6 +241,13 @@ void FramesWriter::write_xmf() const {
       x << "</Grid>\n";
     }
     x << "</Grid>\n</Domain>\n</Xdmf>\n";
+    x.flush();
+    if (!x) {
+      x.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw WriteError("cannot write " + xmf_path_ + " (is the disk full?)");
+    }
   }
   std::filesystem::rename(tmp, xmf_path_);
 }

@@ -39,6 +39,8 @@ class FramesWriter {
   bool with_temperature_;
   std::vector<double> times_;
   void write_xmf() const;
+  void append_frame(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
+                    const double* temperature);
 };
 
 }  // namespace tpd::io

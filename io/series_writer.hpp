@@ -18,6 +18,7 @@ class SeriesWriter {
 
  private:
   std::ofstream out_;
+  std::string path_;
   std::size_t columns_;
   std::size_t rows_ = 0;
 };

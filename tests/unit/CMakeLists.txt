@@ -32,6 +32,7 @@ tpd_test(test_case_fuzz sanitize)
 tpd_test(test_signals sanitize)
 tpd_test(test_resume sanitize)
 tpd_test(test_study sanitize)
+tpd_test(test_reliability sanitize)
 
 # The hard cases of cases/hard/: one ctest entry per case (so ctest -j runs them side by side), in the
 # Release run only (three runs each: 20-70 s per case in Release, too long under the sanitizers).

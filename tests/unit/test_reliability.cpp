@@ -1,0 +1,302 @@
+// Hostile and careless input (issue 21): a run never ends "done" on a broken state (coincident grains, a
+// lid driven through the bed: exit 3, summary.json "diverged"), damaged or edited frames files and
+// checkpoints are refused with the file and what is wrong (exit 2, never a crash), a resumed run refuses a
+// from_frames file that changed, a full disk is a clean exit 2 with no temporary file left, names that
+// would escape runs/ are refused, and the other subcommands answer bad arguments with exit 2.
+#include <gtest/gtest.h>
+
+#include <H5Cpp.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/analyze_command.hpp"
+#include "app/fit_command.hpp"
+#include "app/run_command.hpp"
+#include "app/study_command.hpp"
+#include "coupling/interrupt.hpp"
+#include "io/case_error.hpp"
+#include "io/case_file.hpp"
+#include "io/checkpoint_file.hpp"
+
+namespace tpd::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path base = fs::temp_directory_path() / "tpd_reliability_test";
+
+app::RunOptions settle_options(const fs::path& out) {
+  app::RunOptions o;
+  o.case_file = TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml";
+  o.out_dir = out.string();
+  o.quiet = true;
+  o.overrides = {"stages.0.max_time=0.01", "stages.0.min_time=0.01", "stages.1.max_time=0.004",
+                 "output.frame_interval=0.005", "output.series_interval=0.001"};
+  return o;
+}
+
+// The frozen-packing heat case on a copy of the short settle's frames, for a few hundred seconds.
+app::RunOptions heat_options(const fs::path& frames, const fs::path& out) {
+  app::RunOptions o;
+  o.case_file = TPD_SOURCE_DIR "/tests/cases/heat_2d_steel_small.toml";
+  o.out_dir = out.string();
+  o.quiet = true;
+  o.overrides = {"particles.from_frames=" + frames.string(), "stages.0.max_time=400.0"};
+  return o;
+}
+
+nlohmann::json summary_of(const fs::path& dir) {
+  std::ifstream js(dir / "summary.json");
+  return nlohmann::json::parse(js);
+}
+
+class Reliability : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    fs::remove_all(base);
+    coupling::clear_stop_request();
+    ASSERT_EQ(app::run_case(settle_options(base / "settle")), 0);
+  }
+  // A fresh copy of the settle's frames.h5 to edit.
+  static fs::path frames_copy(const std::string& name) {
+    const fs::path p = base / (name + ".h5");
+    fs::copy_file(base / "settle" / "frames.h5", p, fs::copy_options::overwrite_existing);
+    return p;
+  }
+  // Edits the last frame's row of a (frames, grains, width) dataset of a frames file.
+  static void edit_last_row(const fs::path& file, const char* set, const std::function<void(std::vector<double>&)>& edit) {
+    H5::H5File f(file.string(), H5F_ACC_RDWR);
+    H5::DataSet d = f.openDataSet(set);
+    std::vector<double> all(static_cast<std::size_t>(d.getSpace().getSimpleExtentNpoints()));
+    d.read(all.data(), H5::PredType::NATIVE_DOUBLE);
+    hsize_t frames = 0;
+    f.openDataSet("time").getSpace().getSimpleExtentDims(&frames);
+    const std::size_t row = all.size() / frames;
+    std::vector<double> last(all.end() - static_cast<long>(row), all.end());
+    edit(last);
+    std::copy(last.begin(), last.end(), all.end() - static_cast<long>(row));
+    d.write(all.data(), H5::PredType::NATIVE_DOUBLE);
+  }
+};
+
+TEST_F(Reliability, TheUneditedFramesHeatToTheEnd) {
+  const fs::path out = base / "heat_ok";
+  ASSERT_EQ(app::run_case(heat_options(frames_copy("ok"), out)), 0);
+  EXPECT_EQ(summary_of(out)["status"], "done");
+}
+
+TEST_F(Reliability, CoincidentGrainsStopTheRunAsDiverged) {
+  const fs::path frames = frames_copy("coincident");
+  edit_last_row(frames, "position", [](std::vector<double>& x) {
+    for (int k = 0; k < 3; ++k) x[3 + k] = x[k];  // grain 1 on grain 0
+  });
+  const fs::path out = base / "heat_coincident";
+  EXPECT_EQ(app::run_case(heat_options(frames, out)), 3);
+  const nlohmann::json j = summary_of(out);
+  EXPECT_EQ(j["status"], "diverged");
+  const std::string error = j["error"];
+  EXPECT_NE(error.find("grain 0 overlaps grain 1"), std::string::npos) << error;
+  EXPECT_NE(error.find("the run diverged at t = "), std::string::npos) << error;
+  // Nothing of the broken state was written: no series row, no frame.
+  EXPECT_EQ(j["outputs"]["series_rows"], 0);
+  EXPECT_EQ(j["outputs"]["frame_count"], 0);
+}
+
+TEST_F(Reliability, ALidDrivenThroughTheBedStopsTheRunAsDiverged) {
+  // The issue's reproduction: 1e9 N on the lid of the small settle.
+  app::RunOptions o = settle_options(base / "crushed");
+  o.overrides.push_back("stages.1.walls.0.load=1e9");
+  o.overrides.push_back("stages.1.max_time=0.05");
+  EXPECT_EQ(app::run_case(o), 3);
+  const nlohmann::json j = summary_of(base / "crushed");
+  EXPECT_EQ(j["status"], "diverged");
+  const std::string error = j["error"];
+  EXPECT_NE(error.find("in stage press"), std::string::npos) << error;
+  EXPECT_TRUE(error.find("overlaps") != std::string::npos || error.find("wall") != std::string::npos) << error;
+  // The last checkpoint holds a healthy state from before.
+  const io::CheckpointData cp = io::read_checkpoint((base / "crushed" / "checkpoint.h5").string());
+  EXPECT_LT(cp.real("clock").at(0), 0.06);
+}
+
+TEST_F(Reliability, DamagedFramesAreRefusedWithWhatIsWrong) {
+  struct Damage {
+    const char* name;
+    std::function<void(const fs::path&)> apply;
+    const char* message;
+  };
+  const std::vector<Damage> damages = {
+      {"nan_position",
+       [](const fs::path& f) { edit_last_row(f, "position", [](std::vector<double>& x) { x[4] = NAN; }); },
+       "grain 1: its position is not finite"},
+      {"negative_radius",
+       [](const fs::path& f) { edit_last_row(f, "radius", [](std::vector<double>& r) { r[7] = -1e-3; }); },
+       "grain 7: its radius"},
+      {"short_radius",
+       [](const fs::path& f) {
+         H5::H5File h(f.string(), H5F_ACC_RDWR);
+         H5::DataSet d = h.openDataSet("radius");
+         hsize_t dims[2];
+         d.getSpace().getSimpleExtentDims(dims);
+         dims[1] -= 1;
+         d.extend(dims);
+       },
+       "/radius holds 99 values for 100 grains"},
+      {"long_offset",
+       [](const fs::path& f) {
+         H5::H5File h(f.string(), H5F_ACC_RDWR);
+         H5::DataSet d = h.openDataSet("contacts/offset");
+         hsize_t n = 0;
+         d.getSpace().getSimpleExtentDims(&n);
+         n += 5;
+         d.extend(&n);
+       },
+       "/contacts/offset holds"},
+  };
+  for (const Damage& d : damages) {
+    const fs::path frames = frames_copy(d.name);
+    d.apply(frames);
+    try {
+      io::load_case(TPD_SOURCE_DIR "/tests/cases/heat_2d_steel_small.toml", {"particles.from_frames=" + frames.string()});
+      ADD_FAILURE() << d.name << ": accepted";
+    } catch (const io::CaseError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(d.message), std::string::npos) << d.name << ": " << m;
+      EXPECT_NE(m.find(frames.string()), std::string::npos) << d.name << ": " << m;
+    }
+    const fs::path out = base / (std::string("heat_") + d.name);
+    EXPECT_EQ(app::run_case(heat_options(frames, out)), 2) << d.name;
+    EXPECT_FALSE(fs::exists(out / "summary.json")) << d.name;
+  }
+}
+
+TEST_F(Reliability, AResumedRunRefusesAnEditedFromFramesFile) {
+  const fs::path frames = frames_copy("resume_source");
+  const fs::path out = base / "heat_resume";
+  app::RunOptions o = heat_options(frames, out);
+  o.stop_after_checkpoints = 3;
+  coupling::clear_stop_request();
+  ASSERT_EQ(app::run_case(o), 130);
+  coupling::clear_stop_request();
+  edit_last_row(frames, "position", [](std::vector<double>& x) { x[0] += 1e-5; });
+  app::RunOptions resume;
+  resume.resume_dir = out.string();
+  resume.quiet = true;
+  EXPECT_EQ(app::run_case(resume), 2);
+  // Put back, it goes on.
+  edit_last_row(frames, "position", [](std::vector<double>& x) { x[0] -= 1e-5; });
+  coupling::clear_stop_request();
+  EXPECT_EQ(app::run_case(resume), 0);
+  EXPECT_EQ(summary_of(out)["status"], "done");
+}
+
+TEST_F(Reliability, ADamagedCheckpointIsRefused) {
+  const fs::path out = base / "heat_tampered";
+  app::RunOptions o = heat_options(frames_copy("tamper_source"), out);
+  o.stop_after_checkpoints = 2;
+  coupling::clear_stop_request();
+  ASSERT_EQ(app::run_case(o), 130);
+  coupling::clear_stop_request();
+  {
+    io::CheckpointData cp = io::read_checkpoint((out / "checkpoint.h5").string());
+    auto& partner = cp.integers.at("neighbors/partner");
+    ASSERT_FALSE(partner.empty());
+    partner[0] = 1000000;  // a grain that does not exist
+    io::write_checkpoint((out / "checkpoint.h5").string(), cp);
+  }
+  app::RunOptions resume;
+  resume.resume_dir = out.string();
+  resume.quiet = true;
+  EXPECT_EQ(app::run_case(resume), 2);
+}
+
+TEST_F(Reliability, AFullDiskIsACleanExitWithNoTemporaryFiles) {
+  // The file-size limit makes writes beyond it fail as a full disk does (EFBIG instead of ENOSPC); in a
+  // child process, so the limit does not reach the other tests.
+  const fs::path out = base / "disk_full";
+  fs::remove_all(out);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit{};
+    limit.rlim_cur = limit.rlim_max = 40000;  // [B] frames.h5 outgrows it within a few frames
+    setrlimit(RLIMIT_FSIZE, &limit);
+    app::RunOptions o = settle_options(out);
+    o.overrides.push_back("output.frame_interval=0.0005");
+    _exit(app::run_case(o));
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "the run crashed (signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << ")";
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+}
+
+TEST(ReliabilityNames, NamesThatWouldEscapeTheOutputFolderAreRefused) {
+  for (const char* name : {"../../x", "", ".hidden", "a/b", "with,comma", "new\\nline"}) {
+    try {
+      io::load_case(TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml", {std::string("name=\"") + name + "\""});
+      ADD_FAILURE() << name << ": accepted";
+    } catch (const io::CaseError& e) {
+      EXPECT_NE(std::string(e.what()).find("is not a valid name"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    io::load_case(TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml", {"walls.0.name=\"bot,tom\""});
+    ADD_FAILURE() << "a wall name with a comma was accepted";
+  } catch (const io::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("walls"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReliabilityMemory, AGrainCountBeyondTheMachineIsRefusedBeforeAllocating) {
+  try {
+    io::load_case(TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml", {"particles.count=100000000"});
+    ADD_FAILURE() << "1e8 grains accepted";
+  } catch (const io::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("GB"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("particles.count"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReliabilityCommands, BadArgumentsOfTheOtherSubcommandsAreExit2) {
+  const fs::path dir = fs::temp_directory_path() / "tpd_reliability_commands";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  app::AnalyzeOptions a;
+  a.run_dir = dir.string();
+  a.bins = -5;
+  EXPECT_EQ(app::analyze_run(a), 2);
+  {
+    std::ofstream csv(dir / "s.csv");
+    csv << "cycle,phi\n0,0.60\n1,0.61\n2,0.615\n3,0.617\n4,0.618\n5,0.6185\n";
+  }
+  app::FitOptions f;
+  f.series = (dir / "s.csv").string();
+  f.out = "/nonexistent_folder_tpd/x.json";
+  EXPECT_EQ(app::fit_series(f), 2);
+  {
+    std::ofstream file(dir / "a_file");
+    file << "x";
+  }
+  app::StudyOptions s;
+  s.case_file = TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml";
+  s.vary = {"contact.restitution=0.4,0.5"};
+  s.out_dir = (dir / "a_file").string();
+  s.quiet = true;
+  s.plot = false;
+  EXPECT_EQ(app::run_study(s), 2);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tpd::test
