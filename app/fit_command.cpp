@@ -1,6 +1,7 @@
 // The fit command; see fit_command.hpp.
 #include "app/fit_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,8 +29,21 @@ int fit_series(const FitOptions& o) {
     const io::SeriesTable t = io::read_series(o.series);
     const std::vector<double>& cx = t.column(o.x);
     const std::vector<double>& cy = t.column(o.y);
-    for (std::size_t k = 0; k < cx.size(); ++k)
+    std::size_t dropped = 0;
+    for (std::size_t k = 0; k < cx.size(); ++k) {
       if (std::isfinite(cx[k]) && std::isfinite(cy[k])) x.push_back(cx[k]), y.push_back(cy[k]);
+      else ++dropped;
+    }
+    if (dropped)
+      std::fprintf(stderr, "%s: %zu of %zu rows skipped (no number in '%s' or '%s')\n", o.series.c_str(), dropped,
+                   cx.size(), o.x.c_str(), o.y.c_str());
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (std::abs(x[k]) > 1e100 || std::abs(y[k]) > 1e100)
+        throw io::CaseError(o.series + ": row " + std::to_string(k + 1) + " holds a value beyond 1e100; a compaction law fits "
+                            "finite, moderate numbers");
+    if (!x.empty() && *std::max_element(y.begin(), y.end()) == *std::min_element(y.begin(), y.end()))
+      throw io::CaseError(o.series + ": column '" + o.y + "' is constant (" + std::to_string(y.front()) +
+                          "): there is no relaxation to fit");
     if (x.size() < 4)
       throw io::CaseError(o.series + ": columns '" + o.x + "' and '" + o.y + "' have " + std::to_string(x.size()) +
                           " rows with numbers in both; a fit needs at least 4");

@@ -56,6 +56,8 @@ Knob parse_knob(const std::string& text) {
   std::stringstream values(text.substr(eq + 1));
   for (std::string v; std::getline(values, v, ',');) {
     if (v.empty()) throw io::CaseError("--vary " + text + ": an empty value");
+    if (std::find(k.values.begin(), k.values.end(), v) != k.values.end())
+      throw io::CaseError("--vary " + text + ": the value " + v + " is given twice");
     k.values.push_back(v);
   }
   return k;
@@ -315,8 +317,9 @@ int run_study(const StudyOptions& options) {
       o.insert(o.end(), v.settings.begin(), v.settings.end());
       return o;
     };
-    io::load_case(options.case_file, all_overrides(reference.variant));
+    // The user's values first, so that an error names a value the user gave (the reference's are derived).
     for (const Row& r : rows) io::load_case(options.case_file, all_overrides(r.variant));
+    io::load_case(options.case_file, all_overrides(reference.variant));
     if (fs::exists(out) && !fs::is_directory(out)) throw io::CaseError("--out " + out.string() + ": a file, not a folder");
     std::error_code ec;
     fs::create_directories(out, ec);

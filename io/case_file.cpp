@@ -69,6 +69,7 @@ void read_heat_timing(TomlReader& s, StageSpec& st, const std::string& default_u
   if (st.until_steady) {
     st.steady_tolerance = s.number("steady_tolerance", 1e-3, Range{0.0, 1.0, true, true});
     st.min_duration = s.number("min_time", 0.0, non_negative);
+    if (st.min_duration > st.duration) s.fail("min_time", "is longer than max_time; the stage could never end by its test");
   }
   st.check_interval = s.number("check_interval", 0.0, non_negative);
 }
@@ -456,6 +457,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
       st.duration = s.number("max_time", std::nullopt, positive);
       st.ke_tolerance = s.number("ke_tolerance", std::nullopt, positive);
       st.min_duration = s.number("min_time", 0.0, non_negative);
+      if (st.min_duration > st.duration) s.fail("min_time", "is longer than max_time; the stage could never end by its test");
     } else if (st.type == StageSpec::Type::run) {
       st.duration = s.number("duration", std::nullopt, positive);
     } else {
@@ -533,6 +535,10 @@ double WallTemperature::at(double t) const {
 }
 
 std::string read_case_text(const std::string& file) {
+  // A folder, a FIFO or a device (/dev/zero) would give a wrong message or never end.
+  std::error_code ec;
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec))
+    throw CaseError(file + ": not a regular file; give a case file (TOML)");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw CaseError(file + ": cannot open the case file");
   std::stringstream buffer;

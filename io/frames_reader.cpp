@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "io/case_error.hpp"
@@ -86,11 +87,20 @@ std::vector<double> times_of(H5::H5File& file, const std::string& path) {
   return t;
 }
 
+// HDF5 on a FIFO or a device would block or read garbage: only regular files are opened.
+void require_regular_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw CaseError(path + ": no such file (a frames.h5 is written by tpd run: run the case that makes it first)");
+  if (!std::filesystem::is_regular_file(path, ec)) throw CaseError(path + ": not a regular file; give the frames.h5 of a tpd run");
+}
+
 }  // namespace
 
 Frame read_frame(const std::string& path, long frame) {
   Frame f;
   std::size_t values_per_position = 0;  // of the frame's row of /position
+  require_regular_file(path);
   try {
     H5::Exception::dontPrint();
     H5::H5File file(path, H5F_ACC_RDONLY);
@@ -186,6 +196,7 @@ std::string frame_digest(const Frame& f) {
 }
 
 std::vector<double> read_frame_times(const std::string& path) {
+  require_regular_file(path);
   try {
     H5::Exception::dontPrint();
     H5::H5File file(path, H5F_ACC_RDONLY);

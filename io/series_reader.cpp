@@ -11,7 +11,8 @@
 namespace tpd::io {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();  // a file with Windows line ends
   std::vector<std::string> cells;
   std::stringstream ss(line);
   for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
@@ -51,7 +52,7 @@ SeriesTable read_series(const std::string& path) {
   t.names = split(line);
   t.columns.resize(t.names.size());
   for (long row = 2; std::getline(in, line); ++row) {
-    if (line.empty()) continue;
+    if (line.empty() || line == "\r") continue;
     const std::vector<std::string> cells = split(line);
     if (cells.size() != t.names.size())
       throw CaseError(path + ":" + std::to_string(row) + ": " + std::to_string(cells.size()) + " cells, the header has " +

@@ -290,7 +290,7 @@ TEST(CaseFile, MissingFramesFile) {
   const std::string e = error_of(replaced(replaced(base, "count = 20\ndiameter = 3.0e-3\n", "from_frames = \"/nonexistent/frames.h5\"\n"),
                                           "[particles.lattice]\nspacing = 3.2e-3\nregion_min = [0.0, 0.0, 0.0]\nregion_max = [0.03, 0.1, 0.0]\n", ""));
   EXPECT_NE(e.find("'particles.from_frames'"), std::string::npos) << e;
-  EXPECT_NE(e.find("cannot read frames"), std::string::npos) << e;
+  EXPECT_NE(e.find("no such file"), std::string::npos) << e;
 }
 
 TEST(CaseFile, BadCaseExitsWithTwoAndWritesNothing) {

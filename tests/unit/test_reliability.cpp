@@ -7,6 +7,7 @@
 
 #include <H5Cpp.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -295,6 +296,56 @@ TEST(ReliabilityCommands, BadArgumentsOfTheOtherSubcommandsAreExit2) {
   s.quiet = true;
   s.plot = false;
   EXPECT_EQ(app::run_study(s), 2);
+  s.out_dir = (dir / "study").string();
+  s.vary = {"contact.restitution=0.4,0.4"};  // the same run twice
+  EXPECT_EQ(app::run_study(s), 2);
+  EXPECT_FALSE(fs::exists(dir / "study"));
+  // fit: constant data is no relaxation; a file with Windows line ends reads as any other.
+  {
+    std::ofstream csv(dir / "flat.csv");
+    csv << "cycle,phi\n0,0.6\n1,0.6\n2,0.6\n3,0.6\n4,0.6\n";
+  }
+  f.series = (dir / "flat.csv").string();
+  f.out = (dir / "flat.json").string();
+  EXPECT_EQ(app::fit_series(f), 2);
+  {
+    std::ofstream csv(dir / "crlf.csv", std::ios::binary);
+    csv << "cycle,phi\r\n0,0.60\r\n1,0.61\r\n2,0.615\r\n3,0.617\r\n4,0.618\r\n5,0.6185\r\n";
+  }
+  f.series = (dir / "crlf.csv").string();
+  f.out = (dir / "crlf.json").string();
+  EXPECT_EQ(app::fit_series(f), 0);
+  std::ifstream js(dir / "crlf.json");
+  EXPECT_EQ(nlohmann::json::parse(js)["points"], 6);
+  fs::remove_all(dir);
+}
+
+TEST(ReliabilityCaseFiles, FoldersFifosAndImpossibleStagesAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / "tpd_reliability_files";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(mkfifo((dir / "fifo").c_str(), 0600), 0);
+  for (const fs::path& p : {dir, dir / "fifo"}) {
+    try {
+      io::load_case(p.string(), {});
+      ADD_FAILURE() << p << ": accepted";
+    } catch (const io::CaseError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    io::load_case(TPD_SOURCE_DIR "/tests/cases/heat_2d_steel_small.toml",
+                  {"particles.from_frames=" + (dir / "fifo").string()});
+    ADD_FAILURE() << "a FIFO as frames file was accepted";
+  } catch (const io::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  try {
+    io::load_case(TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml", {"stages.0.min_time=1.0"});
+    ADD_FAILURE() << "min_time > max_time accepted";
+  } catch (const io::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("min_time"), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }
 
