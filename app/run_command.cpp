@@ -566,7 +566,10 @@ int run_case(const RunOptions& options) {
     std::fprintf(stderr, "%s: %s, %.4g s simulated in %s, %llu steps; output in %s\n", c.name.c_str(),
                  interrupted ? "interrupted" : "done", s.time, format_seconds(wall_seconds).c_str(),
                  static_cast<unsigned long long>(s.steps), out.string().c_str());
-  if (interrupted) std::fprintf(stderr, "go on with: tpd run --resume %s\n", out.string().c_str());
+  if (interrupted && std::filesystem::exists(out / "checkpoint.h5"))
+    std::fprintf(stderr, "go on with: tpd run --resume %s\n", out.string().c_str());
+  else if (interrupted)
+    std::fprintf(stderr, "stopped before the first checkpoint, so there is nothing to resume: run it again with --force\n");
   return interrupted ? 130 : 0;
 }
 

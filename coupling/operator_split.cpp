@@ -45,13 +45,14 @@ long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
     o.max_substeps = static_cast<std::uint64_t>(e.spec.max_substeps);
     o.local_damping = e.spec.local_damping;
     o.contact_step_fraction = e.spec.relaxation_step_fraction;
+    o.stop = &stop_requested;
     const mechanics::RelaxResult r = mechanics::relax(s, o);
     substeps = static_cast<long>(r.substeps);
     ++e.stats.relaxations;
     e.stats.iterations += static_cast<long>(r.iterations);
     e.stats.linear_solves += static_cast<long>(r.linear_solves);
     e.stats.fire_finishes += r.finished_by_fire ? 1 : 0;
-    e.stats.unconverged += r.converged ? 0 : 1;
+    e.stats.unconverged += r.converged || r.stopped ? 0 : 1;
     e.stats.max_unbalanced = std::max(e.stats.max_unbalanced, r.unbalanced);
   } else {
     const double time = s.time;
@@ -144,6 +145,12 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
     }
     s.time = t + h;
+    if (split && stop_requested()) {
+      // Stopped, perhaps inside the relaxation: the packing may be out of balance, so no checkpoint of it;
+      // a resumed run goes on from the last check.
+      r.ended_by = "interrupted";
+      break;
+    }
     if (split) {
       SplitStats& st = scene.expansion->stats;
       ++st.macro_steps;

@@ -144,6 +144,15 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
       // A heat stage with quasi-static expansion starts from a relaxed packing; if an earlier stage has
       // already recorded this instant, the relaxed state is recorded again at the same time.
       const bool relaxed = stage.type == io::StageSpec::Type::heat && relax_before_heat_stage(scene);
+      if (relaxed && stop_requested()) {
+        // Stopped inside the stage's first relaxation: nothing of the stage is recorded, and a resumed run
+        // starts the stage again from the last checkpoint (the end of the stage before).
+        r.start_time = cursor.start_time;
+        r.end_time = s.time;
+        r.ended_by = "interrupted";
+        results.push_back(r);
+        break;
+      }
       if (observer.stage_begin) observer.stage_begin(scene, stage);
       if (first || relaxed) {
         if (!s.forces_valid) advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state

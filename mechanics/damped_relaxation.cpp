@@ -32,6 +32,10 @@ RelaxResult relax_damped(MechanicsSystem& s, const RelaxOptions& options, std::u
       break;
     }
     if (r.substeps >= substep_budget) break;
+    if (options.stop && options.stop()) {
+      r.stopped = true;
+      break;
+    }
     if (scaling) scaling->rescale(rest);
     advance(s, options.check_every, damping);
     r.substeps += options.check_every;

@@ -120,6 +120,10 @@ RelaxResult relax_fire(MechanicsSystem& s, const RelaxOptions& options, std::uin
         r.converged = true;
         break;
       }
+      if (options.stop && options.stop()) {
+        r.stopped = true;
+        break;
+      }
       if (scaling) scaling->rescale(rest);
     }
     if (r.substeps >= substep_budget || uphill > max_uphill) break;

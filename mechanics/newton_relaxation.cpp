@@ -195,6 +195,10 @@ RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options) {
       r.converged = true;
       return r;
     }
+    if (options.stop && options.stop()) {
+      r.stopped = true;
+      return r;
+    }
     touching = touching_counts(s);
     const double skeleton = skeleton_ratio();
     if (skeleton <= tol || r.iterations >= options.max_iterations) break;
@@ -238,6 +242,7 @@ RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options) {
   r.unbalanced = f.unbalanced;
   r.unbalanced_count = f.unbalanced_count;
   r.converged = f.converged;
+  r.stopped = f.stopped;
   return r;
 }
 

@@ -36,6 +36,9 @@ struct RelaxOptions {
   // fire and damped: density scaling (mechanics/density_scaling.hpp), each grain's inertia raised to its
   // own contacts' stiffness so the step follows the softest contacts; contact_step_fraction is then unused.
   bool density_scaling = false;
+  // Asked at every test of the balance (fire, damped, newton's FIRE finish): true gives up at once
+  // (RelaxResult::stopped), so a Ctrl-C is answered within a few substeps, not at the end of a relaxation.
+  bool (*stop)() = nullptr;
 };
 
 struct RelaxResult {
@@ -47,6 +50,7 @@ struct RelaxResult {
   double unbalanced = 0.0;          // [-] U at the end
   std::size_t unbalanced_count = 0; // grains and load walls above the tolerance at the end
   bool converged = false;
+  bool stopped = false;             // options.stop said so before the balance was reached
 };
 
 // The stability limit of velocity Verlet on the current contacts [s]: min over grains of

@@ -104,6 +104,27 @@ TEST_P(EveryMethod, GrainOnAWallSitsAtTheHertzOverlapOfItsWeight) {
   EXPECT_NEAR((r0 - s.particles.position[0].z) / expected, 1.0, 1e-6);
 }
 
+// A stop request (Ctrl-C) is answered at the next test of the balance: the relaxation that needs
+// thousands of substeps gives up within the first few tests, says so, and leaves the grains at rest.
+int stop_calls = 0;
+bool stop_at_third_test() { return ++stop_calls >= 3; }
+
+TEST_P(EveryMethod, AStopRequestEndsTheRelaxationAtOnce) {
+  MechanicsSystem s = layer_and_dropped_grain(4, 5e-6);
+  RelaxOptions o;
+  o.method = GetParam();
+  o.force_tolerance = 1e-5;
+  o.max_substeps = 5000000;
+  stop_calls = 0;
+  o.stop = &stop_at_third_test;
+  const RelaxResult r = relax(s, o);
+  EXPECT_TRUE(r.stopped) << name_of(GetParam());
+  EXPECT_FALSE(r.converged);
+  EXPECT_LE(r.substeps, 3u * 50u) << name_of(GetParam());  // three tests at most 50 substeps apart
+  EXPECT_EQ(stop_calls, 3);
+  for (const Vec3& v : s.particles.velocity) EXPECT_EQ(norm(v), 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Relaxation, EveryMethod, ::testing::Values(RelaxMethod::newton, RelaxMethod::fire, RelaxMethod::damped),
                          [](const auto& info) { return name_of(info.param); });
 

@@ -198,6 +198,24 @@ TEST_F(Reliability, AResumedRunRefusesAnEditedFromFramesFile) {
   EXPECT_EQ(summary_of(out)["status"], "done");
 }
 
+TEST_F(Reliability, AStopDuringTheFirstRelaxationIsAnsweredThere) {
+  // Ctrl-C already pressed when the heat stage relaxes its packing (the paper's case, grains expanding):
+  // the relaxation gives up at its first test and the run ends interrupted, recording nothing of the stage.
+  app::RunOptions o;
+  o.case_file = TPD_SOURCE_DIR "/cases/paper2007/heat_2d_steel_fixed_dT100.toml";
+  o.out_dir = (base / "stop_in_relaxation").string();
+  o.quiet = true;
+  o.overrides = {"particles.from_frames=" + frames_copy("stop_source").string()};
+  coupling::request_stop();
+  EXPECT_EQ(app::run_case(o), 130);
+  coupling::clear_stop_request();
+  const nlohmann::json j = summary_of(base / "stop_in_relaxation");
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_EQ(j["stages"][0]["ended_by"], "interrupted");
+  EXPECT_LE(j["coupling"]["relaxation"]["substeps"].get<long>(), 20);
+  EXPECT_EQ(j["coupling"]["relaxation"]["unconverged"].get<long>(), 0);
+}
+
 TEST_F(Reliability, ADamagedCheckpointIsRefused) {
   const fs::path out = base / "heat_tampered";
   app::RunOptions o = heat_options(frames_copy("tamper_source"), out);
