@@ -140,6 +140,8 @@ int run_case(const RunOptions& options) {
   io::CheckpointData resumed;
   std::vector<std::string> overrides = options.overrides;
   std::string case_file = options.case_file, case_text;
+  std::optional<coupling::StageCursor> resumed_cursor;
+  std::vector<coupling::StageResult> resumed_results;
   std::string from_frames_digest;  // of the frame the packing comes from (io::frame_digest), "" without one
   try {
     if (resuming) {
@@ -175,9 +177,24 @@ int run_case(const RunOptions& options) {
                           "started from is not the same, so the resumed run would not continue it. Put the file back, "
                           "or start the run again (tpd run " + case_file + " --force)");
     system.emplace(coupling::build_scene(c));
-    if (resuming) coupling::restore_scene(*system, resumed);
+    if (resuming) {
+      // Everything the resumed run takes from the checkpoint is checked here, before anything is written.
+      coupling::restore_scene(*system, resumed);
+      resumed_cursor = coupling::restore_cursor(resumed);
+      resumed_results = coupling::restore_results(resumed);
+      const std::size_t planes = system->mechanics.walls.planes.size();
+      if (resumed_cursor->stage > c.stages.size() || resumed.integer("run/counts").size() != 3 ||
+          resumed.real("run/values").size() != 4 || resumed.real("run/study_origin").size() != 1 ||
+          resumed.real("run/wall_start").size() != 3 * planes)
+        throw io::CaseError("the run's progress (cursor, counts, wall starts) does not fit its case");
+      for (std::int64_t k : resumed.integer("run/counts"))
+        if (k < 0) throw io::CaseError("the run's output counts are negative");
+    }
   } catch (const io::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::logic_error& e) {  // an entry of the checkpoint shorter than its reader expects
+    std::cerr << "error: " << options.resume_dir << "/checkpoint.h5 is damaged (" << e.what() << "); start the run again\n";
     return 2;
   }
   coupling::Scene& scene = *system;
@@ -301,6 +318,14 @@ int run_case(const RunOptions& options) {
   };
 
   coupling::StageObserver observer;
+  // A line at every stage's start: the first relaxation of a heat stage can take a while before the
+  // first progress line.
+  observer.stage_starting = [&](const coupling::Scene& sc, const io::StageSpec& stage) {
+    if (options.quiet) return;
+    const bool relaxes = stage.type == io::StageSpec::Type::heat && sc.expansion && sc.expansion->spec.mechanics == "quasi_static";
+    std::fprintf(stderr, "[%s] starting at t = %.6g s%s\n", stage.name.c_str(), sc.mechanics.time,
+                 relaxes ? " (relaxing the packing first)" : "");
+  };
   observer.stage_end = [&](const coupling::Scene& sc, const io::StageSpec& stage) {
     if (cycles && stage.ends_cycle) write_cycle(sc, stage.cycle);
   };
@@ -421,14 +446,14 @@ int run_case(const RunOptions& options) {
   std::vector<coupling::StageResult> results;
   std::optional<coupling::StageCursor> cursor;
   if (resuming) {
-    cursor = coupling::restore_cursor(resumed);
+    cursor = resumed_cursor;
     if (!options.quiet)
       std::fprintf(stderr, "%s: resuming at t = %.6g s, stage %zu of %zu%s\n", c.name.c_str(), s.time, cursor->stage + 1,
                    c.stages.size(), cursor->mid_stage ? " (in the middle)" : "");
   }
   try {
     results = coupling::run_stages(scene, c, observer, cursor ? &*cursor : nullptr,
-                                   resuming ? coupling::restore_results(resumed) : std::vector<coupling::StageResult>{});
+                                   resuming ? resumed_results : std::vector<coupling::StageResult>{});
   } catch (const coupling::Diverged& e) {
     // A broken state: nothing of it was written; summary.json says so and the last good checkpoint stays.
     const double wall = wall_before + std::chrono::duration<double>(Clock::now() - wall_clock_start).count();

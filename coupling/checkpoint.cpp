@@ -21,8 +21,8 @@ std::vector<double> flat(const std::vector<Vec3>& v) {
 
 std::vector<Vec3> vectors(const std::vector<double>& f, std::size_t expected, const std::string& name) {
   if (f.size() != 3 * expected)
-    throw io::CaseError("checkpoint: " + name + " holds " + std::to_string(f.size() / 3) + " vectors, the scene needs " +
-                        std::to_string(expected));
+    throw io::CaseError("checkpoint: " + name + " holds " + std::to_string(f.size()) + " values, the scene needs " +
+                        std::to_string(3 * expected) + " (3 per item)");
   std::vector<Vec3> out(expected);
   for (std::size_t i = 0; i < expected; ++i) out[i] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
   return out;
@@ -123,7 +123,9 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
   p.mass = sized(in.real("particles/mass"), N, "particles/mass");
   p.inv_mass = sized(in.real("particles/inv_mass"), N, "particles/inv_mass");
   p.inv_inertia = sized(in.real("particles/inv_inertia"), N, "particles/inv_inertia");
-  p.material = narrowed<std::uint16_t>(in.integer("particles/material"));
+  // Materials never change in a run: the checkpoint's must be the scene's own.
+  if (narrowed<std::uint16_t>(in.integer("particles/material")) != p.material)
+    throw io::CaseError("checkpoint: particles/material is not the grains' materials of this case (the file is damaged)");
   const std::size_t planes = s.walls.planes.size(), cylinders = s.walls.cylinders.size();
   const auto point = vectors(in.real("walls/point"), planes, "walls/point");
   const auto force = vectors(in.real("walls/force"), planes + cylinders, "walls/force");
@@ -152,7 +154,7 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
   // A list that does not fit the particles would send the force loop out of bounds: refuse it.
   const auto& nb = s.neighbors;
   bool lists_ok = nb.offset.size() == N + 1 && nb.offset.front() == 0 && nb.offset.back() == nb.partner.size() &&
-                  (nb.history.empty() || nb.history.size() == nb.partner.size()) && p.material.size() == N;
+                  (nb.history.empty() || nb.history.size() == nb.partner.size()) && motion.size() == planes;
   for (std::size_t i = 0; lists_ok && i < N; ++i) lists_ok = nb.offset[i] <= nb.offset[i + 1];
   for (std::size_t k = 0; lists_ok && k < nb.partner.size(); ++k) lists_ok = nb.partner[k] < N;
   for (std::int64_t m : motion) lists_ok = lists_ok && m >= 0 && m <= 2;

@@ -139,6 +139,7 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
     r.name = stage.name;
     r.type = stage.type == io::StageSpec::Type::settle ? "settle" : stage.type == io::StageSpec::Type::run ? "run" : "heat";
     if (!cursor.mid_stage) {
+      if (observer.stage_starting) observer.stage_starting(scene, stage);
       cursor.start_time = s.time;
       apply_wall_changes(s, stage.wall_changes);
       // A heat stage with quasi-static expansion starts from a relaxed packing; if an earlier stage has

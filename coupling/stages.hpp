@@ -42,6 +42,7 @@ struct StageCursor {
 // quasi-static expansion, before anything of it is recorded) and
 // `stage_end` when it has ended (after its last sample and frame; not when it was interrupted).
 struct StageObserver {
+  std::function<void(const Scene&, const io::StageSpec&)> stage_starting;  // before anything of the stage is done
   std::function<void(const Scene&, const io::StageSpec&)> stage_begin;
   std::function<void(const Scene&, const io::StageSpec&)> stage_end;
   std::function<void(const Scene&)> sample;

@@ -33,6 +33,7 @@ tpd_test(test_signals sanitize)
 tpd_test(test_resume sanitize)
 tpd_test(test_study sanitize)
 tpd_test(test_reliability sanitize)
+tpd_test(test_file_fuzz sanitize)
 
 # The hard cases of cases/hard/: one ctest entry per case (so ctest -j runs them side by side), in the
 # Release run only (three runs each: 20-70 s per case in Release, too long under the sanitizers).
