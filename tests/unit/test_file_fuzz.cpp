@@ -22,6 +22,7 @@
 #include "io/case_file.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/frames_reader.hpp"
+#include "run_support.hpp"
 
 namespace tpd::test {
 namespace {
@@ -42,13 +43,7 @@ class FileFuzz : public ::testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(base);
     coupling::clear_stop_request();
-    app::RunOptions settle;
-    settle.case_file = TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml";
-    settle.out_dir = (base / "settle").string();
-    settle.quiet = true;
-    settle.overrides = {"stages.0.max_time=0.01", "stages.0.min_time=0.01", "stages.1.max_time=0.004",
-                        "output.frame_interval=0.005", "output.series_interval=0.001"};
-    ASSERT_EQ(app::run_case(settle), 0);
+    ASSERT_EQ(app::run_case(short_settle_run(base / "settle")), 0);
     // A heat run with grains expanding, stopped at its second checkpoint: the checkpoint to mutate.
     app::RunOptions heat = heat_options((base / "settle" / "frames.h5").string(), base / "heat");
     heat.stop_after_checkpoints = 2;

@@ -26,6 +26,7 @@
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
 #include "io/checkpoint_file.hpp"
+#include "run_support.hpp"
 
 namespace tpd::test {
 namespace {
@@ -34,15 +35,7 @@ namespace fs = std::filesystem;
 
 const fs::path base = fs::temp_directory_path() / "tpd_reliability_test";
 
-app::RunOptions settle_options(const fs::path& out) {
-  app::RunOptions o;
-  o.case_file = TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml";
-  o.out_dir = out.string();
-  o.quiet = true;
-  o.overrides = {"stages.0.max_time=0.01", "stages.0.min_time=0.01", "stages.1.max_time=0.004",
-                 "output.frame_interval=0.005", "output.series_interval=0.001"};
-  return o;
-}
+app::RunOptions settle_options(const fs::path& out) { return short_settle_run(out); }
 
 // The frozen-packing heat case on a copy of the short settle's frames, for a few hundred seconds.
 app::RunOptions heat_options(const fs::path& frames, const fs::path& out) {

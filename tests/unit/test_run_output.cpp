@@ -12,21 +12,14 @@
 
 #include "app/run_command.hpp"
 #include "coupling/interrupt.hpp"
+#include "run_support.hpp"
 
 namespace tpd::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-app::RunOptions short_run(const fs::path& out) {
-  app::RunOptions o;
-  o.case_file = TPD_SOURCE_DIR "/tests/cases/settle_2d_steel_small.toml";
-  o.out_dir = out.string();
-  o.quiet = true;
-  o.overrides = {"stages.0.max_time=0.01", "stages.0.min_time=0.01", "stages.1.max_time=0.004",
-                 "output.frame_interval=0.005", "output.series_interval=0.001"};
-  return o;
-}
+app::RunOptions short_run(const fs::path& out) { return short_settle_run(out); }
 
 std::vector<std::string> lines(const fs::path& file) {
   std::ifstream in(file);
