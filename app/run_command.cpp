@@ -133,7 +133,9 @@ int check_case(const RunOptions& options) {
   }
 }
 
-int run_case(const RunOptions& options) {
+namespace {
+
+int run_case_here(const RunOptions& options) {
   io::Case c;
   std::optional<coupling::Scene> system;
   const bool resuming = !options.resume_dir.empty();
@@ -596,6 +598,24 @@ int run_case(const RunOptions& options) {
   else if (interrupted)
     std::fprintf(stderr, "stopped before the first checkpoint, so there is nothing to resume: run it again with --force\n");
   return interrupted ? 130 : 0;
+}
+
+}  // namespace
+
+// Whatever the run could not write (its last summary included) is an exit code, not an exception.
+int run_case(const RunOptions& options) {
+  try {
+    return run_case_here(options);
+  } catch (const io::WriteError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const H5::Exception& e) {
+    std::cerr << "error: writing the outputs failed: " << e.getDetailMsg() << '\n';
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
 }
 
 }  // namespace tpd::app

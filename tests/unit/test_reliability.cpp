@@ -232,25 +232,63 @@ TEST_F(Reliability, ADamagedCheckpointIsRefused) {
 TEST_F(Reliability, AFullDiskIsACleanExitWithNoTemporaryFiles) {
   // The file-size limit makes writes beyond it fail as a full disk does (EFBIG instead of ENOSPC); in a
   // child process, so the limit does not reach the other tests.
-  const fs::path out = base / "disk_full";
-  fs::remove_all(out);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limit{};
-    limit.rlim_cur = limit.rlim_max = 40000;  // [B] frames.h5 outgrows it within a few frames
-    setrlimit(RLIMIT_FSIZE, &limit);
-    app::RunOptions o = settle_options(out);
-    o.overrides.push_back("output.frame_interval=0.0005");
-    _exit(app::run_case(o));
+  // 40000 B: frames.h5 outgrows it within a few frames; 1500 B: full from the start (frames.h5 cannot
+  // even be created).
+  for (const rlim_t bytes : {rlim_t{40000}, rlim_t{1500}}) {
+    const fs::path out = base / ("disk_full_" + std::to_string(bytes));
+    fs::remove_all(out);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      std::signal(SIGXFSZ, SIG_IGN);
+      rlimit limit{};
+      limit.rlim_cur = limit.rlim_max = bytes;
+      setrlimit(RLIMIT_FSIZE, &limit);
+      app::RunOptions o = settle_options(out);
+      o.overrides.push_back("output.frame_interval=0.0005");
+      try {
+        _exit(app::run_case(o));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "run_case threw: %s\n", e.what());
+      } catch (...) {
+        std::fprintf(stderr, "run_case threw something\n");
+      }
+      _exit(99);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << bytes << " B: the run crashed (signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0)
+                                   << ")";
+    EXPECT_EQ(WEXITSTATUS(status), 2) << bytes << " B";
+    for (const auto& entry : fs::directory_iterator(out))
+      EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
   }
-  int status = 0;
-  waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status)) << "the run crashed (signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << ")";
-  EXPECT_EQ(WEXITSTATUS(status), 2);
-  for (const auto& entry : fs::directory_iterator(out))
-    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+}
+
+TEST_F(Reliability, ForceReplacesEveryOutputOfTheEarlierRun) {
+  const fs::path out = base / "forced";
+  fs::create_directories(out);
+  for (const char* name : {"analysis.csv", "analysis.json", "checkpoint.h5.tmp"}) std::ofstream(out / name) << "old\n";
+  app::RunOptions o = settle_options(out);
+  o.force = true;
+  ASSERT_EQ(app::run_case(o), 0);
+  for (const char* name : {"analysis.csv", "analysis.json", "checkpoint.h5.tmp"}) EXPECT_FALSE(fs::exists(out / name)) << name;
+}
+
+TEST_F(Reliability, AStudyErrorNamesTheValueTheUserGave) {
+  // force_tolerance = -1 is wrong; the reference would have used -0.1 (a tenth): the message must say -1.
+  app::StudyOptions s;
+  s.case_file = TPD_SOURCE_DIR "/cases/paper2007/heat_2d_steel_fixed_dT100.toml";
+  s.overrides = {"particles.from_frames=" + frames_copy("study_source").string()};
+  s.vary = {"coupling.force_tolerance=-1"};
+  s.out_dir = (base / "study_negative").string();
+  s.quiet = true;
+  s.plot = false;
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(app::run_study(s), 2);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("-1"), std::string::npos) << err;
+  EXPECT_EQ(err.find("-0.1"), std::string::npos) << err;
 }
 
 TEST(ReliabilityNames, NamesThatWouldEscapeTheOutputFolderAreRefused) {

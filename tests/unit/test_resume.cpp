@@ -139,7 +139,12 @@ TEST(Resume, AFolderWithoutACheckpointIsAnError) {
   app::RunOptions o;
   o.resume_dir = out.string();
   o.quiet = true;
+  testing::internal::CaptureStderr();
   EXPECT_EQ(app::run_case(o), 2);
+  const std::string err = testing::internal::GetCapturedStderr();
+  // What happened and what to do (a SIGKILL before the first checkpoint leaves such a folder).
+  EXPECT_NE(err.find("stopped before its first checkpoint"), std::string::npos) << err;
+  EXPECT_NE(err.find("--force"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   fs::remove_all(out);
 }
