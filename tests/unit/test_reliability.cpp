@@ -265,6 +265,16 @@ TEST_F(Reliability, AFullDiskIsACleanExitWithNoTemporaryFiles) {
   }
 }
 
+TEST_F(Reliability, EveryStageSaysWhenItStarts) {
+  app::RunOptions o = settle_options(base / "talking");
+  o.quiet = false;
+  testing::internal::CaptureStderr();
+  ASSERT_EQ(app::run_case(o), 0);
+  const std::string said = testing::internal::GetCapturedStderr();
+  EXPECT_NE(said.find("[settle] starting at t = 0 s"), std::string::npos) << said;
+  EXPECT_NE(said.find("[press] starting at t = "), std::string::npos) << said;
+}
+
 TEST_F(Reliability, ForceReplacesEveryOutputOfTheEarlierRun) {
   const fs::path out = base / "forced";
   fs::create_directories(out);
@@ -361,6 +371,16 @@ TEST(ReliabilityCommands, BadArgumentsOfTheOtherSubcommandsAreExit2) {
     std::ofstream csv(dir / "crlf.csv", std::ios::binary);
     csv << "cycle,phi\r\n0,0.60\r\n1,0.61\r\n2,0.615\r\n3,0.617\r\n4,0.618\r\n5,0.6185\r\n";
   }
+  {
+    std::ofstream csv(dir / "gaps.csv");
+    csv << "cycle,phi\n0,0.60\n1,x\n2,0.615\n3,nan\n4,0.618\n5,0.6185\n6,0.619\n";
+  }
+  f.series = (dir / "gaps.csv").string();
+  f.out = (dir / "gaps.json").string();
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(app::fit_series(f), 0);
+  const std::string said = testing::internal::GetCapturedStderr();
+  EXPECT_NE(said.find("2 of 7 rows skipped"), std::string::npos) << said;
   f.series = (dir / "crlf.csv").string();
   f.out = (dir / "crlf.json").string();
   EXPECT_EQ(app::fit_series(f), 0);

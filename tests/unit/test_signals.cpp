@@ -4,6 +4,8 @@
 // to its last row, and `tpd run --resume` goes on from the last checkpoint to the same end.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -50,7 +52,12 @@ app::RunOptions settle_run(const fs::path& out, double duration) {
 pid_t start_run(const fs::path& out, std::size_t rows, double duration = 100.0) {
   fs::remove_all(out);
   const pid_t pid = fork();
-  if (pid == 0) _exit(app::run_case(settle_run(out, duration)));
+  if (pid == 0) {
+    // The child's stderr into a file beside the run folder, for what it says on receipt of a signal.
+    const int fd = open((out.string() + ".stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) dup2(fd, 2);
+    _exit(app::run_case(settle_run(out, duration)));
+  }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
   while (line_count(out / "series.csv") < rows + 1 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -80,6 +87,8 @@ TEST_P(Signals, StopTheRunCleanly) {
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_TRUE(j["interrupted"].get<bool>());
   EXPECT_EQ(j["status"], "interrupted");
+  // It said so when the signal came.
+  EXPECT_NE(text_of(out.string() + ".stderr").find("stopping at the next check"), std::string::npos);
   EXPECT_LT(j["simulated_time"].get<double>(), 100.0);
   // The last frame is the moment it stopped; the series ends there too.
   const io::Frame last = io::read_frame((out / "frames.h5").string(), -1);
