@@ -144,7 +144,6 @@ int run_case_here(const RunOptions& options) {
   std::string case_file = options.case_file, case_text;
   std::optional<coupling::StageCursor> resumed_cursor;
   std::vector<coupling::StageResult> resumed_results;
-  std::string from_frames_digest;  // of the frame the packing comes from (io::frame_digest), "" without one
   try {
     if (resuming) {
       // The case as the run read it (its text, file name and --set overrides), whatever the file says now.
@@ -172,9 +171,8 @@ int run_case_here(const RunOptions& options) {
       case_text = io::read_case_text(case_file);
     }
     c = io::parse_case(case_text, case_file, overrides);
-    if (!c.particles.from_frames.empty())
-      from_frames_digest = io::frame_digest(io::read_frame(c.particles.from_frames, c.particles.frame));
-    if (resuming && resumed.texts.count("from_frames_digest") && resumed.text("from_frames_digest") != from_frames_digest)
+    if (resuming && resumed.texts.count("from_frames_digest") &&
+        resumed.text("from_frames_digest") != c.particles.frame_digest)
       throw io::CaseError(c.particles.from_frames + " (particles.from_frames) has changed since the run began: the frame it "
                           "started from is not the same, so the resumed run would not continue it. Put the file back, "
                           "or start the run again (tpd run " + case_file + " --force)");
@@ -427,7 +425,7 @@ int run_case_here(const RunOptions& options) {
     coupling::capture_progress(cursor, done, d);
     d.texts["case_file"] = case_file;
     d.texts["case_text"] = case_text;
-    d.texts["from_frames_digest"] = from_frames_digest;
+    d.texts["from_frames_digest"] = c.particles.frame_digest;
     std::string joined;
     for (const std::string& o : overrides) joined += o + "\n";
     d.texts["overrides"] = joined;

@@ -228,6 +228,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
         p->fail("from_frames", e.what());
       }
       ps.count = f.position.size();
+      ps.frame_digest = frame_digest(f);
       if (p->has("count") && static_cast<std::size_t>(p->integer("count", std::nullopt, 1, 100000000)) != ps.count)
         p->fail("count", "the frame holds " + std::to_string(ps.count) + " particles");
       p->integer("count", 0, 0, 0);

@@ -63,6 +63,7 @@ struct ParticleSpec {
   enum class Assign { random, by_size } assign = Assign::random;
   std::string from_frames;  // frames.h5 of an earlier run to take positions and radii from ("" : lattice)
   long frame = -1;          // which frame of it (negative: from the end)
+  std::string frame_digest; // io::frame_digest of that frame as read (a resumed run compares it)
   std::size_t count = 0;
   mechanics::LatticeSpec lattice;
   mechanics::RadiusSpec radii;

@@ -24,18 +24,7 @@ RelaxResult relax_damped(MechanicsSystem& s, const RelaxOptions& options, std::u
   while (true) {
     if (options.contact_step_fraction > 0.0 && !scaling)
       s.dt = std::min(options.max_step_ratio * dt, std::max(dt, options.contact_step_fraction * relaxation_time_step(s)));
-    const Balance b = unbalanced_forces(s, options.criterion, options.force_tolerance, rest);
-    r.unbalanced = b.ratio;
-    r.unbalanced_count = b.unbalanced;
-    if (b.ratio <= options.force_tolerance) {
-      r.converged = true;
-      break;
-    }
-    if (r.substeps >= substep_budget) break;
-    if (options.stop && options.stop()) {
-      r.stopped = true;
-      break;
-    }
+    if (balance_reached_or_stopped(s, options, rest, r) || r.substeps >= substep_budget) break;
     if (scaling) scaling->rescale(rest);
     advance(s, options.check_every, damping);
     r.substeps += options.check_every;

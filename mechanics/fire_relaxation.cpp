@@ -113,17 +113,7 @@ RelaxResult relax_fire(MechanicsSystem& s, const RelaxOptions& options, std::uin
   std::uint64_t positive = 0, uphill = 0;
   for (std::uint64_t step = 0;; ++step) {
     if (step % check_every == 0) {
-      const Balance b = unbalanced_forces(s, options.criterion, options.force_tolerance, rest);
-      r.unbalanced = b.ratio;
-      r.unbalanced_count = b.unbalanced;
-      if (b.ratio <= options.force_tolerance) {
-        r.converged = true;
-        break;
-      }
-      if (options.stop && options.stop()) {
-        r.stopped = true;
-        break;
-      }
+      if (balance_reached_or_stopped(s, options, rest, r)) break;
       if (scaling) scaling->rescale(rest);
     }
     if (r.substeps >= substep_budget || uphill > max_uphill) break;

@@ -188,17 +188,7 @@ RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options) {
     return u;
   };
   while (true) {
-    const Balance b = unbalanced_forces(s, options.criterion, tol, rest);
-    r.unbalanced = b.ratio;
-    r.unbalanced_count = b.unbalanced;
-    if (b.ratio <= tol) {
-      r.converged = true;
-      return r;
-    }
-    if (options.stop && options.stop()) {
-      r.stopped = true;
-      return r;
-    }
+    if (balance_reached_or_stopped(s, options, rest, r)) return r;
     touching = touching_counts(s);
     const double skeleton = skeleton_ratio();
     if (skeleton <= tol || r.iterations >= options.max_iterations) break;

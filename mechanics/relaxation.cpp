@@ -44,6 +44,15 @@ double relaxation_time_step(const MechanicsSystem& s) {
   return limit;
 }
 
+bool balance_reached_or_stopped(MechanicsSystem& s, const RelaxOptions& options, RestForces& rest, RelaxResult& r) {
+  const Balance b = unbalanced_forces(s, options.criterion, options.force_tolerance, rest);
+  r.unbalanced = b.ratio;
+  r.unbalanced_count = b.unbalanced;
+  r.converged = b.ratio <= options.force_tolerance;
+  r.stopped = !r.converged && options.stop && options.stop();
+  return r.converged || r.stopped;
+}
+
 RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options) {
   const double time = s.time;
   const std::uint64_t steps = s.steps;

@@ -63,4 +63,8 @@ double relaxation_time_step(const MechanicsSystem& s);
 
 RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options);
 
+// The test every method makes between its steps: U of the packing at rest into r (ratio and count);
+// true when the relaxation ends here, balanced (r.converged) or asked to stop (r.stopped).
+bool balance_reached_or_stopped(MechanicsSystem& s, const RelaxOptions& options, RestForces& rest, RelaxResult& r);
+
 }  // namespace tpd::mechanics
