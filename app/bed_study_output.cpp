@@ -7,7 +7,7 @@
 namespace tpd::app {
 
 analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
-                                  const std::vector<mechanics::ContactRecord>& contacts, const double* temperature) {
+                                  const mechanics::ContactGraph& contacts, const double* temperature) {
   analysis::BedSnapshot b;
   b.time = s.time;
   b.dimension = s.model.dimension;
@@ -15,9 +15,9 @@ analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
   b.radius = s.particles.radius;
   b.contact_pair.reserve(contacts.size());
   b.contact_force.reserve(contacts.size());
-  for (const auto& c : contacts) {
-    b.contact_pair.emplace_back(c.i, c.j);
-    b.contact_force.push_back(c.normal_force);
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    b.contact_pair.emplace_back(contacts.i[k], contacts.j[k]);
+    b.contact_force.push_back(contacts.normal_force[k]);
   }
   for (const auto& w : s.walls.planes) {
     b.wall_point.push_back(w.point);

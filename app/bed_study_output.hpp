@@ -10,13 +10,13 @@
 #include "analysis/bed_study.hpp"
 #include "io/frames_reader.hpp"
 #include "mechanics/mechanics_system.hpp"
-#include "mechanics/observables.hpp"
+#include "mechanics/contact_graph.hpp"
 
 namespace tpd::app {
 
 // temperature: one per particle [K], or nullptr without conduction.
 analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
-                                  const std::vector<mechanics::ContactRecord>& contacts, const double* temperature);
+                                  const mechanics::ContactGraph& contacts, const double* temperature);
 analysis::BedSnapshot snapshot_of(io::Frame&& f);
 
 // The columns bed_row writes, after the time column; <T> only with_temperature (a run's series.csv has

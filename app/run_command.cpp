@@ -29,6 +29,7 @@
 #include "io/series_reader.hpp"
 #include "io/series_writer.hpp"
 #include "io/write_error.hpp"
+#include "mechanics/contact_graph.hpp"
 #include "mechanics/observables.hpp"
 
 namespace tpd::app {
@@ -123,9 +124,10 @@ int check_case(const RunOptions& options) {
                   << std::count(s.particles.material.begin(), s.particles.material.end(), m);
       std::cout << " grains\n";
     }
-    if (scene.thermal)
+    if (scene.thermal) {
       std::cout << "  conduction: " << scene.thermal->integrator->describe() << ", "
-                << scene.thermal->make_operator(s, s.time).network().edges.size() << " conducting contacts now\n";
+                << scene.thermal->network.edges.size() << " conducting contacts now\n";
+    }
     return 0;
   } catch (const io::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
@@ -311,7 +313,7 @@ int run_case_here(const RunOptions& options) {
     last_sample_force = run.at(2);
     wall_before = run.at(3);
   }
-  auto measure = [&](const coupling::Scene& sc, const std::vector<mechanics::ContactRecord>& contacts) {
+  auto measure = [&](const coupling::Scene& sc, const mechanics::ContactGraph& contacts) {
     const analysis::BedSnapshot snap =
         snapshot_of(sc.mechanics, contacts, sc.thermal ? sc.thermal->temperature.data() : nullptr);
     return std::make_pair(snap, analysis::measure_bed(snap));
@@ -339,10 +341,9 @@ int run_case_here(const RunOptions& options) {
   };
   observer.sample = [&](const coupling::Scene& sc) {
     const MechanicsSystem& m = sc.mechanics;
-    const auto contacts = mechanics::collect_contacts(m);
-    const auto counts = mechanics::count_contacts(contacts, m.particles.size());
-    std::vector<double> row = {m.time, mechanics::kinetic_energy(m), static_cast<double>(counts.particle_pairs),
-                               static_cast<double>(counts.wall_contacts), counts.mean_coordination};
+    const mechanics::ContactGraph& contacts = mechanics::current_contacts(m);
+    std::vector<double> row = {m.time, mechanics::kinetic_energy(m), static_cast<double>(contacts.pairs),
+                               static_cast<double>(contacts.wall_contacts()), contacts.mean_coordination()};
     for (std::size_t w = 0; w < m.walls.planes.size(); ++w) {
       const auto& wall = m.walls.planes[w];
       row.push_back(-dot(wall.force, wall.normal));
@@ -351,7 +352,7 @@ int run_case_here(const RunOptions& options) {
     for (const auto& wall : m.walls.cylinders) row.push_back(wall.force.z);
     if (sc.thermal) {
       const coupling::ThermalState& th = *sc.thermal;
-      const coupling::ThermalSample t = coupling::sample_thermal(th, th.make_operator(m, m.time));
+      const coupling::ThermalSample t = coupling::sample_thermal(th);
       row.insert(row.end(), {t.mean, t.min, t.max});
       for (std::size_t w = 0; w < th.program.size(); ++w) {
         if (!th.program[w]) continue;
@@ -375,7 +376,7 @@ int run_case_here(const RunOptions& options) {
     series.write(row);
   };
   observer.frame = [&](const coupling::Scene& sc) {
-    const auto contacts = mechanics::collect_contacts(sc.mechanics);
+    const mechanics::ContactGraph& contacts = mechanics::current_contacts(sc.mechanics);
     frames.write(sc.mechanics, contacts, sc.thermal ? sc.thermal->temperature.data() : nullptr);
     if (analysis) {
       const auto [snap, bed] = measure(sc, contacts);
@@ -492,8 +493,7 @@ int run_case_here(const RunOptions& options) {
   const double wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - wall_clock_start).count();
   const bool interrupted = !results.empty() && results.back().ended_by == "interrupted";
 
-  const auto contacts = mechanics::collect_contacts(s);
-  const auto counts = mechanics::count_contacts(contacts, s.particles.size());
+  const mechanics::ContactGraph& contacts = mechanics::current_contacts(s);
   nlohmann::json j;
   j["case"] = c.name;
   j["case_file"] = c.file;
@@ -512,8 +512,8 @@ int run_case_here(const RunOptions& options) {
   j["particle_steps_per_second"] = wall_seconds > 0 ? static_cast<double>(s.steps) * s.particles.size() / wall_seconds : 0.0;
   j["neighbor_rebuilds"] = s.neighbors.rebuilds();
   j["final_kinetic_energy"] = mechanics::kinetic_energy(s);
-  j["contacts"] = {{"particle_pairs", counts.particle_pairs}, {"wall_contacts", counts.wall_contacts}};
-  j["mean_coordination"] = counts.mean_coordination;
+  j["contacts"] = {{"particle_pairs", contacts.pairs}, {"wall_contacts", contacts.wall_contacts()}};
+  j["mean_coordination"] = contacts.mean_coordination();
   j["status"] = interrupted ? "interrupted" : "done";
   j["interrupted"] = interrupted;
   j["resumed"] = resuming;
@@ -557,8 +557,9 @@ int run_case_here(const RunOptions& options) {
                      {"thermal_steps", st.thermal_steps}};
   }
   if (scene.thermal) {
-    const coupling::ThermalState& th = *scene.thermal;
-    const coupling::ThermalSample t = coupling::sample_thermal(th, th.make_operator(s, s.time));
+    coupling::ThermalState& th = *scene.thermal;
+    th.follow(s, s.time);
+    const coupling::ThermalSample t = coupling::sample_thermal(th);
     const thermal::IntegratorStats st = th.total_stats();
     nlohmann::json heat = nlohmann::json::object();
     const auto names = coupling::wall_names(s);
@@ -575,7 +576,9 @@ int run_case_here(const RunOptions& options) {
                                 {"linear_setups", st.linear_setups}, {"linear_iterations", st.linear_iterations},
                                 {"error_test_failures", st.error_test_failures},
                                 {"nonlinear_failures", st.nonlinear_failures}, {"restarts", st.restarts},
-                                {"failed_carry_ons", st.failed_carry_ons}}}};
+                                {"failed_carry_ons", st.failed_carry_ons}}},
+                    // The heat operator's updates since the process started (thermal/heat_operator.hpp).
+                    {"operator", {{"pattern_rebuilds", th.op.pattern_rebuilds()}, {"value_updates", th.op.value_updates()}}}};
   }
   if (analysis && study.origin()) {
     j["analysis"] = study_json(study.result(), *study.origin());

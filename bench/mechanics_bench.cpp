@@ -8,6 +8,7 @@
 #include <string>
 
 #include "mechanics/mechanics_system.hpp"
+#include "mechanics/contact_graph.hpp"
 #include "mechanics/observables.hpp"
 #include "bench/settled_bed.hpp"
 #include "coupling/scene.hpp"
@@ -47,8 +48,7 @@ MechanicsBenchRow bench_settled_bed(std::size_t n, double target_particle_steps,
   advance(s, row.steps);
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   row.particle_steps_per_second = static_cast<double>(row.steps) * row.particles / row.seconds;
-  const ContactCounts counts = count_contacts(collect_contacts(s), row.particles);
-  row.contacts_per_particle = static_cast<double>(counts.particle_pairs) / row.particles;
+  row.contacts_per_particle = static_cast<double>(build_contact_graph(s).pairs) / row.particles;
   row.bytes_per_particle = static_cast<double>(s.bytes()) / row.particles;
   row.rebuilds = s.neighbors.rebuilds() - rebuilds_before;
   row.resident_bytes_per_particle = resident_bytes() / static_cast<double>(row.particles);

@@ -34,7 +34,7 @@ HeatOperator bed_operator(const mechanics::MechanicsSystem& s) {
   const mechanics::Material glass = mechanics::builtin_materials().at("glass");
   std::vector<WallConduction> walls(s.walls.count());
   walls[0] = {true, 0.0};  // the bottom wall, rigid and perfectly conducting: k_iw = 2 k_i
-  ConductanceNetwork net = build_network(s, {glass.conductivity}, walls);
+  ConductanceNetwork net = build_network(mechanics::build_contact_graph(s), s.particles.material, {glass.conductivity}, walls);
   Eigen::VectorXd c(static_cast<Eigen::Index>(s.particles.size()));
   for (Eigen::Index i = 0; i < c.size(); ++i) c[i] = s.particles.mass[static_cast<std::size_t>(i)] * glass.heat_capacity;
   std::vector<double> wall_t(s.walls.count(), 300.0);

@@ -166,6 +166,7 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
   s.dt = clock.at(1);
   s.steps = static_cast<std::uint64_t>(in.integer("clock").at(0));
   s.forces_valid = in.integer("clock").at(1) != 0;
+  ++s.state_revision;  // a new state: what was derived from the one before (contacts, heat operator) is stale
   if (scene.thermal) {
     ThermalState& th = *scene.thermal;
     const auto T = sized(in.real("thermal/temperature"), N, "thermal/temperature");
@@ -178,7 +179,7 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
         sized(in.real("thermal/override_temperature"), th.override_temperature.size(), "thermal/override_temperature");
     for (std::size_t w = 0; w < overrides.size(); ++w)
       th.override_temperature[w] = std::isnan(overrides[w]) ? std::nullopt : std::optional<double>(overrides[w]);
-    th.integrator->reset();
+    th.integrator->changed(thermal::Change::state);
     if (in.integers.count("thermal/solver_stats")) {  // written since resumed runs count their whole history
       const auto& v = in.integer("thermal/solver_stats");
       if (v.size() != 8) throw io::CaseError("checkpoint: thermal/solver_stats holds " + std::to_string(v.size()) + " values, not 8");

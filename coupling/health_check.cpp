@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mechanics/observables.hpp"
+#include "mechanics/contact_graph.hpp"
 
 namespace tpd::coupling {
 namespace {
@@ -70,15 +70,18 @@ std::optional<std::string> find_health_problem(const Scene& scene, double max_ov
     }
 
   // The overlaps of the current contacts (particle pairs and walls), against the smaller radius.
-  for (const mechanics::ContactRecord& c : mechanics::collect_contacts(s)) {
-    const double r = c.j >= 0 ? std::min(p.radius[c.i], p.radius[static_cast<std::size_t>(c.j)]) : p.radius[c.i];
-    if (c.overlap > max_overlap * r) {
-      const std::size_t w = static_cast<std::size_t>(-(c.j + 1));
-      const std::string partner = c.j >= 0                     ? grain + std::to_string(c.j)
+  const mechanics::ContactGraph& g = mechanics::current_contacts(s);
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const std::uint32_t i = g.i[k];
+    const std::int32_t j = g.j[k];
+    const double r = j >= 0 ? std::min(p.radius[i], p.radius[static_cast<std::size_t>(j)]) : p.radius[i];
+    if (g.overlap[k] > max_overlap * r) {
+      const std::size_t w = mechanics::wall_of_partner(j);
+      const std::string partner = j >= 0                       ? grain + std::to_string(j)
                                   : w < s.walls.planes.size() ? "wall " + s.walls.planes[w].name
                                                               : "wall " + s.walls.cylinders[w - s.walls.planes.size()].name;
-      return grain + std::to_string(c.i) + " overlaps " + partner + " by " + number(c.overlap) + " m, " +
-             number(100.0 * c.overlap / r) + " % of the smaller radius (the limit is contact.max_overlap = " +
+      return grain + std::to_string(i) + " overlaps " + partner + " by " + number(g.overlap[k]) + " m, " +
+             number(100.0 * g.overlap[k] / r) + " % of the smaller radius (the limit is contact.max_overlap = " +
              number(max_overlap) + ")";
     }
   }

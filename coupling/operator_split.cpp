@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 #include "coupling/expansion.hpp"
 #include "coupling/interrupt.hpp"
@@ -86,8 +85,9 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   const bool split = scene.expansion.has_value();
   const io::CouplingSpec cp = split ? scene.expansion->spec : io::CouplingSpec{};
   const bool strang = cp.splitting == "strang";
-  auto op = std::make_unique<thermal::HeatOperator>(th.make_operator(s, s.time));
-  th.integrator->reset();
+  th.follow(s, s.time);
+  th.integrator->changed(thermal::Change::state);
+  const thermal::HeatOperator& op = th.op;
   const double end = r.start_time + stage.duration;
   // How often the steady state is tested; a stage that runs for a set time needs no tests.
   const double check = stage.check_interval > 0.0 ? stage.check_interval
@@ -114,7 +114,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     if (split) scene.expansion->stats.thermal_steps += now - counted;
     counted = now;
   };
-  std::vector<double> q(op->walls());
+  std::vector<double> q(op.walls());
   Eigen::VectorXd before, predicted;
   std::vector<double> scratch;
   while (s.time < end * (1.0 - 1e-15)) {
@@ -130,19 +130,19 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     const double h = std::min(dt_macro, event - t);
     before = th.temperature;
     if (!split) {
-      th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
+      th.integrator->advance(op, t, t + h, th.temperature, th.wall_energy);
     } else if (!strang) {
-      th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
+      th.integrator->advance(op, t, t + h, th.temperature, th.wall_energy);
       respond(scene, th.temperature, h);
-      op = std::make_unique<thermal::HeatOperator>(th.make_operator(s, t + h));
+      th.follow(s, t + h);
     } else {
       predicted = th.temperature;
       scratch.assign(th.wall_energy.size(), 0.0);
-      th.integrator->advance(*op, t, t + 0.5 * h, predicted, scratch);
+      th.integrator->advance(op, t, t + 0.5 * h, predicted, scratch);
       respond(scene, predicted, h);
-      op = std::make_unique<thermal::HeatOperator>(th.make_operator(s, t));
-      th.integrator->reset();  // the state goes back to the start of the step
-      th.integrator->advance(*op, t, t + h, th.temperature, th.wall_energy);
+      th.follow(s, t);
+      th.integrator->changed(thermal::Change::state);  // the state goes back to the start of the step
+      th.integrator->advance(op, t, t + h, th.temperature, th.wall_energy);
     }
     s.time = t + h;
     if (split && stop_requested()) {
@@ -157,10 +157,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       st.min_step = st.macro_steps == 1 ? h : std::min(st.min_step, h);
       st.max_step = std::max(st.max_step, h);
     }
-    if (s.time == step_time) {
-      op->set_wall_temperatures(th.wall_temperatures(s.time));
-      th.integrator->reset();
-    }
+    if (s.time == step_time) th.follow(s, s.time);
     if (split && cp.adaptive) {
       const double change = (th.temperature - before).cwiseAbs().maxCoeff();  // [K]
       const double factor = change > 0.0 ? std::clamp(0.9 * cp.target_change / change, 0.5, 2.0) : 2.0;
@@ -172,7 +169,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     if (on_grid(s.time, check) || s.time >= end) {
       if (observer.progress) observer.progress(scene, stage, r.start_time);
       if (stage.until_steady && s.time - r.start_time >= stage.min_duration) {
-        op->wall_heat(th.temperature.data(), q.data());
+        op.wall_heat(th.temperature.data(), q.data());
         double in = 0.0, out = 0.0;
         for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
         peak = std::max({peak, in, out});
@@ -185,7 +182,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       if (s.time >= end * (1.0 - 1e-15)) break;
       // A restart point: the integrator starts afresh from the state here in every run, so that a run
       // resumed from this checkpoint goes on exactly as the original did (CVODE's history cannot be saved).
-      th.integrator->reset();
+      th.integrator->changed(thermal::Change::state);
       account();
       if (observer.checkpoint) observer.checkpoint(scene, cursor, done, stop_requested());
       if (stop_requested()) {

@@ -116,6 +116,8 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
   StageObserver observer = given;
   observer.sample = [&](const Scene& sc) {
     check_health(sc);
+    // The heat side of the sample reads the operator of the contacts and wall temperatures of now.
+    if (scene.thermal) scene.thermal->follow(scene.mechanics, scene.mechanics.time);
     cursor.last_sample = sc.mechanics.time;
     if (given.sample) given.sample(sc);
   };

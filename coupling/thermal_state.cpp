@@ -66,6 +66,9 @@ ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSys
   if (c.coupling) spec.reinit_on_new_operator = c.coupling->reinit_after_rebuild;
   th.integrator = thermal::make_integrator(spec);
   th.override_temperature.assign(names.size(), std::nullopt);
+  thermal::build_network(mechanics::current_contacts(s), s.particles.material, th.conductivity, th.wall_conduction, th.network);
+  th.op = thermal::HeatOperator(th.network, th.capacity, th.wall_temperatures(s.time));
+  th.op_revision = s.forces_valid ? s.state_revision : ~std::uint64_t{0};
   th.wall_energy.assign(names.size(), 0.0);
   th.initial_energy = th.capacity.dot(th.temperature);
   return th;
@@ -80,11 +83,17 @@ std::vector<double> ThermalState::wall_temperatures(double t) const {
   return out;
 }
 
-thermal::HeatOperator ThermalState::make_operator(const mechanics::MechanicsSystem& s, double t) const {
-  return thermal::HeatOperator(thermal::build_network(s, conductivity, wall_conduction), capacity, wall_temperatures(t));
+void ThermalState::follow(const mechanics::MechanicsSystem& s, double t) {
+  if (!s.forces_valid || s.state_revision != op_revision) {
+    thermal::build_network(mechanics::current_contacts(s), s.particles.material, conductivity, wall_conduction, network);
+    integrator->changed(op.set_network(network));
+    op_revision = s.forces_valid ? s.state_revision : ~std::uint64_t{0};
+  }
+  integrator->changed(op.set_wall_temperatures(wall_temperatures(t)));
 }
 
-ThermalSample sample_thermal(const ThermalState& th, const thermal::HeatOperator& op) {
+ThermalSample sample_thermal(const ThermalState& th) {
+  const thermal::HeatOperator& op = th.op;
   ThermalSample out;
   const Eigen::VectorXd& T = th.temperature;
   out.mean = T.size() ? T.mean() : 0.0;

@@ -29,9 +29,16 @@ struct ThermalState {
   std::optional<double> steady_time; // [s] when a heat stage last found the steady state
   std::vector<std::optional<double>> override_temperature;  // [K] per wall, set by a stage; wins over the program
 
+  // The heat operator of the current contacts, kept and updated in place (thermal/heat_operator.hpp),
+  // and the network it was last given (a buffer reused from one update to the next).
+  thermal::HeatOperator op;
+  thermal::ConductanceNetwork network;
+  std::uint64_t op_revision = ~std::uint64_t{0};  // MechanicsSystem::state_revision that `op` follows
+
   std::vector<double> wall_temperatures(double t) const;  // [K] per wall at run time t
-  // The heat operator of the current contacts with the wall temperatures in force at time t.
-  thermal::HeatOperator make_operator(const mechanics::MechanicsSystem& s, double t) const;
+  // Brings `op` to the contacts of s and the wall temperatures in force at time t (nothing to do when
+  // neither changed) and tells the integrator what changed. The one place the operator is updated.
+  void follow(const mechanics::MechanicsSystem& s, double t);
 };
 
 ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSystem& s);
@@ -42,7 +49,8 @@ struct ThermalSample {
   std::vector<double> wall_heat;            // [W] per wall, positive into the bed
   double energy_residual = 0.0;             // [J] (sum C T - E0) - sum_w W_w
 };
-ThermalSample sample_thermal(const ThermalState& th, const thermal::HeatOperator& op);
+// From th.op: call th.follow first.
+ThermalSample sample_thermal(const ThermalState& th);
 
 // The wall names in the system's numbering (planes first, then cylinders).
 std::vector<std::string> wall_names(const mechanics::MechanicsSystem& s);

@@ -155,7 +155,7 @@ FramesWriter::~FramesWriter() {
   }
 }
 
-void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
+void FramesWriter::write(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
                          const double* temperature) {
   if (with_temperature_ != (temperature != nullptr))
     throw std::logic_error("FramesWriter: temperature given for a run without conduction, or missing with it");
@@ -171,7 +171,7 @@ void FramesWriter::write(const mechanics::MechanicsSystem& s, const std::vector<
   if (times_.size() <= 100 || times_.size() % 10 == 0) write_xmf();
 }
 
-void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
+void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
                                 const double* temperature) {
   const mechanics::Particles& p = s.particles;
   append(impl_->time, &s.time, H5::PredType::NATIVE_DOUBLE, 1);
@@ -186,9 +186,9 @@ void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const std::
   std::vector<std::int64_t> pairs(2 * contacts.size());
   std::vector<double> forces(contacts.size());
   for (std::size_t k = 0; k < contacts.size(); ++k) {
-    pairs[2 * k] = contacts[k].i;
-    pairs[2 * k + 1] = contacts[k].j;
-    forces[k] = contacts[k].normal_force;
+    pairs[2 * k] = contacts.i[k];
+    pairs[2 * k + 1] = contacts.j[k];
+    forces[k] = contacts.normal_force[k];
   }
   append(impl_->pair, pairs.data(), H5::PredType::NATIVE_INT64, contacts.size());
   append(impl_->normal_force, forces.data(), H5::PredType::NATIVE_DOUBLE, contacts.size());

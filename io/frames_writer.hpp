@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "mechanics/mechanics_system.hpp"
-#include "mechanics/observables.hpp"
+#include "mechanics/contact_graph.hpp"
 
 namespace tpd::io {
 
@@ -27,7 +27,7 @@ class FramesWriter {
   FramesWriter& operator=(const FramesWriter&) = delete;
 
   // temperature: [K] per particle, required exactly when the writer was made with_temperature.
-  void write(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
+  void write(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
              const double* temperature = nullptr);
   std::size_t frames() const { return times_.size(); }
 
@@ -39,7 +39,7 @@ class FramesWriter {
   bool with_temperature_;
   std::vector<double> times_;
   void write_xmf() const;
-  void append_frame(const mechanics::MechanicsSystem& s, const std::vector<mechanics::ContactRecord>& contacts,
+  void append_frame(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
                     const double* temperature);
 };
 

@@ -310,6 +310,7 @@ void compute_forces(MechanicsSystem& s) {
     all_forces<false>(s);
   }
   s.forces_valid = true;
+  ++s.state_revision;
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mechanics/contact_graph.hpp"
 #include "mechanics/contact_law.hpp"
 #include "mechanics/neighbor_list.hpp"
 #include "mechanics/particles.hpp"
@@ -35,6 +36,11 @@ struct MechanicsSystem {
   double time = 0.0;    // [s] simulated time
   std::uint64_t steps = 0;
   bool forces_valid = false;  // particles.force/torque hold the forces of the current state
+  std::uint64_t state_revision = 0;  // bumped by every force evaluation and checkpoint restore: what caches of derived data compare
+  // The contact graph of the current state (mechanics/contact_graph.hpp: current_contacts), kept between
+  // its readers; a cache, so it may be refreshed through a const system.
+  mutable ContactGraph contacts;
+  mutable std::uint64_t contacts_at = ~std::uint64_t{0};  // state_revision when `contacts` was built
   int threads = 1;            // [-] threads of the force computation; results are the same bits for the same count
 
   // Scratch of the force computation with more than one thread: the pair forces and torques of blocks

@@ -11,7 +11,7 @@
 #include "mechanics/damped_relaxation.hpp"
 #include "mechanics/fire_relaxation.hpp"
 #include "mechanics/newton_relaxation.hpp"
-#include "mechanics/observables.hpp"
+#include "mechanics/contact_graph.hpp"
 
 namespace tpd::mechanics {
 
@@ -28,12 +28,13 @@ double relaxation_time_step(const MechanicsSystem& s) {
   const Particles& p = s.particles;
   std::vector<double> stiffness(p.size(), 0.0);  // [N/m] sum of k_n per grain
   std::vector<double> wall_stiffness(s.walls.planes.size(), 0.0);
-  for (const ContactRecord& c : collect_contacts(s)) {
-    if (c.overlap <= 0.0 || c.normal_force <= 0.0) continue;
-    const double k = 1.5 * c.normal_force / c.overlap;
-    stiffness[c.i] += k;
-    if (c.j >= 0) stiffness[static_cast<std::size_t>(c.j)] += k;
-    else if (static_cast<std::size_t>(-(c.j + 1)) < wall_stiffness.size()) wall_stiffness[static_cast<std::size_t>(-(c.j + 1))] += k;
+  const ContactGraph& g = current_contacts(s);
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    if (g.overlap[c] <= 0.0 || g.normal_force[c] <= 0.0) continue;
+    const double k = 1.5 * g.normal_force[c] / g.overlap[c];
+    stiffness[g.i[c]] += k;
+    if (!is_wall_partner(g.j[c])) stiffness[static_cast<std::size_t>(g.j[c])] += k;
+    else if (wall_of_partner(g.j[c]) < wall_stiffness.size()) wall_stiffness[wall_of_partner(g.j[c])] += k;
   }
   double limit = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i)

@@ -1,35 +1,45 @@
-// Network from the contact list: H = 2 k a with a = sqrt(R* d) for every overlapping pair and wall contact.
+// Network from the contact graph: H = 2 k a with a = sqrt(R* d) for every grain pair and wall contact.
 #include "thermal/conductance_network.hpp"
 
 #include <cmath>
 
-#include "mechanics/observables.hpp"
-
 namespace tpd::thermal {
 
-ConductanceNetwork build_network(const mechanics::MechanicsSystem& s, const std::vector<double>& conductivity,
-                                 const std::vector<WallConduction>& walls) {
-  const mechanics::Particles& p = s.particles;
-  ConductanceNetwork net;
-  net.nodes = p.size();
-  net.walls = s.walls.count();
-  for (const mechanics::ContactRecord& c : mechanics::collect_contacts(s)) {
-    const double ki = conductivity[p.material[c.i]];
-    if (c.j >= 0) {
-      const auto j = static_cast<std::uint32_t>(c.j);
-      const double kj = conductivity[p.material[j]];
-      const double r_star = p.radius[c.i] * p.radius[j] / (p.radius[c.i] + p.radius[j]);
+void build_network(const mechanics::ContactGraph& g, const std::vector<std::uint16_t>& material,
+                   const std::vector<double>& conductivity, const std::vector<WallConduction>& walls,
+                   ConductanceNetwork& net) {
+  net.nodes = g.particles;
+  net.walls = g.walls;
+  net.edges.clear();
+  net.wall_links.clear();
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    const std::uint32_t i = g.i[c];
+    const double ki = conductivity[material[i]];
+    if (!mechanics::is_wall_partner(g.j[c])) {
+      const auto j = static_cast<std::uint32_t>(g.j[c]);
+      const double kj = conductivity[material[j]];
       const double k = 2.0 * ki * kj / (ki + kj);
-      net.edges.push_back({c.i, j, 2.0 * k * std::sqrt(r_star * c.overlap)});
+      net.edges.push_back({i, j, 2.0 * k * std::sqrt(g.r_star[c] * g.overlap[c])});
     } else {
-      const auto w = static_cast<std::uint32_t>(-(c.j + 1));
+      const auto w = static_cast<std::uint32_t>(mechanics::wall_of_partner(g.j[c]));
       const WallConduction& wall = walls[w];
       if (!wall.isothermal) continue;
       const double k = wall.conductivity > 0.0 ? 2.0 * ki * wall.conductivity / (ki + wall.conductivity) : 2.0 * ki;
-      net.wall_links.push_back({c.i, w, 2.0 * k * std::sqrt(p.radius[c.i] * c.overlap)});
+      net.wall_links.push_back({i, w, 2.0 * k * std::sqrt(g.r_star[c] * g.overlap[c])});
     }
   }
+}
+
+ConductanceNetwork build_network(const mechanics::ContactGraph& g, const std::vector<std::uint16_t>& material,
+                                 const std::vector<double>& conductivity, const std::vector<WallConduction>& walls) {
+  ConductanceNetwork net;
+  build_network(g, material, conductivity, walls, net);
   return net;
+}
+
+void wall_heat(const ConductanceNetwork& net, const double* T, const std::vector<double>& wall_temperature, double* Q) {
+  for (std::size_t w = 0; w < net.walls; ++w) Q[w] = 0.0;
+  for (const WallLink& l : net.wall_links) Q[l.wall] += l.conductance * (wall_temperature[l.wall] - T[l.i]);
 }
 
 }  // namespace tpd::thermal

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mechanics/mechanics_system.hpp"
+#include "mechanics/contact_graph.hpp"
 
 namespace tpd::thermal {
 
@@ -34,9 +34,15 @@ struct ConductanceNetwork {
   std::vector<WallLink> wall_links;
 };
 
-// The network of the current contacts. conductivity: [W/(m K)] per particle material index;
-// walls: one entry per wall of s.walls (planes first, then cylinders).
-ConductanceNetwork build_network(const mechanics::MechanicsSystem& s, const std::vector<double>& conductivity,
-                                 const std::vector<WallConduction>& walls);
+// The network of the contacts `g`, into `net` (its buffers reused). material: per particle, an index
+// into conductivity [W/(m K)]; walls: one entry per wall of the graph's numbering.
+void build_network(const mechanics::ContactGraph& g, const std::vector<std::uint16_t>& material,
+                   const std::vector<double>& conductivity, const std::vector<WallConduction>& walls,
+                   ConductanceNetwork& net);
+ConductanceNetwork build_network(const mechanics::ContactGraph& g, const std::vector<std::uint16_t>& material,
+                                 const std::vector<double>& conductivity, const std::vector<WallConduction>& walls);
+
+// Q_w = sum over wall w's links H_iw (T_w - T_i) [W], positive into the bed; Q has one entry per wall.
+void wall_heat(const ConductanceNetwork& net, const double* T, const std::vector<double>& wall_temperature, double* Q);
 
 }  // namespace tpd::thermal

@@ -35,7 +35,19 @@ class CvodeIntegrator : public ThermalIntegrator {
  public:
   explicit CvodeIntegrator(const IntegratorSpec& spec) : spec_(spec), context_(make_context()) {}
 
-  void reset() override { needs_init_ = true; }
+  // The one place that decides between a fresh start and carrying on with CVODE's history.
+  void changed(Change what) override {
+    switch (what) {
+      case Change::none: return;
+      case Change::values:
+      case Change::pattern:
+        if (spec_.reinit_on_new_operator) needs_init_ = true;
+        else graph_changed_ = true;
+        return;
+      case Change::wall_temperatures:
+      case Change::state: needs_init_ = true; return;
+    }
+  }
 
   std::string describe() const override {
     return "cvode/" + name_of(resolved_ == LinearSolverKind::automatic ? spec_.linear_solver : resolved_);
@@ -52,14 +64,17 @@ class CvodeIntegrator : public ThermalIntegrator {
                std::vector<double>& wall_energy) override {
     if (t1 <= t0) return;
     const auto n = static_cast<sunindextype>(op.size());
-    const bool carry_on = mem_ && op_ != &op && !spec_.reinit_on_new_operator && !needs_init_ && t0 == t_ &&
-                          N_VGetLength(y_.get()) == n && same_state(T) && op.walls() == q_reported_.size() &&
-                          (resolved_ != LinearSolverKind::klu ||
-                           SUNSparseMatrix_NNZ(matrix_.get()) == static_cast<sunindextype>(op.laplacian().nonZeros()));
+    if (mem_ && op_ != &op && !needs_init_ && !graph_changed_)
+      throw std::logic_error("CVODE: advance() on another operator without changed() first");
+    const bool fits = mem_ && N_VGetLength(y_.get()) == n && op.walls() == q_reported_.size() &&
+                      (resolved_ != LinearSolverKind::klu ||
+                       SUNSparseMatrix_NNZ(matrix_.get()) == static_cast<sunindextype>(op.laplacian().nonZeros()));
+    const bool carry_on = graph_changed_ && !needs_init_ && fits && t0 == t_;
+    graph_changed_ = false;
     if (carry_on) {
       // Same state, new graph: keep CVODE's history; the next Newton setup factors the new C + gamma L.
       op_ = &op;
-    } else if (!mem_ || op_ != &op || needs_init_ || t0 != t_ || N_VGetLength(y_.get()) != n || !same_state(T)) {
+    } else if (!mem_ || needs_init_ || t0 != t_ || !fits || op_ != &op) {
       initialise(op, t0, T);
     }
     try {
@@ -96,13 +111,6 @@ class CvodeIntegrator : public ThermalIntegrator {
       check(flag, "CVode", t);
       if (flag == CV_TSTOP_RETURN) break;
     }
-  }
-
-  bool same_state(const Eigen::VectorXd& T) const {
-    const double* y = N_VGetArrayPointer(y_.get());
-    for (Eigen::Index i = 0; i < T.size(); ++i)
-      if (y[i] != T[i]) return false;
-    return true;
   }
 
   void add_current(IntegratorStats& s) const {
@@ -190,7 +198,7 @@ class CvodeIntegrator : public ThermalIntegrator {
           shifted_ = ShiftedLaplacian();
         }
         iterations_at_init_ = spd_->iterations();
-        matrix_.reset(require(SUNDenseMatrix(1, 1, ctx), "placeholder matrix"));
+          matrix_.reset(require(SUNDenseMatrix(1, 1, ctx), "placeholder matrix"));
         linear_solver_.reset(make_spd_linear_solver(ctx));
         check(CVodeSetLinearSolver(m, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
         check(CVodeSetLinSysFn(m, &CvodeIntegrator::linear_system), "CVodeSetLinSysFn", t0);
@@ -300,6 +308,7 @@ class CvodeIntegrator : public ThermalIntegrator {
   long iterations_at_init_ = 0;
   double t_ = 0.0;
   bool needs_init_ = true;
+  bool graph_changed_ = false;  // told of new operator values or pattern, under the carry-on policy
   std::string error_;
   std::string cvode_message_;  // the last message of CVODE's error handler
   long failed_carry_ons_ = 0;

@@ -33,7 +33,9 @@ class ExplicitEuler : public ThermalIntegrator {
     stats_.steps += n;
     stats_.rhs_evaluations += n;
   }
-  void reset() override { ++stats_.restarts; }
+  void changed(Change what) override {
+    if (what == Change::wall_temperatures || what == Change::state) ++stats_.restarts;
+  }
   IntegratorStats stats() const override { return stats_; }
   std::string describe() const override { return "euler"; }
 
@@ -70,7 +72,9 @@ class Dopri5 : public ThermalIntegrator {
     T = x.head(n);
     for (Eigen::Index w = 0; w < walls; ++w) wall_energy[static_cast<std::size_t>(w)] += x[n + w];
   }
-  void reset() override { ++stats_.restarts; }
+  void changed(Change what) override {
+    if (what == Change::wall_temperatures || what == Change::state) ++stats_.restarts;
+  }
   IntegratorStats stats() const override { return stats_; }
   std::string describe() const override { return "dopri5"; }
 

@@ -1,14 +1,86 @@
-// Assembly of L and b from the network; products by L in row-major form.
+// Assembly of L and b from the network: the pattern from triplets once, the values in place after that;
+// products by L read its column arrays as rows (L is symmetric).
 #include "thermal/heat_operator.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <limits>
 
 namespace tpd::thermal {
+namespace {
+
+std::uint64_t next_pattern_id() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
+using RowMap = Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>>;
+
+RowMap rows_of(const Eigen::SparseMatrix<double>& L) {
+  return RowMap(L.rows(), L.cols(), L.nonZeros(), L.outerIndexPtr(), L.innerIndexPtr(), L.valuePtr());
+}
+
+}  // namespace
 
 HeatOperator::HeatOperator(ConductanceNetwork network, Eigen::VectorXd capacity, std::vector<double> wall_temperature)
     : network_(std::move(network)), capacity_(std::move(capacity)) {
-  const auto n = static_cast<Eigen::Index>(network_.nodes);
   inv_capacity_ = capacity_.cwiseInverse();
+  build_pattern();
+  wall_temperature_ = std::move(wall_temperature);
+  wall_temperature_.resize(network_.walls, 0.0);
+  fill_source();
+}
+
+void HeatOperator::build_pattern() {
+  const auto n = static_cast<Eigen::Index>(network_.nodes);
+  const std::vector<Edge>& edges = network_.edges;
+  bool sorted = true;
+  for (std::size_t k = 0; k < edges.size() && sorted; ++k)
+    sorted = edges[k].i < edges[k].j && (k == 0 || edges[k - 1].i < edges[k].i ||
+                                         (edges[k - 1].i == edges[k].i && edges[k - 1].j < edges[k].j));
+  if (!sorted) {
+    build_pattern_from_triplets();
+    return;
+  }
+  // Compressed columns straight from the edges (ascending (i, j)): column c holds the rows r < c (edges
+  // (r, c)), then c, then the rows r > c (edges (c, r)); the same pattern the triplet assembly makes.
+  std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0);
+  for (Eigen::Index c = 0; c < n; ++c) outer[static_cast<std::size_t>(c) + 1] = 1;
+  for (const Edge& e : edges) ++outer[static_cast<std::size_t>(e.i) + 1], ++outer[static_cast<std::size_t>(e.j) + 1];
+  for (std::size_t c = 0; c < static_cast<std::size_t>(n); ++c) outer[c + 1] += outer[c];
+  std::vector<int> inner(static_cast<std::size_t>(outer.back()));
+  std::vector<int> at(outer.begin(), outer.end() - 1);
+  diagonal_.resize(static_cast<std::size_t>(n));
+  slot_.resize(4 * edges.size() + network_.wall_links.size());
+  std::size_t k = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    inner[static_cast<std::size_t>(at[c])] = static_cast<int>(i);
+    diagonal_[c] = at[c]++;
+    for (; k < edges.size() && edges[k].i == i; ++k) {
+      const std::size_t j = edges[k].j;
+      inner[static_cast<std::size_t>(at[c])] = static_cast<int>(j);  // row j of column i
+      slot_[4 * k + 3] = at[c]++;
+      inner[static_cast<std::size_t>(at[j])] = static_cast<int>(i);  // row i of column j
+      slot_[4 * k + 2] = at[j]++;
+    }
+  }
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    slot_[4 * e] = diagonal_[edges[e].i];
+    slot_[4 * e + 1] = diagonal_[edges[e].j];
+  }
+  for (std::size_t w = 0; w < network_.wall_links.size(); ++w)
+    slot_[4 * edges.size() + w] = diagonal_[network_.wall_links[w].i];
+  std::vector<double> zeros(inner.size(), 0.0);
+  laplacian_ = Eigen::Map<const Eigen::SparseMatrix<double>>(n, n, static_cast<Eigen::Index>(inner.size()), outer.data(),
+                                                             inner.data(), zeros.data());
+  pattern_id_ = next_pattern_id();
+  fill_values();
+}
+
+// The general assembly, for networks whose edges are not in ascending (i, j) order (hand-made ones).
+void HeatOperator::build_pattern_from_triplets() {
+  const auto n = static_cast<Eigen::Index>(network_.nodes);
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(4 * network_.edges.size() + network_.wall_links.size() + n);
   for (const Edge& e : network_.edges) {
@@ -22,22 +94,103 @@ HeatOperator::HeatOperator(ConductanceNetwork network, Eigen::VectorXd capacity,
   laplacian_.resize(n, n);
   laplacian_.setFromTriplets(t.begin(), t.end());
   laplacian_.makeCompressed();
-  laplacian_rows_ = laplacian_;
-  set_wall_temperatures(wall_temperature);
+  const int* outer = laplacian_.outerIndexPtr();
+  const int* rows = laplacian_.innerIndexPtr();
+  slot_.resize(4 * network_.edges.size() + network_.wall_links.size());
+  for (std::size_t k = 0; k < slot_.size(); ++k) {
+    const auto r = t[k].row(), c = t[k].col();
+    slot_[k] = std::lower_bound(rows + outer[c], rows + outer[c + 1], static_cast<int>(r)) - rows;
+  }
+  diagonal_.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+    diagonal_[static_cast<std::size_t>(i)] = std::lower_bound(rows + outer[i], rows + outer[i + 1], static_cast<int>(i)) - rows;
+  pattern_id_ = next_pattern_id();
 }
 
-void HeatOperator::set_wall_temperatures(const std::vector<double>& wall_temperature) {
-  wall_temperature_ = wall_temperature;
-  wall_temperature_.resize(network_.walls, 0.0);
-  source_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(network_.nodes));
+bool HeatOperator::find_slots() {
+  const auto n = static_cast<Eigen::Index>(network_.nodes);
+  // The pattern is the edges' exactly: as many off-diagonal entries as edge ends, and each found below.
+  if (laplacian_.rows() != n || static_cast<Eigen::Index>(diagonal_.size()) != n ||
+      laplacian_.nonZeros() - n != static_cast<Eigen::Index>(2 * network_.edges.size()))
+    return false;
+  const int* outer = laplacian_.outerIndexPtr();
+  const int* rows = laplacian_.innerIndexPtr();
+  // Edges come by ascending i, then j (i < j): column i is read downwards from its diagonal and column j
+  // from its top, each with a cursor, so finding every slot is one pass over the pattern.
+  cursor_.assign(outer, outer + n);
+  slot_.resize(4 * network_.edges.size() + network_.wall_links.size());
+  std::size_t k = 0;
+  for (const Edge& e : network_.edges) {
+    if (e.i >= e.j) return false;
+    const auto find = [&](Eigen::Index column, int row) -> Eigen::Index {
+      Eigen::Index& c = cursor_[static_cast<std::size_t>(column)];
+      const int* at = std::lower_bound(rows + c, rows + outer[column + 1], row);
+      if (at == rows + outer[column + 1] || *at != row) return -1;
+      c = at - rows;
+      return c;
+    };
+    const Eigen::Index ij = find(e.j, static_cast<int>(e.i));  // row i of column j
+    const Eigen::Index ji = find(e.i, static_cast<int>(e.j));  // row j of column i
+    if (ij < 0 || ji < 0) return false;
+    slot_[k++] = diagonal_[e.i];
+    slot_[k++] = diagonal_[e.j];
+    slot_[k++] = ij;
+    slot_[k++] = ji;
+  }
+  for (const WallLink& w : network_.wall_links) slot_[k++] = diagonal_[w.i];
+  return true;
+}
+
+void HeatOperator::fill_values() {
+  double* v = laplacian_.valuePtr();
+  std::fill(v, v + laplacian_.nonZeros(), 0.0);
+  std::size_t k = 0;
+  for (const Edge& e : network_.edges) {
+    v[slot_[k++]] += e.conductance;
+    v[slot_[k++]] += e.conductance;
+    v[slot_[k++]] += -e.conductance;
+    v[slot_[k++]] += -e.conductance;
+  }
+  for (const WallLink& w : network_.wall_links) v[slot_[k++]] += w.conductance;
+}
+
+void HeatOperator::fill_source() {
+  source_.setZero(static_cast<Eigen::Index>(network_.nodes));
   for (const WallLink& w : network_.wall_links) source_[w.i] += w.conductance * wall_temperature_[w.wall];
+}
+
+Change HeatOperator::set_network(const ConductanceNetwork& network) {
+  network_.nodes = network.nodes;
+  network_.walls = network.walls;
+  network_.edges = network.edges;  // copies into the existing capacity
+  network_.wall_links = network.wall_links;
+  wall_temperature_.resize(network_.walls, 0.0);
+  const bool same = find_slots();
+  if (same) {
+    fill_values();
+    ++value_updates_;
+  } else {
+    build_pattern();
+    ++pattern_rebuilds_;
+  }
+  fill_source();
+  return same ? Change::values : Change::pattern;
+}
+
+Change HeatOperator::set_wall_temperatures(const std::vector<double>& wall_temperature) {
+  std::vector<double> given = wall_temperature;
+  given.resize(network_.walls, 0.0);
+  if (given == wall_temperature_) return Change::none;
+  wall_temperature_ = std::move(given);
+  fill_source();
+  return Change::wall_temperatures;
 }
 
 void HeatOperator::rhs(const double* T, double* dTdt) const {
   const auto n = static_cast<Eigen::Index>(network_.nodes);
   Eigen::Map<const Eigen::VectorXd> t(T, n);
   Eigen::Map<Eigen::VectorXd> out(dTdt, n);
-  out.noalias() = laplacian_rows_ * t;
+  out.noalias() = rows_of(laplacian_) * t;
   out = (source_ - out).cwiseProduct(inv_capacity_);
 }
 
@@ -45,14 +198,11 @@ void HeatOperator::apply_jacobian(const double* v, double* Jv) const {
   const auto n = static_cast<Eigen::Index>(network_.nodes);
   Eigen::Map<const Eigen::VectorXd> x(v, n);
   Eigen::Map<Eigen::VectorXd> out(Jv, n);
-  out.noalias() = laplacian_rows_ * x;
+  out.noalias() = rows_of(laplacian_) * x;
   out = -out.cwiseProduct(inv_capacity_);
 }
 
-void HeatOperator::wall_heat(const double* T, double* Q) const {
-  for (std::size_t w = 0; w < network_.walls; ++w) Q[w] = 0.0;
-  for (const WallLink& w : network_.wall_links) Q[w.wall] += w.conductance * (wall_temperature_[w.wall] - T[w.i]);
-}
+void HeatOperator::wall_heat(const double* T, double* Q) const { thermal::wall_heat(network_, T, wall_temperature_, Q); }
 
 double HeatOperator::energy(const double* T) const {
   const auto n = static_cast<Eigen::Index>(network_.nodes);

@@ -2,25 +2,44 @@
 //   C dT/dt = -L T + b,  L = graph Laplacian of H_ij plus diag(sum_w H_iw),  b_i = sum_w H_iw T_w
 // so f(T) = C^-1 (b - L T), J = -C^-1 L; the heat into the bed through wall w is
 // Q_w = sum_i H_iw (T_w - T_i) [W], and the thermal energy is E = sum_i C_i T_i [J].
-// A particle without contacts has a zero row: it keeps its temperature.
+// A particle without contacts has a zero row: it keeps its temperature. L's values are refilled in place
+// while the contacts join the same grains; its pattern is rebuilt (directly in compressed form) when a
+// contact appears or vanishes. No explicit zeros are kept: they would change the fill-reducing ordering
+// of the factorisations, and so the rounding of every run.
 #pragma once
 #include <Eigen/Sparse>
+#include <cstdint>
 #include <vector>
 
 #include "thermal/conductance_network.hpp"
 
 namespace tpd::thermal {
 
+// What changed in an operator (or in the state an integrator advances) since an integrator last used it.
+enum class Change {
+  none,
+  values,             // the conductances, on the same sparsity pattern
+  pattern,            // contacts appeared or vanished: a new sparsity pattern
+  wall_temperatures,  // a wall temperature stepped (a discontinuity of the right-hand side)
+  state,              // the temperatures were set from outside (a restart point, a state reset)
+};
+
 class HeatOperator {
  public:
+  HeatOperator() = default;
   // capacity: C_i = m_i c_i [J/K]; wall_temperature: [K] per wall (ignored for walls without links).
   HeatOperator(ConductanceNetwork network, Eigen::VectorXd capacity, std::vector<double> wall_temperature);
 
+  // Takes the conductances of `network` (same nodes and walls; edges i < j in ascending (i, j) order, as
+  // the contact graph lists them, for the fast paths): refills L and b in place when its edges make L's
+  // pattern (Change::values, no allocation), and rebuilds the pattern otherwise (Change::pattern).
+  Change set_network(const ConductanceNetwork& network);
+  // Change::wall_temperatures if any differs from the current ones, Change::none otherwise.
+  Change set_wall_temperatures(const std::vector<double>& wall_temperature);  // [K]
+  const std::vector<double>& wall_temperatures() const { return wall_temperature_; }
+
   std::size_t size() const { return static_cast<std::size_t>(capacity_.size()); }
   std::size_t walls() const { return network_.walls; }
-
-  void set_wall_temperatures(const std::vector<double>& wall_temperature);  // [K]
-  const std::vector<double>& wall_temperatures() const { return wall_temperature_; }
 
   void rhs(const double* T, double* dTdt) const;  // [K/s]
   void wall_heat(const double* T, double* Q) const;  // [W] per wall, positive into the bed
@@ -28,6 +47,11 @@ class HeatOperator {
   void apply_jacobian(const double* v, double* Jv) const;  // J v = -C^-1 L v
 
   const Eigen::SparseMatrix<double>& laplacian() const { return laplacian_; }  // L [W/K]
+  // Unique over the process for every sparsity pattern L has had: equal ids, equal patterns.
+  std::uint64_t pattern_id() const { return pattern_id_; }
+  // How often set_network rebuilt the pattern, and how often it refilled the values in place.
+  long pattern_rebuilds() const { return pattern_rebuilds_; }
+  long value_updates() const { return value_updates_; }
   const Eigen::VectorXd& capacity() const { return capacity_; }                // C [J/K]
   Eigen::SparseMatrix<double> jacobian() const;                                // -C^-1 L [1/s]
   // The explicit-Euler stability scale min_i C_i / L_ii over connected nodes [s] (infinity if none).
@@ -37,11 +61,25 @@ class HeatOperator {
   const ConductanceNetwork& network() const { return network_; }
 
  private:
+  void build_pattern();  // fills the values too
+  void build_pattern_from_triplets();
+  bool find_slots();  // slot_ for network_ in the current pattern; false if the edges do not make it
+  void fill_values();
+  void fill_source();
+
   ConductanceNetwork network_;
   Eigen::VectorXd capacity_, inv_capacity_;
   std::vector<double> wall_temperature_;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> laplacian_rows_;  // for fast products
+  // L in compressed column form. L is symmetric in pattern and values, so its arrays read as row-major
+  // too: products use them that way (Map below), with no second copy.
   Eigen::SparseMatrix<double> laplacian_;
+  // Where each contribution goes in L's values, in the order of the network: 4 per edge (ii, jj, ij, ji),
+  // 1 per wall link (ii). Refilling in this order sums every entry as the triplet assembly did.
+  std::vector<Eigen::Index> slot_;
+  std::vector<Eigen::Index> diagonal_;  // slot of L_ii
+  std::vector<Eigen::Index> cursor_;    // per column, scratch of find_slots
+  std::uint64_t pattern_id_ = 0;
+  long pattern_rebuilds_ = 0, value_updates_ = 0;
   Eigen::VectorXd source_;  // b [W]
 };
 

@@ -51,7 +51,9 @@ class Rosenbrock4 : public ThermalIntegrator {
     for (std::size_t i = 0; i < n; ++i) T[static_cast<Eigen::Index>(i)] = x[i];
     for (std::size_t w = 0; w < walls; ++w) wall_energy[w] += x[n + w];
   }
-  void reset() override { ++stats_.restarts; }
+  void changed(Change what) override {
+    if (what == Change::wall_temperatures || what == Change::state) ++stats_.restarts;
+  }
   IntegratorStats stats() const override { return stats_; }
   std::string describe() const override { return "rosenbrock4"; }
 

@@ -3,6 +3,7 @@
 // the solver that factors it, numerics/spd_solver.hpp) is kept while the contact graph's pattern holds.
 #pragma once
 #include <Eigen/Sparse>
+#include <cstdint>
 #include <vector>
 
 #include "thermal/heat_operator.hpp"
@@ -18,7 +19,7 @@ class ShiftedLaplacian {
  private:
   Eigen::SparseMatrix<double> a_;
   std::vector<Eigen::Index> diagonal_;
-  const Eigen::SparseMatrix<double>* source_ = nullptr;
+  std::uint64_t pattern_id_ = 0;  // HeatOperator::pattern_id() of the pattern a_ has
   std::vector<int> outer_, inner_;
   bool same_pattern_ = false;
 };

@@ -24,7 +24,7 @@ struct IntegratorSpec {
   double euler_fraction = 0.5;   // [-] explicit Euler step as a fraction of min_i C_i / L_ii
   int krylov_dimension = 30;     // SPGMR's maxl (the default 5 fails on these graphs; toolchain.md)
   double pcg_tolerance = 1e-10;  // [-] relative residual of the inner conjugate-gradient solve
-  // CVODE when handed a new operator (the contact graph was rebuilt) with the state unchanged:
+  // CVODE when told the operator changed (the contact graph was rebuilt) with the state unchanged:
   // true: re-initialise (order 1, a fresh step-size search); false: carry on with its history.
   bool reinit_on_new_operator = true;
 };
@@ -59,8 +59,12 @@ class ThermalIntegrator {
   // Advances T [K] from t0 to t1 [s] on the operator op; adds the heat through each wall to wall_energy [J].
   virtual void advance(const HeatOperator& op, double t0, double t1, Eigen::VectorXd& T,
                        std::vector<double>& wall_energy) = 0;
-  // The operator or the state changed from outside: the next advance starts afresh.
-  virtual void reset() = 0;
+  // Told what changed since the last advance: the operator's values or pattern (the contact graph moved),
+  // a wall temperature, or the state itself. Whether that means a fresh start or carrying on with the
+  // history is the integrator's policy (CVODE: IntegratorSpec::reinit_on_new_operator); the one-step
+  // methods keep nothing, and count a restart for a new state or wall temperature. advance() must be
+  // given the operator of the last advance unless changed(Change::pattern) came first.
+  virtual void changed(Change what) = 0;
   virtual IntegratorStats stats() const = 0;
   virtual std::string describe() const = 0;
 };

@@ -10,6 +10,7 @@
 #include "coupling/expansion.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
+#include "mechanics/contact_graph.hpp"
 #include "mechanics/observables.hpp"
 #include "mechanics/relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
@@ -108,9 +109,10 @@ TEST(Coupling, RelaxationStepFromTheContactStiffness) {
   const double gap = 2 * r0 * column_grains - 20e-6;
   MechanicsSystem s = column(gap, WallMotion::fixed, 0.0);
   ASSERT_TRUE(relax(s, tight_relaxation(RelaxMethod::damped)).converged);
-  const auto contacts = collect_contacts(s);
+  const ContactGraph contacts = build_contact_graph(s);
   double k_pair = 0.0, k_wall = 0.0;
-  for (const auto& c : contacts) (c.j >= 0 ? k_pair : k_wall) = 1.5 * c.normal_force / c.overlap;
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    (contacts.j[k] >= 0 ? k_pair : k_wall) = 1.5 * contacts.normal_force[k] / contacts.overlap[k];
   const double m = s.particles.mass[0];
   const double expected = std::min(std::sqrt(m / 3.5 / (2 * 2 * k_pair)), std::sqrt(m / 3.5 / (2 * (k_pair + k_wall))));
   EXPECT_NEAR(relaxation_time_step(s) / expected, 1.0, 1e-3);  // forces equal to the relaxation tolerance

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "mechanics/contact_graph.hpp"
 #include "mechanics/observables.hpp"
 #include "mechanics/verlet_stepper.hpp"
 #include "test_support.hpp"
@@ -44,7 +45,8 @@ MechanicsSystem gas(double e, bool friction) {
 double total_energy(const MechanicsSystem& s) {
   double e = kinetic_energy(s);
   for (std::size_t i = 0; i < s.particles.size(); ++i) e -= s.particles.mass[i] * dot(s.gravity, s.particles.position[i]);
-  for (const ContactRecord& c : collect_contacts(s)) e += 0.4 * c.normal_force * c.overlap;
+  const ContactGraph g = build_contact_graph(s);
+  for (std::size_t k = 0; k < g.size(); ++k) e += 0.4 * g.normal_force[k] * g.overlap[k];
   return e;
 }
 
@@ -58,7 +60,7 @@ TEST(Energy, ConservedWithoutDampingOrFriction) {
   for (int k = 0; k < 200; ++k) {
     advance(s, 500);
     worst = std::max(worst, std::abs(total_energy(s) - e0));
-    collisions_seen += collect_contacts(s).empty() ? 0 : 1;
+    collisions_seen += build_contact_graph(s).size() == 0 ? 0 : 1;
   }
   EXPECT_GT(collisions_seen, 10);  // the gas really collides (contacts in 19 of 200 snapshots)
   EXPECT_LT(worst / ke0, 1e-4) << "relative to the initial kinetic energy " << ke0 << " J";

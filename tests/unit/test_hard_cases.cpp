@@ -146,8 +146,9 @@ void fines_make_the_network_stiffer_than_1e8(const fs::path& run) {
   io::Case c = io::load_case(case_path("fines_2d"));
   c.particles.from_frames = (run / "frames.h5").string();
   c.particles.frame = heat_start_frame(run);
-  const coupling::Scene scene = coupling::build_scene(c);
-  const thermal::HeatOperator op = scene.thermal->make_operator(scene.mechanics, 1.0);
+  coupling::Scene scene = coupling::build_scene(c);
+  scene.thermal->follow(scene.mechanics, 1.0);
+  const thermal::HeatOperator& op = scene.thermal->op;
   const Eigen::MatrixXd L(op.laplacian());
   const Eigen::MatrixXd C = op.capacity().asDiagonal();
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(L, C);

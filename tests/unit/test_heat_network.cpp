@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "mechanics/verlet_stepper.hpp"
@@ -25,7 +26,7 @@ TEST(HeatNetwork, ConductanceIsTwiceConductivityTimesHertzContactRadius) {
   s.particles.add({0, 0, r0 + r1 - overlap}, r1, m.density, 0);
   mechanics::advance(s, 0);  // builds the neighbour list
   const thermal::ConductanceNetwork net =
-      thermal::build_network(s, {m.conductivity}, {{true, 0.0}, {true, 0.0}});
+      thermal::build_network(mechanics::build_contact_graph(s), s.particles.material, {m.conductivity}, {{true, 0.0}, {true, 0.0}});
   ASSERT_EQ(net.edges.size(), 1u);
   const double r_star = r0 * r1 / (r0 + r1);
   EXPECT_NEAR(net.edges[0].conductance / (2 * m.conductivity * std::sqrt(r_star * overlap)), 1.0, 1e-9);
@@ -35,7 +36,8 @@ TEST(HeatNetwork, ConductanceIsTwiceConductivityTimesHertzContactRadius) {
   EXPECT_NEAR(std::cbrt(3 * force * r_star / (4 * e_star)), std::sqrt(r_star * overlap), 1e-12);
   ASSERT_EQ(net.wall_links.size(), 1u);  // a wall without conductivity: k_iw = 2 k_i
   EXPECT_NEAR(net.wall_links[0].conductance / (2 * 2 * m.conductivity * std::sqrt(r0 * 2e-6)), 1.0, 1e-6);
-  const thermal::ConductanceNetwork insulated = thermal::build_network(s, {m.conductivity}, {{false, 0.0}, {true, 0.0}});
+  const thermal::ConductanceNetwork insulated = thermal::build_network(mechanics::build_contact_graph(s), s.particles.material, {m.conductivity},
+                                                                                 {{false, 0.0}, {true, 0.0}});
   EXPECT_TRUE(insulated.wall_links.empty());
 }
 
@@ -102,6 +104,69 @@ TEST(HeatNetwork, IsolatedGrainKeepsItsTemperature) {
   Eigen::Vector3d f;
   op.rhs(T.data(), f.data());
   EXPECT_EQ(f[2], 0.0);
+}
+
+// The operator follows a changing graph in place: new conductances on the same links refill L with the
+// same bits a fresh assembly gives (Change::values, same pattern id, same arrays); a link that vanishes or
+// appears rebuilds the pattern (Change::pattern), again as a fresh assembly would; a wall temperature that
+// differs is reported, one that does not is not.
+TEST(HeatNetwork, OperatorUpdatesInPlaceWhileThePatternHolds) {
+  thermal::HeatOperator op = random_network(200, 2, 5);
+  const std::uint64_t id = op.pattern_id();
+  const double* values = op.laplacian().valuePtr();
+  thermal::ConductanceNetwork next = op.network();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.5, 2.0);
+  for (auto& e : next.edges) e.conductance *= u(rng);
+  for (auto& l : next.wall_links) l.conductance *= u(rng);
+  EXPECT_EQ(op.set_network(next), thermal::Change::values);
+  EXPECT_EQ(op.pattern_id(), id);
+  EXPECT_EQ(op.laplacian().valuePtr(), values);  // no new arrays
+  const thermal::HeatOperator fresh(next, op.capacity(), op.wall_temperatures());
+  ASSERT_EQ(fresh.laplacian().nonZeros(), op.laplacian().nonZeros());
+  for (Eigen::Index k = 0; k < op.laplacian().nonZeros(); ++k)
+    ASSERT_EQ(op.laplacian().valuePtr()[k], fresh.laplacian().valuePtr()[k]) << k;
+  Eigen::VectorXd T = Eigen::VectorXd::LinSpaced(200, 300.0, 400.0), a(200), b(200);
+  op.rhs(T.data(), a.data());
+  fresh.rhs(T.data(), b.data());
+  EXPECT_EQ(a, b);
+
+  // A contact that vanishes: a new pattern, the same bits as a fresh assembly.
+  thermal::ConductanceNetwork fewer = next;
+  fewer.edges.erase(fewer.edges.begin() + 17);
+  EXPECT_EQ(op.set_network(fewer), thermal::Change::pattern);
+  EXPECT_NE(op.pattern_id(), id);
+  const thermal::HeatOperator fresh_fewer(fewer, op.capacity(), op.wall_temperatures());
+  ASSERT_EQ(op.laplacian().nonZeros(), fresh_fewer.laplacian().nonZeros());
+  op.rhs(T.data(), a.data());
+  fresh_fewer.rhs(T.data(), b.data());
+  EXPECT_EQ(a, b);
+  // The pattern built straight from the ordered edges is the one the general (triplet) assembly of the
+  // same edges in another order makes, with the same values to round-off.
+  thermal::ConductanceNetwork shuffled = fewer;
+  std::reverse(shuffled.edges.begin(), shuffled.edges.end());
+  const thermal::HeatOperator general(shuffled, op.capacity(), op.wall_temperatures());
+  const auto& L1 = fresh_fewer.laplacian();
+  const auto& L2 = general.laplacian();
+  ASSERT_EQ(L1.nonZeros(), L2.nonZeros());
+  for (Eigen::Index c = 0; c <= L1.outerSize(); ++c) ASSERT_EQ(L1.outerIndexPtr()[c], L2.outerIndexPtr()[c]);
+  for (Eigen::Index k = 0; k < L1.nonZeros(); ++k) {
+    ASSERT_EQ(L1.innerIndexPtr()[k], L2.innerIndexPtr()[k]);
+    ASSERT_NEAR(L1.valuePtr()[k], L2.valuePtr()[k], 1e-15 * std::abs(L2.valuePtr()[k]) + 1e-300);
+  }
+
+  next.edges.push_back({0, 199, 1e-3});
+  EXPECT_EQ(op.set_network(next), thermal::Change::pattern);
+  EXPECT_EQ(op.laplacian().nonZeros(), fresh.laplacian().nonZeros() + 2);
+
+  EXPECT_EQ(op.set_wall_temperatures(op.wall_temperatures()), thermal::Change::none);
+  EXPECT_EQ(op.set_wall_temperatures({500.0, 300.0}), thermal::Change::wall_temperatures);
+  std::vector<double> q(2);
+  op.wall_heat(T.data(), q.data());
+  double expected = 0.0;
+  for (const auto& l : next.wall_links)
+    if (l.wall == 0) expected += l.conductance * (500.0 - T[l.i]);
+  EXPECT_DOUBLE_EQ(q[0], expected);
 }
 
 }  // namespace

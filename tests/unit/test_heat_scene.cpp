@@ -32,8 +32,8 @@ TEST(HeatScene, ColumnStopsAtItsKnownSteadyState) {
   const auto& top = scene.mechanics.walls.planes[1];
   EXPECT_NEAR(-dot(top.force, top.normal), 10.0, 1e-3);
   // Steady profile: T drops along the chain in proportion to each link's resistance 1/H.
-  const thermal::HeatOperator op = scene.thermal->make_operator(scene.mechanics, scene.mechanics.time);
-  const auto& net = op.network();
+  scene.thermal->follow(scene.mechanics, scene.mechanics.time);
+  const auto& net = scene.thermal->op.network();
   ASSERT_EQ(net.edges.size(), 9u);
   ASSERT_EQ(net.wall_links.size(), 2u);
   std::vector<double> resistance;  // bottom link, the 9 pair links bottom-up, top link
@@ -69,8 +69,8 @@ TEST(HeatScene, CyclesHoldEachPhaseUntilSteady) {
   for (std::size_t k = 1; k < 5; ++k) EXPECT_EQ(results[k].ended_by, "steady_state") << results[k].name;
   // After a cold phase the column is back at 300 K everywhere; the energy balance holds throughout.
   EXPECT_NEAR(scene.thermal->temperature.maxCoeff(), 300.0, 0.5);
-  const thermal::HeatOperator op = scene.thermal->make_operator(scene.mechanics, scene.mechanics.time);
-  const coupling::ThermalSample sample = coupling::sample_thermal(*scene.thermal, op);
+  scene.thermal->follow(scene.mechanics, scene.mechanics.time);
+  const coupling::ThermalSample sample = coupling::sample_thermal(*scene.thermal);
   EXPECT_LT(std::abs(sample.energy_residual), 1e-6 * std::abs(scene.thermal->wall_energy[0]));
 }
 

@@ -5,6 +5,7 @@
 
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
+#include "mechanics/contact_graph.hpp"
 #include "mechanics/observables.hpp"
 
 namespace tpd::test {
@@ -25,9 +26,9 @@ TEST(SettledBed, BottomWallCarriesWeightPlusLoad) {
   const auto& top = s.walls.planes[3];
   EXPECT_NEAR(-dot(bottom.force, bottom.normal) / (weight + load), 1.0, 0.01);
   EXPECT_NEAR(-dot(top.force, top.normal) / load, 1.0, 0.01);
-  const auto counts = mechanics::count_contacts(mechanics::collect_contacts(s), s.particles.size());
-  EXPECT_GT(counts.mean_coordination, 2.5);  // a jammed 2D packing, not a loose pile
-  EXPECT_LT(counts.mean_coordination, 6.0);
+  const mechanics::ContactGraph counts = mechanics::build_contact_graph(s);
+  EXPECT_GT(counts.mean_coordination(), 2.5);  // a jammed 2D packing, not a loose pile
+  EXPECT_LT(counts.mean_coordination(), 6.0);
 }
 
 }  // namespace

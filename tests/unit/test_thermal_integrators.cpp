@@ -226,7 +226,7 @@ TEST(ThermalIntegrators, CvodeReportsStatisticsAndRestarts) {
   cvode->advance(op, 0, 1, T, w);
   cvode->advance(op, 1, 2, T, w);  // carries on: no restart
   EXPECT_EQ(cvode->stats().restarts, 0);
-  cvode->reset();
+  cvode->changed(thermal::Change::state);
   cvode->advance(op, 2, 3, T, w);
   const thermal::IntegratorStats s = cvode->stats();
   EXPECT_EQ(s.restarts, 1);

@@ -1,0 +1,101 @@
+// The contact list from the neighbour list (pairs) and the walls' candidate lists (walls); R* and the
+// Hertz force F_n = 4/3 E* sqrt(R*) d^(3/2) of each contact.
+#include "mechanics/contact_graph.hpp"
+
+#include <cmath>
+
+#include "mechanics/mechanics_system.hpp"
+
+namespace tpd::mechanics {
+namespace {
+
+double hertz_force(const PairLaw& law, double r_star, double overlap) {
+  return (4.0 / 3.0) * law.e_star * std::sqrt(r_star) * overlap * std::sqrt(overlap);
+}
+
+void push(ContactGraph& g, std::uint32_t i, std::int32_t j, double overlap, double r_star, double force) {
+  g.i.push_back(i);
+  g.j.push_back(j);
+  g.overlap.push_back(overlap);
+  g.r_star.push_back(r_star);
+  g.normal_force.push_back(force);
+}
+
+// Wall w's contact with grain i, if they overlap.
+void wall_contact(const MechanicsSystem& s, std::size_t w, std::size_t i, ContactGraph& g) {
+  const Particles& p = s.particles;
+  const std::size_t planes = s.walls.planes.size();
+  double overlap = 0.0;
+  std::uint16_t law = 0;
+  if (w < planes) {
+    const PlaneWall& wall = s.walls.planes[w];
+    overlap = p.radius[i] - dot(p.position[i] - wall.point, wall.normal);
+    law = wall.law_index;
+  } else {
+    const CylinderWall& wall = s.walls.cylinders[w - planes];
+    overlap = std::hypot(p.position[i].x - wall.axis_x, p.position[i].y - wall.axis_y) + p.radius[i] - wall.radius;
+    law = wall.law_index;
+  }
+  if (overlap > 0.0)
+    push(g, static_cast<std::uint32_t>(i), wall_partner(w), overlap, p.radius[i],
+         hertz_force(s.laws(p.material[i], law), p.radius[i], overlap));
+}
+
+}  // namespace
+
+std::size_t ContactGraph::bytes() const {
+  return i.capacity() * sizeof(std::uint32_t) + j.capacity() * sizeof(std::int32_t) +
+         (overlap.capacity() + r_star.capacity() + normal_force.capacity()) * sizeof(double);
+}
+
+void build_contact_graph(const MechanicsSystem& s, ContactGraph& g) {
+  const Particles& p = s.particles;
+  const NeighborList& nl = s.neighbors;
+  g.i.clear();
+  g.j.clear();
+  g.overlap.clear();
+  g.r_star.clear();
+  g.normal_force.clear();
+  g.particles = p.size();
+  g.walls = s.walls.count();
+  if (nl.offset.size() == p.size() + 1) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+        const std::uint32_t j = nl.partner[k];
+        const double sum = p.radius[i] + p.radius[j];
+        const double overlap = sum - norm(p.position[j] - p.position[i]);
+        if (overlap <= 0.0) continue;
+        const double r_star = p.radius[i] * p.radius[j] / sum;
+        push(g, static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), overlap, r_star,
+             hertz_force(s.laws(p.material[i], p.material[j]), r_star, overlap));
+      }
+    }
+  }
+  g.pairs = g.size();
+  const WallNeighbors& near = s.wall_neighbors;
+  const bool candidates = s.forces_valid && near.offset.size() == g.walls + 1;
+  for (std::size_t w = 0; w < g.walls; ++w) {
+    if (candidates) {
+      for (std::uint32_t k = near.offset[w]; k < near.offset[w + 1]; ++k) wall_contact(s, w, near.candidate[k], g);
+    } else {
+      for (std::size_t i = 0; i < p.size(); ++i) wall_contact(s, w, i, g);
+    }
+  }
+}
+
+ContactGraph build_contact_graph(const MechanicsSystem& s) {
+  ContactGraph g;
+  build_contact_graph(s, g);
+  return g;
+}
+
+const ContactGraph& current_contacts(const MechanicsSystem& s) {
+  if (!s.forces_valid || s.contacts_at != s.state_revision) {
+    build_contact_graph(s, s.contacts);
+    // Without valid forces the state may change without a force evaluation: do not keep this one.
+    s.contacts_at = s.forces_valid ? s.state_revision : ~std::uint64_t{0};
+  }
+  return s.contacts;
+}
+
+}  // namespace tpd::mechanics
