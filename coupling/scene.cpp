@@ -14,6 +14,7 @@ mechanics::ForceModel force_model(const io::Case& c) {
   m.dimension = c.dimension;
   m.friction = has(c.effects, Effect::friction);
   m.gravity = has(c.effects, Effect::gravity);
+  m.contact = has(c.effects, Effect::contact);
   return m;
 }
 

@@ -292,6 +292,8 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   if (c.skin == 0.0) c.skin = 0.1 * c.particles.radii.mean_diameter;
 
   std::set<std::string> wall_names;
+  if (root.has("walls") && !contact)
+    root.fail("walls", "walls act on the grains through contacts: add effect 'contact' or remove the walls");
   for (TomlReader& w : root.tables("walls")) {
     WallSpec ws;
     ws.name = checked_name(w, "name", w.string("name", std::nullopt));

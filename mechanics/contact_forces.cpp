@@ -302,7 +302,26 @@ void refresh_contact_lists(MechanicsSystem& s) {
   }
 }
 
+namespace {
+// Without effect contact: the body force alone, and no lists at all.
+void body_forces(MechanicsSystem& s, std::vector<Vec3>& force, std::vector<Vec3>& torque) {
+  const Particles& p = s.particles;
+  force.assign(p.size(), Vec3{});
+  torque.assign(p.size(), Vec3{});
+  if (s.model.gravity)
+    for (std::size_t i = 0; i < p.size(); ++i) force[i] = p.mass[i] * s.gravity;
+  if (s.model.dimension == 2)
+    for (Vec3& f : force) f.z = 0.0;
+}
+}  // namespace
+
 void compute_forces(MechanicsSystem& s) {
+  if (!s.model.contact) {
+    body_forces(s, s.particles.force, s.particles.torque);
+    s.forces_valid = true;
+    ++s.state_revision;
+    return;
+  }
   refresh_contact_lists(s);
   if (s.model.friction) {
     all_forces<true>(s);
@@ -344,6 +363,16 @@ void rest_forces(MechanicsSystem& s, RestForces& out) {
 }  // namespace
 
 void compute_rest_forces(MechanicsSystem& s, RestForces& out) {
+  if (!s.model.contact) {
+    body_forces(s, out.force, out.torque);
+    out.contact_load.assign(s.particles.size(), 0.0);
+    out.contact_stiffness.assign(s.particles.size(), 0.0);
+    out.wall_force.assign(s.walls.count(), Vec3{});
+    out.wall_stiffness.assign(s.walls.count(), 0.0);
+    out.normal_force_sum = 0.0;
+    out.contacts = 0;
+    return;
+  }
   refresh_contact_lists(s);
   if (s.model.friction) {
     rest_forces<true>(s, out);

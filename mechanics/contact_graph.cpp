@@ -58,6 +58,8 @@ void build_contact_graph(const MechanicsSystem& s, ContactGraph& g) {
   g.normal_force.clear();
   g.particles = p.size();
   g.walls = s.walls.count();
+  g.pairs = 0;
+  if (!s.model.contact) return;  // nothing touches anything
   if (nl.offset.size() == p.size() + 1) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {

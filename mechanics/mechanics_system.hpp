@@ -18,6 +18,8 @@ struct ForceModel {
   int dimension = 3;     // 3, or 2: centres in the plane z = 0, rotation about z only
   bool friction = true;  // Mindlin tangential spring with Coulomb cap (and its history)
   bool gravity = true;   // uniform body force m g
+  bool contact = true;   // grains and walls push on each other; without it: no neighbour list, no contact
+                         // forces, no contacts (the grains pass through each other), only the body force
 };
 
 struct MechanicsSystem {

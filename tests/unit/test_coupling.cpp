@@ -2,14 +2,18 @@
 // heated uniformly by dT carries the Hertz force of the grown radii; under a load-driven wall the force
 // stays and the wall rises by 2 N dr (each with every relaxation method); a free grain keeps its mass; Lie splitting converges with order
 // about 1 and (midpoint) Strang with order about 2; a contact-only scene has no thermal data or stage;
-// the relaxation's contact-based substep is the closed-form stability limit and reaches the same state.
+// the relaxation's contact-based substep is the closed-form stability limit and reaches the same state;
+// without effect contact grains fall freely through each other, with no neighbour list at all.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "coupling/expansion.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
+#include "io/case_error.hpp"
 #include "mechanics/contact_graph.hpp"
 #include "mechanics/observables.hpp"
 #include "mechanics/relaxation.hpp"
@@ -192,6 +196,48 @@ TEST(Coupling, ContactOnlySceneHasNoThermalDataAndNoThermalStage) {
   for (const std::string& step : schedule.mechanics_step) {
     EXPECT_EQ(step.find("gravity"), std::string::npos);
     EXPECT_EQ(step.find("Mindlin"), std::string::npos);
+  }
+}
+
+
+// Effect contact off: no neighbour list, no contacts, no contact forces; grains that overlap pass through
+// each other and fall as free bodies, x(t) = x0 + g t^2 / 2 (velocity Verlet is exact for a constant force).
+TEST(Coupling, WithoutContactGrainsFallThroughEachOther) {
+  std::ifstream in(TPD_SOURCE_DIR "/tests/cases/contact_only.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("effects = [\"contact\"]"), 21, "effects = [\"gravity\"]");
+  text.erase(text.find("[contact]"), text.find("[particles]") - text.find("[contact]"));
+  const std::string with_walls = text;
+  text.erase(text.find("[[walls]]"), text.find("[[stages]]") - text.find("[[walls]]"));
+  const io::Case c = io::parse_case(text, "no_contact.toml");
+  coupling::Scene scene = coupling::build_scene(c);
+  EXPECT_FALSE(scene.mechanics.model.contact);
+  mechanics::Particles& p = scene.mechanics.particles;
+  const std::vector<mechanics::Vec3> start = p.position;
+  // Every grain runs at 1 m/s towards a neighbour: in the stage's 1 ms they would have met many times.
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {i % 2 ? 1.0 : -1.0, 0.0, 0.0};
+  coupling::run_stages(scene, c, {});
+  const mechanics::MechanicsSystem& s = scene.mechanics;
+  EXPECT_TRUE(s.neighbors.offset.empty());  // never built
+  EXPECT_EQ(mechanics::current_contacts(s).size(), 0u);
+  const double t = s.time;
+  ASSERT_GT(t, 0.0);
+  std::size_t overlapping = 0;  // pairs that now overlap: they went through each other
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    EXPECT_NEAR(p.position[i].y, start[i].y - 0.5 * 9.81 * t * t, 1e-12) << i;
+    EXPECT_NEAR(p.position[i].x, start[i].x + p.velocity[i].x * t, 1e-12) << i;
+    for (std::size_t j = i + 1; j < start.size(); ++j)
+      overlapping += mechanics::norm(p.position[j] - p.position[i]) < p.radius[i] + p.radius[j] ? 1 : 0;
+  }
+  EXPECT_GT(overlapping, 10u);
+  const coupling::Schedule schedule = coupling::build_schedule(c.effects, "lie");
+  for (const std::string& step : schedule.mechanics_step) EXPECT_EQ(step.find("contact"), std::string::npos) << step;
+  // Walls act through contacts: a scene with walls and without contact is refused, naming the key.
+  try {
+    io::parse_case(with_walls, "no_contact.toml");
+    ADD_FAILURE() << "walls without effect contact were accepted";
+  } catch (const io::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("effect 'contact'"), std::string::npos) << e.what();
   }
 }
 
