@@ -112,8 +112,8 @@ int check_case(const RunOptions& options) {
     const coupling::Scene scene = coupling::build_scene(c);
     const MechanicsSystem& s = scene.mechanics;
     std::string effects;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(coupling::Effect::count_); ++k)
-      if (c.effects.test(k)) effects += (effects.empty() ? "" : ", ") + std::string(coupling::effect_name(static_cast<coupling::Effect>(k)));
+    for (std::size_t k = 0; k < static_cast<std::size_t>(model::Effect::count_); ++k)
+      if (c.effects.test(k)) effects += (effects.empty() ? "" : ", ") + std::string(model::effect_name(static_cast<model::Effect>(k)));
     std::cout << options.case_file << ": ok\n  case " << c.name << ", " << c.dimension << "D, effects: " << effects
               << "\n  " << s.particles.size() << " particles, " << s.walls.count() << " walls, " << c.stages.size()
               << " stages, dt = " << s.dt << " s\n";
@@ -324,7 +324,8 @@ int run_case_here(const RunOptions& options) {
   // first progress line.
   observer.stage_starting = [&](const coupling::Scene& sc, const io::StageSpec& stage) {
     if (options.quiet) return;
-    const bool relaxes = stage.type == io::StageSpec::Type::heat && sc.expansion && sc.expansion->spec.mechanics == "quasi_static";
+    const bool relaxes = stage.type == io::StageSpec::Type::heat && sc.schedule.heat == coupling::HeatMode::split &&
+                         sc.schedule.response == model::MechanicsMode::quasi_static;
     std::fprintf(stderr, "[%s] starting at t = %.6g s%s\n", stage.name.c_str(), sc.mechanics.time,
                  relaxes ? " (relaxing the packing first)" : "");
   };
@@ -500,8 +501,8 @@ int run_case_here(const RunOptions& options) {
   j["overrides"] = c.overrides;
   j["dimension"] = c.dimension;
   std::vector<std::string> effects;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(coupling::Effect::count_); ++k)
-    if (c.effects.test(k)) effects.emplace_back(coupling::effect_name(static_cast<coupling::Effect>(k)));
+  for (std::size_t k = 0; k < static_cast<std::size_t>(model::Effect::count_); ++k)
+    if (c.effects.test(k)) effects.emplace_back(model::effect_name(static_cast<model::Effect>(k)));
   j["effects"] = effects;
   j["counts"] = {{"particles", s.particles.size()}, {"walls", s.walls.count()}, {"stages", c.stages.size()}};
   j["time_step"] = s.dt;
@@ -527,18 +528,22 @@ int run_case_here(const RunOptions& options) {
     stages.push_back({{"name", r.name}, {"type", r.type}, {"ended_by", r.ended_by}, {"start_time", r.start_time},
                       {"end_time", r.end_time}, {"steps", r.steps}, {"kinetic_energy", r.kinetic_energy}});
   j["stages"] = stages;
-  const coupling::Schedule schedule = coupling::build_schedule(c.effects, c.coupling ? c.coupling->splitting : "lie");
-  j["schedule"] = {{"mechanics_step", schedule.mechanics_step}, {"heat_stage", schedule.heat_stage}};
+  // The schedule the run executed (coupling/schedule.hpp), by name.
+  const coupling::Schedule& schedule = scene.schedule;
+  std::vector<std::string> mechanics_step, heat_stage;
+  for (coupling::MechanicsOp op : schedule.mechanics_step) mechanics_step.push_back(coupling::name_of(op, schedule.force_model));
+  for (coupling::MacroOp op : schedule.macro_step) heat_stage.push_back(coupling::name_of(op, schedule.response));
+  j["schedule"] = {{"mechanics_step", mechanics_step}, {"heat", coupling::name_of(schedule.heat)}, {"heat_stage", heat_stage}};
   if (scene.expansion) {
     const coupling::SplitStats& st = scene.expansion->stats;
     const io::CouplingSpec& cp = scene.expansion->spec;
-    j["coupling"] = {{"splitting", cp.splitting},
-                     {"mechanics", cp.mechanics},
+    j["coupling"] = {{"splitting", model::name_of(cp.splitting)},
+                     {"mechanics", model::name_of(cp.mechanics)},
                      {"adaptive", cp.adaptive},
                      {"cvode_after_rebuild", cp.reinit_after_rebuild ? "reinit" : "carry_on"},
-                     {"force_criterion", cp.force_criterion},
-                     {"relaxation", {{"method", cp.relaxation},
-                                     {"density_scaling", cp.relaxation != "damped" && cp.density_scaling},
+                     {"force_criterion", mechanics::name_of(cp.force_criterion)},
+                     {"relaxation", {{"method", mechanics::name_of(cp.relaxation)},
+                                     {"density_scaling", cp.relaxation != mechanics::RelaxMethod::damped && cp.density_scaling},
                                      {"relaxations", st.relaxations},
                                      {"substeps", st.substeps},
                                      {"newton_steps", st.iterations},

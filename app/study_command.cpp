@@ -17,7 +17,7 @@
 
 #include "app/run_command.hpp"
 #include "app/run_comparison.hpp"
-#include "coupling/effects.hpp"
+#include "model/effects.hpp"
 #include "coupling/interrupt.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
@@ -245,7 +245,7 @@ std::vector<std::string> default_reference(const std::string& case_file, const s
                                            const std::vector<std::string>& vary) {
   const io::Case c = io::load_case(case_file, overrides);
   std::vector<std::string> out;
-  if (coupling::has(c.effects, coupling::Effect::conduction))
+  if (model::has(c.effects, model::Effect::conduction))
     out = {"conduction.integrator=\"cvode\"", "conduction.rtol=1e-9", "conduction.atol=1e-9"};
   if (c.coupling) {
     if (c.coupling->adaptive)

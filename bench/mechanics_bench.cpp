@@ -79,9 +79,9 @@ int run_scene_bench(std::size_t n, std::size_t steps) {
   std::printf("%8s %18s %18s %8s\n", "round", "stepper alone [s]", "scene stages [s]", "ratio");
   io::Case c;
   c.name = "bench_scene";
-  coupling::add(c.effects, coupling::Effect::contact);
-  coupling::add(c.effects, coupling::Effect::friction);
-  coupling::add(c.effects, coupling::Effect::gravity);
+  model::add(c.effects, model::Effect::contact);
+  model::add(c.effects, model::Effect::friction);
+  model::add(c.effects, model::Effect::gravity);
   io::StageSpec stage;
   stage.name = "run";
   stage.type = io::StageSpec::Type::run;
@@ -90,7 +90,7 @@ int run_scene_bench(std::size_t n, std::size_t steps) {
     auto t0 = std::chrono::steady_clock::now();
     advance(alone, steps);
     const double t_alone = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    coupling::Scene scene{settled_glass_bed(n), std::nullopt, std::nullopt};
+    coupling::Scene scene{coupling::build_schedule(c), settled_glass_bed(n), std::nullopt, std::nullopt};
     stage.duration = static_cast<double>(steps) * scene.mechanics.dt;
     c.stages = {stage};
     t0 = std::chrono::steady_clock::now();

@@ -25,22 +25,24 @@ bool on_grid(double t, double interval) {
   return interval > 0.0 && std::abs(t - std::round(t / interval) * interval) <= 1e-9 * std::max(1.0, t);
 }
 
-// Expansion to the temperatures T, then the mechanics' answer to the new radii; returns the substeps.
-long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
+void expand(Scene& scene, const Eigen::VectorXd& T) {
+  ExpansionState& e = *scene.expansion;
+  apply_expansion(scene.mechanics.particles, T, e.beta, e.spec.reference_temperature);
+  scene.mechanics.forces_valid = false;
+}
+
+// The mechanics' answer to the new radii over a macro-step of h [s]; returns the substeps.
+long respond(Scene& scene, double h) {
   mechanics::MechanicsSystem& s = scene.mechanics;
   ExpansionState& e = *scene.expansion;
-  apply_expansion(s.particles, T, e.beta, e.spec.reference_temperature);
-  s.forces_valid = false;
   long substeps = 0;
-  if (e.spec.mechanics == "quasi_static") {
+  if (scene.schedule.response == model::MechanicsMode::quasi_static) {
     mechanics::RelaxOptions o;
-    o.method = e.spec.relaxation == "newton" ? mechanics::RelaxMethod::newton
-               : e.spec.relaxation == "fire" ? mechanics::RelaxMethod::fire
-                                             : mechanics::RelaxMethod::damped;
+    o.method = e.spec.relaxation;
     o.max_iterations = static_cast<std::uint64_t>(e.spec.max_iterations);
     o.density_scaling = e.spec.density_scaling && o.method != mechanics::RelaxMethod::damped;  // the reference never scales
     o.force_tolerance = e.spec.force_tolerance;
-    o.criterion = e.spec.force_criterion == "every_grain" ? mechanics::ForceCriterion::every_grain : mechanics::ForceCriterion::mean;
+    o.criterion = e.spec.force_criterion;
     o.max_substeps = static_cast<std::uint64_t>(e.spec.max_substeps);
     o.local_damping = e.spec.local_damping;
     o.contact_step_fraction = e.spec.relaxation_step_fraction;
@@ -71,20 +73,48 @@ long respond(Scene& scene, const Eigen::VectorXd& T, double h) {
   return substeps;
 }
 
+// One macro-step [t, t + h]: the schedule's operators in its order.
+void macro_step(Scene& scene, double t, double h, Eigen::VectorXd& predicted, std::vector<double>& scratch) {
+  ThermalState& th = *scene.thermal;
+  const Eigen::VectorXd* expand_to = &th.temperature;  // the temperatures the radii follow
+  double graph_time = t + h;                           // [s] wall temperatures of the updated graph
+  for (MacroOp op : scene.schedule.macro_step) {
+    switch (op) {
+      case MacroOp::thermal_step:
+        th.integrator->advance(th.op, t, t + h, th.temperature, th.wall_energy);
+        break;
+      case MacroOp::thermal_half_step:
+        predicted = th.temperature;
+        scratch.assign(th.wall_energy.size(), 0.0);
+        th.integrator->advance(th.op, t, t + 0.5 * h, predicted, scratch);
+        expand_to = &predicted;
+        graph_time = t;  // the full step starts again from t
+        break;
+      case MacroOp::expansion: expand(scene, *expand_to); break;
+      case MacroOp::mechanics_response: respond(scene, h); break;
+      case MacroOp::graph_update: th.follow(scene.mechanics, graph_time); break;
+      case MacroOp::thermal_step_from_start:
+        th.integrator->changed(thermal::Change::state);  // the state goes back to the start of the step
+        th.integrator->advance(th.op, t, t + h, th.temperature, th.wall_energy);
+        break;
+    }
+  }
+}
+
 }  // namespace
 
 bool relax_before_heat_stage(Scene& scene) {
-  if (!scene.expansion || scene.expansion->spec.mechanics != "quasi_static") return false;
-  return respond(scene, scene.thermal->temperature, 0.0) > 0;
+  if (scene.schedule.heat != HeatMode::split || scene.schedule.response != model::MechanicsMode::quasi_static) return false;
+  expand(scene, scene.thermal->temperature);
+  return respond(scene, 0.0) > 0;
 }
 
 void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
                     StageResult& r, StageCursor& cursor, const std::vector<StageResult>& done) {
   mechanics::MechanicsSystem& s = scene.mechanics;
   ThermalState& th = *scene.thermal;
-  const bool split = scene.expansion.has_value();
+  const bool split = scene.schedule.heat == HeatMode::split;
   const io::CouplingSpec cp = split ? scene.expansion->spec : io::CouplingSpec{};
-  const bool strang = cp.splitting == "strang";
   th.follow(s, s.time);
   th.integrator->changed(thermal::Change::state);
   const thermal::HeatOperator& op = th.op;
@@ -129,21 +159,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     event = std::min(event, step_time);
     const double h = std::min(dt_macro, event - t);
     before = th.temperature;
-    if (!split) {
-      th.integrator->advance(op, t, t + h, th.temperature, th.wall_energy);
-    } else if (!strang) {
-      th.integrator->advance(op, t, t + h, th.temperature, th.wall_energy);
-      respond(scene, th.temperature, h);
-      th.follow(s, t + h);
-    } else {
-      predicted = th.temperature;
-      scratch.assign(th.wall_energy.size(), 0.0);
-      th.integrator->advance(op, t, t + 0.5 * h, predicted, scratch);
-      respond(scene, predicted, h);
-      th.follow(s, t);
-      th.integrator->changed(thermal::Change::state);  // the state goes back to the start of the step
-      th.integrator->advance(op, t, t + h, th.temperature, th.wall_energy);
-    }
+    macro_step(scene, t, h, predicted, scratch);
     s.time = t + h;
     if (split && stop_requested()) {
       // Stopped, perhaps inside the relaxation: the packing may be out of balance, so no checkpoint of it;

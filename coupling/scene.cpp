@@ -9,18 +9,9 @@
 
 namespace tpd::coupling {
 
-mechanics::ForceModel force_model(const io::Case& c) {
-  mechanics::ForceModel m;
-  m.dimension = c.dimension;
-  m.friction = has(c.effects, Effect::friction);
-  m.gravity = has(c.effects, Effect::gravity);
-  m.contact = has(c.effects, Effect::contact);
-  return m;
-}
-
 mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
   using namespace mechanics;
-  MechanicsSystem s(force_model(c), c.skin);
+  MechanicsSystem s(build_schedule(c).force_model, c.skin);
   const bool friction = s.model.friction;
   std::vector<const Material*> grains;
   for (const std::string& name : c.particles.materials) grains.push_back(&c.materials.at(name));
@@ -89,36 +80,18 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
 }
 
 Scene build_scene(const io::Case& c) {
-  Scene scene{build_mechanics(c), std::nullopt, std::nullopt};
-  if (has(c.effects, Effect::conduction)) {
+  Scene scene{build_schedule(c), build_mechanics(c), std::nullopt, std::nullopt};
+  if (scene.schedule.heat != HeatMode::none) {
     mechanics::advance(scene.mechanics, 0);  // contact list of the initial state
     scene.thermal = make_thermal_state(c, scene.mechanics);
   }
-  if (has(c.effects, Effect::expansion)) {
+  if (scene.schedule.heat == HeatMode::split) {
     ExpansionState e;
     for (const std::string& name : c.particles.materials) e.beta.push_back(c.materials.at(name).thermal_expansion);
     e.spec = *c.coupling;
     scene.expansion = std::move(e);
   }
   return scene;
-}
-
-Schedule build_schedule(const coupling::EffectSet& effects, const std::string& splitting) {
-  Schedule s;
-  if (has(effects, Effect::contact)) s.mechanics_step.push_back("neighbour list update");
-  if (has(effects, Effect::contact))
-    s.mechanics_step.push_back(has(effects, Effect::friction) ? "Hertz-Mindlin contact forces" : "Hertz contact forces");
-  if (has(effects, Effect::gravity)) s.mechanics_step.push_back("gravity");
-  s.mechanics_step.push_back("velocity Verlet");
-  if (has(effects, Effect::conduction) && !has(effects, Effect::expansion))
-    s.heat_stage = {"conductance graph (frozen)", "thermal integration"};
-  if (has(effects, Effect::expansion)) {
-    if (splitting == "strang")
-      s.heat_stage = {"thermal half step (predictor)", "expansion", "mechanics", "graph rebuild", "thermal full step"};
-    else
-      s.heat_stage = {"thermal step", "expansion", "mechanics", "graph rebuild"};
-  }
-  return s;
 }
 
 }  // namespace tpd::coupling

@@ -4,6 +4,7 @@
 #pragma once
 #include <optional>
 
+#include "coupling/schedule.hpp"
 #include "coupling/thermal_state.hpp"
 #include "io/case_file.hpp"
 #include "mechanics/mechanics_system.hpp"
@@ -32,20 +33,12 @@ struct ExpansionState {
 };
 
 struct Scene {
+  Schedule schedule;  // what runs, from the case's effects (coupling/schedule.hpp)
   mechanics::MechanicsSystem mechanics;
   std::optional<ThermalState> thermal;      // exactly when effect conduction is on
   std::optional<ExpansionState> expansion;  // exactly when effect expansion is on
 };
 
-// The operators a run applies, in the order the code applies them, from its effects alone:
-// a mechanics step, and (with expansion) the macro-step of the operator split.
-struct Schedule {
-  std::vector<std::string> mechanics_step;
-  std::vector<std::string> heat_stage;
-};
-Schedule build_schedule(const coupling::EffectSet& effects, const std::string& splitting);
-
-mechanics::ForceModel force_model(const io::Case& c);
 mechanics::MechanicsSystem build_mechanics(const io::Case& c);
 Scene build_scene(const io::Case& c);
 

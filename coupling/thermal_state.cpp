@@ -17,17 +17,8 @@ std::vector<std::string> wall_names(const mechanics::MechanicsSystem& s) {
 namespace {
 thermal::IntegratorSpec integrator_spec(const io::ConductionSpec& cs) {
   thermal::IntegratorSpec spec;
-  spec.kind = cs.integrator == "dopri5"        ? thermal::IntegratorKind::dopri5
-              : cs.integrator == "rosenbrock4" ? thermal::IntegratorKind::rosenbrock4
-              : cs.integrator == "euler"       ? thermal::IntegratorKind::explicit_euler
-                                               : thermal::IntegratorKind::cvode;
-  using L = thermal::LinearSolverKind;
-  spec.linear_solver = cs.linear_solver == "ldlt"      ? L::ldlt
-                       : cs.linear_solver == "cholmod" ? L::cholmod
-                       : cs.linear_solver == "pcg"     ? L::pcg
-                       : cs.linear_solver == "klu"     ? L::klu
-                       : cs.linear_solver == "spgmr"   ? L::spgmr
-                                                       : L::automatic;
+  spec.kind = cs.integrator;
+  spec.linear_solver = cs.linear_solver;
   spec.rtol = cs.rtol;
   spec.atol = cs.atol;
   spec.euler_fraction = cs.euler_fraction;

@@ -19,7 +19,7 @@
 namespace tpd::io {
 namespace {
 
-using coupling::Effect;
+using model::Effect;
 using mechanics::Vec3;
 
 const Range positive{0.0, 1e300, true, false};
@@ -123,20 +123,20 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
 
   const std::vector<std::string> effect_names = root.strings("effects");
   if (!root.has("effects")) root.fail("effects", "missing; list the effects the scene needs, from: " +
-                                                   coupling::effect_names_allowed());
+                                                   model::effect_names_allowed());
   for (const std::string& e : effect_names) {
-    const auto effect = coupling::effect_from_name(e);
-    if (!effect) root.fail("effects", "unknown effect \"" + e + "\"; allowed: " + coupling::effect_names_allowed());
-    if (coupling::has(c.effects, *effect)) root.fail("effects", "effect \"" + e + "\" is listed twice");
-    coupling::add(c.effects, *effect);
+    const auto effect = model::effect_from_name(e);
+    if (!effect) root.fail("effects", "unknown effect \"" + e + "\"; allowed: " + model::effect_names_allowed());
+    if (model::has(c.effects, *effect)) root.fail("effects", "effect \"" + e + "\" is listed twice");
+    model::add(c.effects, *effect);
   }
-  if (const std::string problem = coupling::check_dependencies(c.effects); !problem.empty())
+  if (const std::string problem = model::check_dependencies(c.effects); !problem.empty())
     root.fail("effects", problem);
-  const bool contact = coupling::has(c.effects, Effect::contact);
-  const bool friction = coupling::has(c.effects, Effect::friction);
-  const bool gravity = coupling::has(c.effects, Effect::gravity);
-  const bool conduction = coupling::has(c.effects, Effect::conduction);
-  const bool expansion = coupling::has(c.effects, Effect::expansion);
+  const bool contact = model::has(c.effects, Effect::contact);
+  const bool friction = model::has(c.effects, Effect::friction);
+  const bool gravity = model::has(c.effects, Effect::gravity);
+  const bool conduction = model::has(c.effects, Effect::conduction);
+  const bool expansion = model::has(c.effects, Effect::expansion);
 
   // Sections that belong to an effect are errors when the effect is off.
   auto section_for = [&](const std::string& key, bool enabled, const char* effect) {
@@ -335,9 +335,14 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   if (auto t = section_for("conduction", conduction, "conduction")) {
     ConductionSpec cs;
     cs.initial_temperature = t->number("initial_temperature", 293.15, positive);
-    cs.integrator = t->choice("integrator", "cvode", {"cvode", "dopri5", "rosenbrock4", "euler"});
-    cs.linear_solver = t->choice("linear_solver", "auto", {"auto", "ldlt", "cholmod", "pcg", "klu", "spgmr"});
-    if (cs.integrator != "cvode" && t->has("linear_solver"))
+    using I = thermal::IntegratorKind;
+    using L = thermal::LinearSolverKind;
+    cs.integrator = t->option<I>("integrator", I::cvode,
+                                 {{"cvode", I::cvode}, {"dopri5", I::dopri5}, {"rosenbrock4", I::rosenbrock4}, {"euler", I::explicit_euler}});
+    cs.linear_solver = t->option<L>("linear_solver", L::automatic,
+                                    {{"auto", L::automatic}, {"ldlt", L::ldlt}, {"cholmod", L::cholmod}, {"pcg", L::pcg},
+                                     {"klu", L::klu}, {"spgmr", L::spgmr}});
+    if (cs.integrator != I::cvode && t->has("linear_solver"))
       t->fail("linear_solver", "only the cvode integrator takes a linear solver");
     cs.rtol = t->number("rtol", 1e-6, Range{1e-14, 1.0, false, true});
     cs.atol = t->number("atol", 1e-6, positive);
@@ -382,35 +387,44 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   if (auto t = section_for("coupling", expansion, "expansion")) {
     CouplingSpec cp;
     cp.reference_temperature = t->number("reference_temperature", c.conduction->initial_temperature, positive);
-    cp.splitting = t->choice("splitting", "lie", {"lie", "strang"});
-    cp.mechanics = t->choice("mechanics", "quasi_static", {"quasi_static", "dynamic"});
+    cp.splitting = t->option<model::Splitting>("splitting", model::Splitting::lie,
+                                                {{"lie", model::Splitting::lie}, {"strang", model::Splitting::strang}});
+    cp.mechanics = t->option<model::MechanicsMode>(
+        "mechanics", model::MechanicsMode::quasi_static,
+        {{"quasi_static", model::MechanicsMode::quasi_static}, {"dynamic", model::MechanicsMode::dynamic}});
     cp.macro_step = t->number("macro_step", 1.0, positive);
     cp.adaptive = t->boolean("adaptive", false);
     cp.min_step = t->number("min_step", 1e-3, positive);
     cp.max_step = t->number("max_step", 1e3, positive);
     if (cp.max_step < cp.min_step) t->fail("max_step", "must be >= min_step");
     cp.target_change = t->number("target_change", 0.5, positive);
-    cp.relaxation = t->choice("relaxation", "fire", {"fire", "newton", "damped"});
+    using mechanics::RelaxMethod;
+    cp.relaxation = t->option<RelaxMethod>(
+        "relaxation", RelaxMethod::fire,
+        {{"fire", RelaxMethod::fire}, {"newton", RelaxMethod::newton}, {"damped", RelaxMethod::damped}});
     cp.force_tolerance = t->number("force_tolerance", 1e-4, positive);
-    cp.force_criterion = t->choice("force_criterion", "every_grain", {"every_grain", "mean"});
+    using mechanics::ForceCriterion;
+    cp.force_criterion = t->option<ForceCriterion>(
+        "force_criterion", ForceCriterion::every_grain,
+        {{"every_grain", ForceCriterion::every_grain}, {"mean", ForceCriterion::mean}});
     cp.max_substeps = t->integer("max_substeps", 200000, 1, 1000000000);
     // Keys of one relaxation method only are errors with another: a setting that does nothing is a mistake.
-    auto only_with = [&](const char* key, std::initializer_list<const char*> methods) {
+    auto only_with = [&](const char* key, std::initializer_list<RelaxMethod> methods) {
       if (!t->has(key)) return;
       std::string allowed;
-      for (const char* m : methods) {
+      for (RelaxMethod m : methods) {
         if (cp.relaxation == m) return;
-        allowed += (allowed.empty() ? "relaxation = \"" : "\" or \"") + std::string(m);
+        allowed += (allowed.empty() ? "relaxation = \"" : "\" or \"") + mechanics::name_of(m);
       }
-      t->fail(key, "applies to " + allowed + "\" only (this case has relaxation = \"" + cp.relaxation + "\")");
+      t->fail(key, "applies to " + allowed + "\" only (this case has relaxation = \"" + mechanics::name_of(cp.relaxation) + "\")");
     };
-    only_with("max_iterations", {"newton"});
-    only_with("density_scaling", {"fire", "newton"});
-    only_with("local_damping", {"damped"});
-    only_with("relaxation_step_fraction", {"damped", "fire"});
+    only_with("max_iterations", {RelaxMethod::newton});
+    only_with("density_scaling", {RelaxMethod::fire, RelaxMethod::newton});
+    only_with("local_damping", {RelaxMethod::damped});
+    only_with("relaxation_step_fraction", {RelaxMethod::damped, RelaxMethod::fire});
     cp.max_iterations = t->integer("max_iterations", 4, 0, 1000);
     cp.density_scaling = t->boolean("density_scaling", true);
-    if (cp.relaxation == "fire" && cp.density_scaling && t->has("relaxation_step_fraction"))
+    if (cp.relaxation == RelaxMethod::fire && cp.density_scaling && t->has("relaxation_step_fraction"))
       t->fail("relaxation_step_fraction", "sets FIRE's first step without density scaling only (set density_scaling = false)");
     cp.local_damping = t->number("local_damping", 0.7, Range{0.0, 1.0, false, true});
     cp.relaxation_step_fraction = t->number("relaxation_step_fraction", 0.0, Range{0.0, 1.0, false, false});

@@ -7,7 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "coupling/effects.hpp"
+#include "mechanics/equilibrium.hpp"
+#include "mechanics/relaxation.hpp"
+#include "model/coupling_choices.hpp"
+#include "model/effects.hpp"
+#include "thermal/thermal_integrator.hpp"
 #include "mechanics/material.hpp"
 #include "mechanics/packing.hpp"
 #include "mechanics/walls.hpp"
@@ -82,8 +86,8 @@ struct WallTemperature {
 
 struct ConductionSpec {
   double initial_temperature = 293.15;  // [K]
-  std::string integrator = "cvode";     // cvode | dopri5 | rosenbrock4 | euler
-  std::string linear_solver = "auto";   // auto | ldlt | cholmod | pcg | klu | spgmr
+  thermal::IntegratorKind integrator = thermal::IntegratorKind::cvode;  // cvode | dopri5 | rosenbrock4 | euler
+  thermal::LinearSolverKind linear_solver = thermal::LinearSolverKind::automatic;  // auto | ldlt | cholmod | pcg | klu | spgmr
   double rtol = 1e-6;                   // [-]
   double atol = 1e-6;                   // [K]
   double euler_fraction = 0.5;          // [-]
@@ -93,8 +97,8 @@ struct ConductionSpec {
 // The operator split of a heat stage when the grains expand (effect expansion), physics.md section 5.
 struct CouplingSpec {
   double reference_temperature = 293.15;  // [K] where r = r0
-  std::string splitting = "lie";          // lie | strang (its symmetric midpoint form, coupling/operator_split.hpp)
-  std::string mechanics = "quasi_static"; // quasi_static | dynamic
+  model::Splitting splitting = model::Splitting::lie;  // lie | strang (its symmetric midpoint form, coupling/operator_split.hpp)
+  model::MechanicsMode mechanics = model::MechanicsMode::quasi_static;  // quasi_static | dynamic
   double macro_step = 1.0;                // [s] fixed Dt, or the first one when adaptive
   bool adaptive = false;
   double min_step = 1e-3, max_step = 1e3; // [s] adaptive bounds
@@ -102,13 +106,13 @@ struct CouplingSpec {
   // quasi-static: how the packing is brought to equilibrium (mechanics/relaxation.hpp): "fire" (FIRE 2.0 with
   // density scaling), "newton" (global steps on the tangent stiffness, then FIRE) or "damped" (Cundall-damped
   // Verlet, the reference). docs/accuracy.md measures the three: fire is the fastest at the same error.
-  std::string relaxation = "fire";
+  mechanics::RelaxMethod relaxation = mechanics::RelaxMethod::fire;
   double force_tolerance = 1e-4;          // [-] quasi-static: unbalanced-force ratio
   // quasi-static: which ratio (mechanics/relaxation.hpp): "every_grain" (each grain against its own weight
   // and contact forces, so that no rattler is left floating) or "mean" (Yade's, over the bed). Measured on
   // the paper's 2D bed (docs/accuracy.md): the mean leaves grains floating off the hot wall, 73 K max and
   // 8 K RMS error in T, 31 % in the time to steady state, at 1/35 of the cost.
-  std::string force_criterion = "every_grain";
+  mechanics::ForceCriterion force_criterion = mechanics::ForceCriterion::every_grain;
   long max_substeps = 200000;             // quasi-static: cap on DEM steps per macro-step (fire, damped, newton's FIRE finish)
   long max_iterations = 4;                // quasi-static newton: cap on global steps before FIRE finishes
   // quasi-static fire (and newton's FIRE): density scaling, each grain's inertia raised to its own contacts'
@@ -151,7 +155,7 @@ struct Case {
   std::string file;  // path of the case file
   std::string name;
   int dimension = 3;
-  coupling::EffectSet effects;
+  model::EffectSet effects;
   mechanics::Vec3 gravity;                          // [m/s^2]
   std::map<std::string, mechanics::Material> materials;  // the ones the case uses or defines
   ParticleSpec particles;

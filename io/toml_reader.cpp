@@ -53,6 +53,10 @@ const toml::node* TomlReader::node(const std::string& key) {
 
 bool TomlReader::has(const std::string& key) const { return table_->contains(key); }
 
+void TomlReader::forbid(const std::string& key, const std::string& reason) {
+  if (node(key)) fail(key, reason);
+}
+
 std::vector<std::string> TomlReader::keys() const {
   std::vector<std::string> out;
   for (auto&& [k, v] : *table_) out.emplace_back(k.str());

@@ -30,6 +30,22 @@ class TomlReader {
   std::string string(const std::string& key, std::optional<std::string> fallback);
   std::string choice(const std::string& key, std::optional<std::string> fallback,
                      const std::vector<std::string>& allowed);
+  // choice() read straight into an enum: `options` pairs each allowed name with its value.
+  template <class E>
+  E option(const std::string& key, E fallback, const std::vector<std::pair<std::string, E>>& options) {
+    std::vector<std::string> names;
+    std::optional<std::string> fallback_name;
+    for (const auto& [name, value] : options) {
+      names.push_back(name);
+      if (value == fallback) fallback_name = name;
+    }
+    const std::string given = choice(key, fallback_name, names);
+    for (const auto& [name, value] : options)
+      if (name == given) return value;
+    return fallback;
+  }
+  // A key this table must not have here, with the reason (a key of another variant of the table).
+  void forbid(const std::string& key, const std::string& reason);
   bool boolean(const std::string& key, std::optional<bool> fallback);
   mechanics::Vec3 vec3(const std::string& key, std::optional<mechanics::Vec3> fallback);
   std::vector<std::string> strings(const std::string& key);

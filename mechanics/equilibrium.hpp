@@ -7,6 +7,7 @@
 // and for every load-driven wall, |L + F_wall . n| / |L|. The state is in equilibrium when U <= tolerance.
 #pragma once
 #include <cstddef>
+#include <string>
 
 #include "mechanics/contact_forces.hpp"
 #include "mechanics/mechanics_system.hpp"
@@ -14,6 +15,7 @@
 namespace tpd::mechanics {
 
 enum class ForceCriterion { mean, every_grain };
+inline std::string name_of(ForceCriterion c) { return c == ForceCriterion::mean ? "mean" : "every_grain"; }
 
 struct Balance {
   double ratio = 0.0;                // [-] U

@@ -191,11 +191,12 @@ TEST(Coupling, ContactOnlySceneHasNoThermalDataAndNoThermalStage) {
   coupling::run_stages(scene, c, {});
   EXPECT_TRUE(scene.mechanics.neighbors.history.empty());  // no friction history either
   EXPECT_TRUE(scene.mechanics.wall_history.empty());
-  const coupling::Schedule schedule = coupling::build_schedule(c.effects, "lie");
-  EXPECT_TRUE(schedule.heat_stage.empty());
-  for (const std::string& step : schedule.mechanics_step) {
-    EXPECT_EQ(step.find("gravity"), std::string::npos);
-    EXPECT_EQ(step.find("Mindlin"), std::string::npos);
+  const coupling::Schedule& schedule = scene.schedule;
+  EXPECT_EQ(schedule.heat, coupling::HeatMode::none);
+  EXPECT_TRUE(schedule.macro_step.empty());
+  for (coupling::MechanicsOp op : schedule.mechanics_step) {
+    EXPECT_NE(op, coupling::MechanicsOp::gravity);
+    EXPECT_EQ(coupling::name_of(op, schedule.force_model).find("Mindlin"), std::string::npos);
   }
 }
 
@@ -230,8 +231,8 @@ TEST(Coupling, WithoutContactGrainsFallThroughEachOther) {
       overlapping += mechanics::norm(p.position[j] - p.position[i]) < p.radius[i] + p.radius[j] ? 1 : 0;
   }
   EXPECT_GT(overlapping, 10u);
-  const coupling::Schedule schedule = coupling::build_schedule(c.effects, "lie");
-  for (const std::string& step : schedule.mechanics_step) EXPECT_EQ(step.find("contact"), std::string::npos) << step;
+  for (coupling::MechanicsOp op : scene.schedule.mechanics_step)
+    EXPECT_TRUE(op == coupling::MechanicsOp::gravity || op == coupling::MechanicsOp::verlet) << coupling::name_of(op, {});
   // Walls act through contacts: a scene with walls and without contact is refused, naming the key.
   try {
     io::parse_case(with_walls, "no_contact.toml");

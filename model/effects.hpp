@@ -1,6 +1,7 @@
 // The effects a scene may ask for, as a closed set, and their dependencies (friction and conduction need contact, expansion needs conduction).
 // A case lists the effects it needs; what the run allocates and computes follows from that set
-// (coupling/scene.hpp), never from flags set elsewhere.
+// (coupling/schedule.hpp), never from flags set elsewhere. Below both io (which reads the set) and
+// coupling (which turns it into the run's schedule).
 #pragma once
 #include <array>
 #include <bitset>
@@ -8,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace tpd::coupling {
+namespace tpd::model {
 
 enum class Effect : std::size_t { contact, friction, gravity, conduction, expansion, count_ };
 using EffectSet = std::bitset<static_cast<std::size_t>(Effect::count_)>;
@@ -44,4 +45,4 @@ inline std::string check_dependencies(const EffectSet& set) {
   return {};
 }
 
-}  // namespace tpd::coupling
+}  // namespace tpd::model
