@@ -492,7 +492,7 @@ int run_case_here(const RunOptions& options) {
     return 2;
   }
   const double wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - wall_clock_start).count();
-  const bool interrupted = !results.empty() && results.back().ended_by == "interrupted";
+  const bool interrupted = !results.empty() && results.back().ended_by == coupling::StageEnd::interrupted;
 
   const mechanics::ContactGraph& contacts = mechanics::current_contacts(s);
   nlohmann::json j;
@@ -525,7 +525,7 @@ int run_case_here(const RunOptions& options) {
   j["walls"] = walls;
   nlohmann::json stages = nlohmann::json::array();
   for (const auto& r : results)
-    stages.push_back({{"name", r.name}, {"type", r.type}, {"ended_by", r.ended_by}, {"start_time", r.start_time},
+    stages.push_back({{"name", r.name}, {"type", coupling::name_of(r.type)}, {"ended_by", coupling::name_of(r.ended_by)}, {"start_time", r.start_time},
                       {"end_time", r.end_time}, {"steps", r.steps}, {"kinetic_energy", r.kinetic_energy}});
   j["stages"] = stages;
   // The schedule the run executed (coupling/schedule.hpp), by name.

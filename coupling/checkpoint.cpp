@@ -217,7 +217,7 @@ void capture_progress(const StageCursor& cursor, const std::vector<StageResult>&
   for (const StageResult& r : done) {
     times.insert(times.end(), {r.start_time, r.end_time, r.kinetic_energy});
     steps.push_back(static_cast<std::int64_t>(r.steps));
-    names += r.name + "\t" + r.type + "\t" + r.ended_by + "\n";
+    names += r.name + "\t" + name_of(r.type) + "\t" + name_of(r.ended_by) + "\n";
   }
   out.reals["results"] = times;
   out.integers["results"] = steps;
@@ -253,8 +253,12 @@ std::vector<StageResult> restore_results(const io::CheckpointData& in) {
     StageResult r;
     const std::size_t t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
     r.name = line.substr(0, t1);
-    r.type = line.substr(t1 + 1, t2 - t1 - 1);
-    r.ended_by = line.substr(t2 + 1);
+    const auto type = stage_type_named(line.substr(t1 + 1, t2 - t1 - 1));
+    const auto ended = stage_end_named(line.substr(t2 + 1));
+    if (t1 == std::string::npos || t2 == std::string::npos || !type || !ended)
+      throw io::CaseError("the checkpoint's stage results are damaged (\"" + line + "\"); start the run again");
+    r.type = *type;
+    r.ended_by = *ended;
     r.start_time = times.at(3 * k);
     r.end_time = times.at(3 * k + 1);
     r.kinetic_energy = times.at(3 * k + 2);

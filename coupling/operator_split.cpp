@@ -124,7 +124,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
                        : !stage.until_steady        ? 0.0
                        : c.output.series_interval > 0.0 ? c.output.series_interval
                                                         : stage.duration / 1000.0;
-  r.ended_by = stage.until_steady ? "time_limit" : "duration";
+  r.ended_by = stage.until_steady ? StageEnd::time_limit : StageEnd::duration;
   // Without expansion the packing is frozen: one integration from event to event, no macro-steps.
   if (!cursor.mid_stage) {
     cursor.peak = 0.0;
@@ -164,7 +164,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     if (split && stop_requested()) {
       // Stopped, perhaps inside the relaxation: the packing may be out of balance, so no checkpoint of it;
       // a resumed run goes on from the last check.
-      r.ended_by = "interrupted";
+      r.ended_by = StageEnd::interrupted;
       break;
     }
     if (split) {
@@ -190,7 +190,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
         for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
         peak = std::max({peak, in, out});
         if (is_steady(in, out, peak, stage.steady_tolerance)) {
-          r.ended_by = "steady_state";
+          r.ended_by = StageEnd::steady_state;
           th.steady_time = s.time;
           break;
         }
@@ -202,7 +202,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       account();
       if (observer.checkpoint) observer.checkpoint(scene, cursor, done, stop_requested());
       if (stop_requested()) {
-        r.ended_by = "interrupted";
+        r.ended_by = StageEnd::interrupted;
         break;
       }
     }

@@ -17,6 +17,39 @@ namespace tpd::coupling {
 
 using namespace mechanics;
 
+std::string name_of(StageEnd e) {
+  switch (e) {
+    case StageEnd::ke_tolerance: return "ke_tolerance";
+    case StageEnd::time_limit: return "time_limit";
+    case StageEnd::duration: return "duration";
+    case StageEnd::steady_state: return "steady_state";
+    case StageEnd::interrupted: return "interrupted";
+  }
+  return "?";
+}
+
+std::string name_of(io::StageSpec::Type t) {
+  switch (t) {
+    case io::StageSpec::Type::settle: return "settle";
+    case io::StageSpec::Type::run: return "run";
+    case io::StageSpec::Type::heat: return "heat";
+  }
+  return "?";
+}
+
+std::optional<StageEnd> stage_end_named(const std::string& name) {
+  for (StageEnd e : {StageEnd::ke_tolerance, StageEnd::time_limit, StageEnd::duration, StageEnd::steady_state,
+                     StageEnd::interrupted})
+    if (name_of(e) == name) return e;
+  return std::nullopt;
+}
+
+std::optional<io::StageSpec::Type> stage_type_named(const std::string& name) {
+  for (io::StageSpec::Type t : {io::StageSpec::Type::settle, io::StageSpec::Type::run, io::StageSpec::Type::heat})
+    if (name_of(t) == name) return t;
+  return std::nullopt;
+}
+
 bool is_steady(double q_in, double q_out, double peak, double tolerance) {
   if (peak <= 0.0) return false;
   if (q_in >= tolerance * peak) return std::abs(q_in - q_out) <= tolerance * q_in;
@@ -67,7 +100,7 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
   }
   std::uint64_t& done = cursor.done;
   int& quiet_checks = cursor.quiet_checks;  // consecutive checks with E_k below the tolerance
-  r.ended_by = stage.type == io::StageSpec::Type::settle ? "time_limit" : "duration";
+  r.ended_by = stage.type == io::StageSpec::Type::settle ? StageEnd::time_limit : StageEnd::duration;
   while (done < total) {
     const std::uint64_t global = s.steps;
     std::uint64_t chunk = std::min<std::uint64_t>(total - done, check_every - global % check_every);
@@ -82,13 +115,13 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
       // Two checks in a row, so that an oscillation's turning point (E_k = 0 for an instant) does not count.
       quiet_checks = kinetic_energy(s) < stage.ke_tolerance ? quiet_checks + 1 : 0;
       if (stage.type == io::StageSpec::Type::settle && done >= min_steps && quiet_checks >= 2) {
-        r.ended_by = "ke_tolerance";
+        r.ended_by = StageEnd::ke_tolerance;
         break;
       }
       if (done == total) break;
       if (observer.checkpoint) observer.checkpoint(scene, cursor, finished, stop_requested());
       if (stop_requested()) {
-        r.ended_by = "interrupted";
+        r.ended_by = StageEnd::interrupted;
         break;
       }
     }
@@ -139,7 +172,7 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
     cursor.stage = k;
     StageResult r;
     r.name = stage.name;
-    r.type = stage.type == io::StageSpec::Type::settle ? "settle" : stage.type == io::StageSpec::Type::run ? "run" : "heat";
+    r.type = stage.type;
     if (!cursor.mid_stage) {
       if (observer.stage_starting) observer.stage_starting(scene, stage);
       cursor.start_time = s.time;
@@ -152,7 +185,7 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
         // starts the stage again from the last checkpoint (the end of the stage before).
         r.start_time = cursor.start_time;
         r.end_time = s.time;
-        r.ended_by = "interrupted";
+        r.ended_by = StageEnd::interrupted;
         results.push_back(r);
         break;
       }
@@ -178,9 +211,9 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
     r.kinetic_energy = kinetic_energy(s);
     if (cursor.last_sample != s.time) observer.sample(scene);
     if (cursor.last_frame != s.time) observer.frame(scene);
-    if (observer.stage_end && r.ended_by != "interrupted") observer.stage_end(scene, stage);
+    if (observer.stage_end && r.ended_by != StageEnd::interrupted) observer.stage_end(scene, stage);
     results.push_back(r);
-    if (r.ended_by == "interrupted") break;
+    if (r.ended_by == StageEnd::interrupted) break;
     cursor.stage = k + 1;
     cursor.mid_stage = false;
     if (observer.checkpoint) observer.checkpoint(scene, cursor, results, false);

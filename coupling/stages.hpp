@@ -5,6 +5,7 @@
 // load-driven, or move a wall to touch the bed). Wall temperature steps happen at their run times.
 #pragma once
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,10 +14,17 @@
 
 namespace tpd::coupling {
 
+// Why a stage ended.
+enum class StageEnd { ke_tolerance, time_limit, duration, steady_state, interrupted };
+std::string name_of(StageEnd e);             // "ke_tolerance", ...: summary.json's and the checkpoint's words
+std::string name_of(io::StageSpec::Type t);  // "settle" | "run" | "heat"
+std::optional<StageEnd> stage_end_named(const std::string& name);
+std::optional<io::StageSpec::Type> stage_type_named(const std::string& name);
+
 struct StageResult {
   std::string name;
-  std::string type;      // "settle" | "run" | "heat"
-  std::string ended_by;  // "ke_tolerance" | "time_limit" | "duration" | "steady_state" | "interrupted"
+  io::StageSpec::Type type = io::StageSpec::Type::run;
+  StageEnd ended_by = StageEnd::duration;
   double start_time = 0.0, end_time = 0.0;  // [s]
   std::uint64_t steps = 0;
   double kinetic_energy = 0.0;  // [J] at the end

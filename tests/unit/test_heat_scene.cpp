@@ -27,8 +27,8 @@ TEST(HeatScene, ColumnStopsAtItsKnownSteadyState) {
   ASSERT_TRUE(scene.thermal.has_value());
   const auto results = coupling::run_stages(scene, c, {});
   ASSERT_EQ(results.size(), 2u);
-  EXPECT_EQ(results[0].ended_by, "ke_tolerance");
-  EXPECT_EQ(results[1].ended_by, "steady_state");
+  EXPECT_EQ(results[0].ended_by, coupling::StageEnd::ke_tolerance);
+  EXPECT_EQ(results[1].ended_by, coupling::StageEnd::steady_state);
   const auto& top = scene.mechanics.walls.planes[1];
   EXPECT_NEAR(-dot(top.force, top.normal), 10.0, 1e-3);
   // Steady profile: T drops along the chain in proportion to each link's resistance 1/H.
@@ -66,7 +66,7 @@ TEST(HeatScene, CyclesHoldEachPhaseUntilSteady) {
   coupling::Scene scene = coupling::build_scene(c);
   const auto results = coupling::run_stages(scene, c, {});
   ASSERT_EQ(results.size(), 5u);
-  for (std::size_t k = 1; k < 5; ++k) EXPECT_EQ(results[k].ended_by, "steady_state") << results[k].name;
+  for (std::size_t k = 1; k < 5; ++k) EXPECT_EQ(results[k].ended_by, coupling::StageEnd::steady_state) << results[k].name;
   // After a cold phase the column is back at 300 K everywhere; the energy balance holds throughout.
   EXPECT_NEAR(scene.thermal->temperature.maxCoeff(), 300.0, 0.5);
   scene.thermal->follow(scene.mechanics, scene.mechanics.time);

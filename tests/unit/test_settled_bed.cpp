@@ -17,8 +17,8 @@ TEST(SettledBed, BottomWallCarriesWeightPlusLoad) {
   const auto results = coupling::run_stages(scene, c, {});
   const mechanics::MechanicsSystem& s = scene.mechanics;
   ASSERT_EQ(results.size(), 2u);
-  EXPECT_EQ(results[0].ended_by, "ke_tolerance");
-  EXPECT_EQ(results[1].ended_by, "ke_tolerance");
+  EXPECT_EQ(results[0].ended_by, coupling::StageEnd::ke_tolerance);
+  EXPECT_EQ(results[1].ended_by, coupling::StageEnd::ke_tolerance);
   double weight = 0.0;  // [N]
   for (double m : s.particles.mass) weight += m * 9.81;
   const double load = 100.0;
