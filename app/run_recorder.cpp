@@ -1,0 +1,304 @@
+// The recorder of app/run_recorder.hpp: series rows, frames, cycles, the bed study, progress lines and
+// checkpoints, each at the stage loop's call.
+#include "app/run_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/cylinder_packing.hpp"
+#include "app/bed_study_output.hpp"
+#include "coupling/checkpoint.hpp"
+#include "coupling/interrupt.hpp"
+#include "io/frames_reader.hpp"
+#include "io/series_reader.hpp"
+#include "mechanics/contact_graph.hpp"
+#include "mechanics/observables.hpp"
+
+namespace tpd::app {
+namespace {
+
+using mechanics::MechanicsSystem;
+
+// The bed in the first cylinder on the first upward plane ([output.packing], checked by the case reader).
+analysis::CylinderPacking measure_cylinder_bed(const MechanicsSystem& s, const io::PackingSpec& spec) {
+  const mechanics::CylinderWall& cyl = s.walls.cylinders.front();
+  double bottom = 0.0, d_mean = 0.0;
+  for (const auto& w : s.walls.planes)
+    if (w.normal.z > 0.999) {
+      bottom = w.point.z;
+      break;
+    }
+  for (double r : s.particles.radius) d_mean += 2.0 * r;
+  d_mean /= std::max<std::size_t>(1, s.particles.size());
+  return analysis::cylinder_packing(s.particles.position, s.particles.radius, cyl.axis_x, cyl.axis_y, cyl.radius, bottom,
+                                    spec.gap * d_mean);
+}
+
+std::vector<std::string> series_columns(const coupling::Scene& scene, bool analysis, bool packing) {
+  const MechanicsSystem& s = scene.mechanics;
+  std::vector<std::string> cols = {"time [s]", "kinetic_energy [J]", "contacts [-]", "wall_contacts [-]",
+                                   "mean_coordination [-]"};
+  for (const auto& w : s.walls.planes) {
+    cols.push_back(w.name + "_normal_force [N]");
+    cols.push_back(w.name + "_offset [m]");
+  }
+  for (const auto& w : s.walls.cylinders) cols.push_back(w.name + "_vertical_force [N]");
+  if (scene.thermal) {
+    for (const char* c : {"mean_temperature [K]", "min_temperature [K]", "max_temperature [K]"}) cols.push_back(c);
+    const auto names = coupling::wall_names(s);
+    for (std::size_t w = 0; w < names.size(); ++w) {
+      if (!scene.thermal->program[w]) continue;
+      cols.push_back(names[w] + "_heat_rate [W]");
+      cols.push_back(names[w] + "_heat [J]");
+    }
+    cols.push_back("energy_balance_residual [J]");
+  }
+  if (analysis)
+    for (const std::string& col : bed_columns(!scene.thermal)) cols.push_back(col);
+  if (packing) cols.insert(cols.end(), {"bed_height [m]", "phi_bed [-]", "phi_core [-]"});
+  return cols;
+}
+
+const std::vector<std::string> cycle_columns = {"cycle [-]", "time [s]", "phi [-]", "phi_bed [-]", "bed_height [m]",
+                                                "core_grains [-]", "mean_temperature [K]"};
+
+std::string format_seconds(double s) {
+  char buf[64];
+  if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::filesystem::path out,
+                         const RunOptions& options, RunIdentity identity, const io::CheckpointData* resumed)
+    : c_(c),
+      out_(std::move(out)),
+      options_(options),
+      identity_(std::move(identity)),
+      analysis_(c.output.analysis.has_value()),
+      packing_(c.output.packing.has_value()),
+      study_(analysis_ ? c.output.analysis->force_distribution_times : std::vector<double>{},
+             analysis_ ? c.output.analysis->bins : 2) {
+  const MechanicsSystem& s = scene.mechanics;
+  bool has_cycles = false;
+  for (const auto& st : c.stages) {
+    has_cycles |= st.cycle > 0;
+    has_heat_stage_ |= st.type == io::StageSpec::Type::heat;
+  }
+  for (const auto& w : s.walls.planes) wall_start_.push_back(w.point);
+  if (resumed) {
+    // A resumed run keeps what its files held at the checkpoint and drops what came after it.
+    const std::vector<std::int64_t>& kept = resumed->integer("run/counts");
+    series_.emplace((out_ / "series.csv").string(), series_columns(scene, analysis_, packing_), kept.at(0));
+    if (packing_ && has_cycles) {
+      const io::SeriesTable rows = io::read_series((out_ / "cycles.csv").string());
+      for (std::int64_t k = 0; k < kept.at(2); ++k) {
+        const auto at = static_cast<std::size_t>(k);
+        cycle_rows_.push_back({{"cycle", static_cast<int>(rows.column("cycle").at(at))}, {"time", rows.column("time").at(at)},
+                               {"phi", rows.column("phi").at(at)}, {"phi_bed", rows.column("phi_bed").at(at)}});
+      }
+      cycles_.emplace((out_ / "cycles.csv").string(), cycle_columns, kept.at(2));
+    }
+    const double origin = resumed->real("run/study_origin").at(0);
+    if (analysis_ && !std::isnan(origin)) {
+      // The study sees again the frames it saw before the checkpoint.
+      study_.set_origin(origin);
+      for (std::int64_t k = 0; k < kept.at(1); ++k) {
+        const analysis::BedSnapshot snap = snapshot_of(io::read_frame((out_ / "frames.h5").string(), k));
+        study_.add(snap, analysis::measure_bed(snap));
+      }
+    }
+    frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, scene.thermal.has_value(),
+                    static_cast<std::size_t>(kept.at(1)));
+    const auto& flat = resumed->real("run/wall_start");
+    for (std::size_t w = 0; w < wall_start_.size(); ++w) wall_start_[w] = {flat.at(3 * w), flat.at(3 * w + 1), flat.at(3 * w + 2)};
+    const auto& run = resumed->real("run/values");
+    series_f0_ = std::isnan(run.at(0)) ? std::nullopt : std::optional<double>(run.at(0));
+    last_sample_time_ = run.at(1);
+    last_sample_force_ = run.at(2);
+    wall_before_ = run.at(3);
+  } else {
+    series_.emplace((out_ / "series.csv").string(), series_columns(scene, analysis_, packing_));
+    if (packing_ && has_cycles) cycles_.emplace((out_ / "cycles.csv").string(), cycle_columns);
+    frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, coupling::wall_names(s),
+                    scene.thermal.has_value());
+  }
+  start_ = last_print_ = stage_clock_ = last_checkpoint_ = Clock::now();
+}
+
+double RunRecorder::wall_seconds() const {
+  return wall_before_ + std::chrono::duration<double>(Clock::now() - start_).count();
+}
+
+coupling::StageObserver RunRecorder::observer() {
+  coupling::StageObserver o;
+  // A line at every stage's start: the first relaxation of a heat stage can take a while before the
+  // first progress line.
+  o.stage_starting = [this](const coupling::Scene& sc, const io::StageSpec& stage) {
+    if (options_.quiet) return;
+    const bool relaxes = stage.type == io::StageSpec::Type::heat && sc.schedule.heat == coupling::HeatMode::split &&
+                         sc.schedule.response == model::MechanicsMode::quasi_static;
+    std::fprintf(stderr, "[%s] starting at t = %.6g s%s\n", stage.name.c_str(), sc.mechanics.time,
+                 relaxes ? " (relaxing the packing first)" : "");
+  };
+  o.stage_end = [this](const coupling::Scene& sc, const io::StageSpec& stage) {
+    if (cycles_ && stage.ends_cycle) write_cycle(sc, stage.cycle);
+  };
+  o.stage_begin = [this](const coupling::Scene& sc, const io::StageSpec& stage) { stage_begin(sc, stage); };
+  o.sample = [this](const coupling::Scene& sc) { sample(sc); };
+  o.frame = [this](const coupling::Scene& sc) { frame(sc); };
+  o.progress = [this](const coupling::Scene& sc, const io::StageSpec& stage, double stage_start) {
+    progress(sc, stage, stage_start);
+  };
+  o.checkpoint = [this](const coupling::Scene& sc, const coupling::StageCursor& cursor,
+                        const std::vector<coupling::StageResult>& done, bool urgent) { checkpoint(sc, cursor, done, urgent); };
+  return o;
+}
+
+void RunRecorder::write_cycle(const coupling::Scene& sc, int cycle) {
+  const analysis::CylinderPacking p = measure_cylinder_bed(sc.mechanics, *c_.output.packing);
+  const double T = sc.thermal ? sc.thermal->temperature.mean() : NAN;
+  cycles_->write({static_cast<double>(cycle), sc.mechanics.time, p.phi_core, p.phi_bed, p.bed_height, p.core_grains, T});
+  cycle_rows_.push_back({{"cycle", cycle}, {"time", sc.mechanics.time}, {"phi", p.phi_core}, {"phi_bed", p.phi_bed}});
+}
+
+void RunRecorder::stage_begin(const coupling::Scene& sc, const io::StageSpec& stage) {
+  if (cycles_ && stage.cycle == 1 && !stage.ends_cycle) write_cycle(sc, 0);
+  if (!analysis_ || study_.origin()) return;
+  if (has_heat_stage_ && stage.type != io::StageSpec::Type::heat) return;
+  const double t = sc.mechanics.time;
+  study_.set_origin(t);
+  if (last_sample_time_ == t) series_f0_ = last_sample_force_;
+}
+
+std::pair<analysis::BedSnapshot, analysis::BedMeasures> RunRecorder::measure(const coupling::Scene& sc,
+                                                                             const mechanics::ContactGraph& contacts) const {
+  const analysis::BedSnapshot snap = snapshot_of(sc.mechanics, contacts, sc.thermal ? sc.thermal->temperature.data() : nullptr);
+  return std::make_pair(snap, analysis::measure_bed(snap));
+}
+
+void RunRecorder::sample(const coupling::Scene& sc) {
+  const MechanicsSystem& m = sc.mechanics;
+  const mechanics::ContactGraph& contacts = mechanics::current_contacts(m);
+  std::vector<double> row = {m.time, mechanics::kinetic_energy(m), static_cast<double>(contacts.pairs),
+                             static_cast<double>(contacts.wall_contacts()), contacts.mean_coordination()};
+  for (std::size_t w = 0; w < m.walls.planes.size(); ++w) {
+    const auto& wall = m.walls.planes[w];
+    row.push_back(-dot(wall.force, wall.normal));
+    row.push_back(dot(wall.point - wall_start_[w], wall.normal));
+  }
+  for (const auto& wall : m.walls.cylinders) row.push_back(wall.force.z);
+  if (sc.thermal) {
+    const coupling::ThermalState& th = *sc.thermal;
+    const coupling::ThermalSample t = coupling::sample_thermal(th);
+    row.insert(row.end(), {t.mean, t.min, t.max});
+    for (std::size_t w = 0; w < th.program.size(); ++w) {
+      if (!th.program[w]) continue;
+      row.push_back(t.wall_heat[w]);
+      row.push_back(th.wall_energy[w]);
+    }
+    row.push_back(t.energy_residual);
+  }
+  if (analysis_) {
+    const analysis::BedMeasures bed = measure(sc, contacts).second;
+    if (study_.origin() && m.time >= *study_.origin() && (!series_f0_ || m.time == *study_.origin()))
+      series_f0_ = bed.mean_force;
+    last_sample_time_ = m.time;
+    last_sample_force_ = bed.mean_force;
+    for (double v : bed_row(bed, series_f0_, !sc.thermal)) row.push_back(v);
+  }
+  if (packing_) {
+    const analysis::CylinderPacking p = measure_cylinder_bed(m, *c_.output.packing);
+    row.insert(row.end(), {p.bed_height, p.phi_bed, p.phi_core});
+  }
+  series_->write(row);
+}
+
+void RunRecorder::frame(const coupling::Scene& sc) {
+  const mechanics::ContactGraph& contacts = mechanics::current_contacts(sc.mechanics);
+  frames_->write(sc.mechanics, contacts, sc.thermal ? sc.thermal->temperature.data() : nullptr);
+  if (analysis_) {
+    const auto [snap, bed] = measure(sc, contacts);
+    study_.add(snap, bed);
+  }
+}
+
+void RunRecorder::progress(const coupling::Scene& sc, const io::StageSpec& stage, double stage_start) {
+  const MechanicsSystem& m = sc.mechanics;
+  const auto now = Clock::now();
+  if (stage.name != stage_running_) {
+    stage_running_ = stage.name;
+    stage_clock_ = now;
+    return;  // a rate needs some time spent in the stage
+  }
+  if (options_.quiet) return;
+  if (now - last_print_ < std::chrono::seconds(1)) return;
+  last_print_ = now;
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  const double rate = m.time / wall;  // simulated seconds per wall second
+  const double left = std::max(0.0, stage_start + stage.duration - m.time);
+  const bool open_ended = stage.type == io::StageSpec::Type::settle || stage.until_steady;
+  if (stage.type == io::StageSpec::Type::heat) {
+    const double stage_rate = (m.time - stage_start) / std::max(1e-9, std::chrono::duration<double>(now - stage_clock_).count());
+    std::fprintf(stderr, "[%s] t = %.6g s  (%.3g sim-s per s)  stage ETA %s%s  <T> = %.6g K\n", stage.name.c_str(),
+                 m.time, stage_rate, format_seconds(stage_rate > 0 ? left / stage_rate : 0.0).c_str(),
+                 open_ended ? " at most" : "", sc.thermal->temperature.mean());
+    return;
+  }
+  std::fprintf(stderr, "[%s] t = %.6g s  (%.3g sim-s per s)  stage ETA %s%s  E_k = %.3g J\n", stage.name.c_str(),
+               m.time, rate, format_seconds(rate > 0 ? left / rate : 0.0).c_str(), open_ended ? " at most" : "",
+               mechanics::kinetic_energy(m));
+}
+
+// checkpoint.h5: the whole state, at every point the stage loop offers (throttled to one per
+// options.checkpoint_seconds of wall time inside mechanics stages, where the state alone decides).
+void RunRecorder::checkpoint(const coupling::Scene& sc, const coupling::StageCursor& cursor,
+                             const std::vector<coupling::StageResult>& done, bool urgent) {
+  const auto now = Clock::now();
+  const bool mechanics_stage = cursor.mid_stage && c_.stages[cursor.stage].type != io::StageSpec::Type::heat;
+  if (mechanics_stage && !urgent && std::chrono::duration<double>(now - last_checkpoint_).count() < options_.checkpoint_seconds)
+    return;
+  io::CheckpointData d;
+  coupling::capture_scene(sc, d);
+  coupling::capture_progress(cursor, done, d);
+  d.texts["case_file"] = identity_.case_file;
+  d.texts["case_text"] = identity_.case_text;
+  d.texts["from_frames_digest"] = c_.particles.frame_digest;
+  std::string joined;
+  for (const std::string& o : identity_.overrides) joined += o + "\n";
+  d.texts["overrides"] = joined;
+  std::vector<double> start;
+  for (const auto& x : wall_start_) start.insert(start.end(), {x.x, x.y, x.z});
+  d.reals["run/wall_start"] = start;
+  d.reals["run/study_origin"] = {study_.origin() ? *study_.origin() : NAN};
+  d.reals["run/values"] = {series_f0_ ? *series_f0_ : NAN, last_sample_time_, last_sample_force_,
+                           wall_before_ + std::chrono::duration<double>(now - start_).count()};
+  d.integers["run/counts"] = {static_cast<std::int64_t>(series_->rows()), static_cast<std::int64_t>(frames_->frames()),
+                              static_cast<std::int64_t>(cycles_ ? cycles_->rows() : 0)};
+  io::write_checkpoint((out_ / "checkpoint.h5").string(), d);
+  last_checkpoint_ = now;
+  last_checkpoint_time_ = sc.mechanics.time;
+  if (options_.stop_after_checkpoints > 0 && ++checkpoints_ == options_.stop_after_checkpoints) coupling::request_stop();
+}
+
+nlohmann::json RunRecorder::outputs_json() const {
+  return {{"series", "series.csv"}, {"series_rows", series_->rows()}, {"frames", "frames.h5"},
+          {"frame_count", frames_->frames()}, {"xdmf", "frames.xmf"}, {"checkpoint", "checkpoint.h5"}};
+}
+
+void RunRecorder::add_to_summary(nlohmann::json& j, const coupling::Scene& scene) const {
+  if (analysis_ && study_.origin()) {
+    j["analysis"] = study_json(study_.result(), *study_.origin());
+    if (scene.thermal)
+      j["analysis"]["steady_state_time"] = scene.thermal->steady_time ? nlohmann::json(*scene.thermal->steady_time - *study_.origin())
+                                                                      : nlohmann::json(nullptr);
+  }
+  if (cycles_) j["cycles"] = cycle_rows_;
+  j["outputs"] = outputs_json();
+}
+
+}  // namespace tpd::app

@@ -1,0 +1,80 @@
+// What a run writes while it runs: the recorder behind the stage loop's observer. It owns the output
+// writers (series.csv, frames.h5 + frames.xmf, cycles.csv), the bed study, the progress lines and
+// checkpoint.h5, and the run's own state that a checkpoint carries (run/*): where the walls began, the
+// study's origin, the series' <F> reference, the wall time so far and the output counts.
+#pragma once
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/bed_study.hpp"
+#include "app/run_command.hpp"
+#include "coupling/scene.hpp"
+#include "coupling/stages.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/frames_writer.hpp"
+#include "io/series_writer.hpp"
+
+namespace tpd::app {
+
+// What makes the run the run it is, stored in every checkpoint so that --resume reads the same case.
+struct RunIdentity {
+  std::string case_file, case_text;
+  std::vector<std::string> overrides;
+};
+
+class RunRecorder {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // Opens (or, resuming, reopens at the checkpoint's counts) the outputs in `out`; throws what the files
+  // do not fit. `resumed`: the checkpoint a resumed run goes on from (null for a new run).
+  RunRecorder(const io::Case& c, const coupling::Scene& scene, std::filesystem::path out, const RunOptions& options,
+              RunIdentity identity, const io::CheckpointData* resumed);
+
+  // The observer the stage loop calls; it refers to this recorder, which must outlive the run.
+  coupling::StageObserver observer();
+
+  double wall_seconds() const;  // [s] of wall time, the run's before a resume included
+  std::optional<double> last_checkpoint_time() const { return last_checkpoint_time_; }  // [s] simulated
+  // summary.json's parts that are the recorder's: the bed study, the cycles and the outputs.
+  void add_to_summary(nlohmann::json& j, const coupling::Scene& scene) const;
+  nlohmann::json outputs_json() const;
+
+ private:
+  void sample(const coupling::Scene& sc);
+  void frame(const coupling::Scene& sc);
+  void progress(const coupling::Scene& sc, const io::StageSpec& stage, double stage_start);
+  void checkpoint(const coupling::Scene& sc, const coupling::StageCursor& cursor,
+                  const std::vector<coupling::StageResult>& done, bool urgent);
+  void stage_begin(const coupling::Scene& sc, const io::StageSpec& stage);
+  void write_cycle(const coupling::Scene& sc, int cycle);
+  std::pair<analysis::BedSnapshot, analysis::BedMeasures> measure(const coupling::Scene& sc,
+                                                                  const mechanics::ContactGraph& contacts) const;
+
+  const io::Case& c_;
+  std::filesystem::path out_;
+  RunOptions options_;
+  RunIdentity identity_;
+  bool analysis_ = false, packing_ = false, has_heat_stage_ = false;
+  std::optional<io::SeriesWriter> series_;
+  std::optional<io::SeriesWriter> cycles_;  // one row per completed thermal cycle (and cycle 0), with [output.packing]
+  std::optional<io::FramesWriter> frames_;
+  nlohmann::json cycle_rows_ = nlohmann::json::array();
+  analysis::HeatingStudy study_;  // counts from the start of the first heat stage, or of the run
+  // The run's checkpointed state (run/wall_start, run/study_origin with the study, run/values, run/counts).
+  std::vector<mechanics::Vec3> wall_start_;  // [m] where the plane walls stood when the run began
+  std::optional<double> series_f0_;           // [N] <F> at the study's origin, for the series' ratio column
+  double last_sample_time_ = -1.0, last_sample_force_ = 0.0;  // [s], [N]
+  double wall_before_ = 0.0;                  // [s] wall time of the run before it was resumed
+  // Wall clocks and the progress lines.
+  Clock::time_point start_ = Clock::now(), last_print_ = start_, stage_clock_ = start_, last_checkpoint_ = start_;
+  std::string stage_running_;
+  long checkpoints_ = 0;
+  std::optional<double> last_checkpoint_time_;
+};
+
+}  // namespace tpd::app
