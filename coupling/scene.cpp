@@ -64,7 +64,8 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
   }
   // Planes come first in the wall numbering (history, contact records): keep the case's order within each kind.
 
-  const io::InitialPacking packing = io::initial_packing(c);
+  const io::InitialPacking made = c.packing ? io::InitialPacking{} : io::initial_packing(c);
+  const io::InitialPacking& packing = c.packing ? *c.packing : made;
   if (!packing.plane_points.empty()) {
     // A packing from an earlier run comes with its walls where that run left them (a load-driven lid).
     if (packing.plane_points.size() != s.walls.planes.size())

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -151,6 +152,9 @@ struct OutputSpec {
   std::optional<PackingSpec> packing;    // absent: no packing columns, no cycles.csv
 };
 
+struct InitialPacking;
+struct Frame;  // io/frames_reader.hpp
+
 struct Case {
   std::string file;  // path of the case file
   std::string name;
@@ -172,6 +176,10 @@ struct Case {
   std::optional<CouplingSpec> coupling;      // present exactly when effect expansion is on
   OutputSpec output;
   std::vector<std::string> overrides;  // the --set assignments applied
+  // The initial packing parse_case made for its checks (and the scene is built from): made, or its frame
+  // read, once. Null for a Case put together by hand; build_scene then makes it. Code that changes
+  // `particles` after parsing resets it.
+  std::shared_ptr<const InitialPacking> packing;
 };
 
 // The initial packing the case describes: the chosen frame of an earlier run's frames.h5, or lattice sites inside the region and inside every wall
@@ -183,7 +191,8 @@ struct InitialPacking {
   std::vector<mechanics::Vec3> plane_points;  // [m] from frames: where each plane wall was (empty: the case's)
   std::vector<std::uint16_t> material;        // index into particles.materials, per grain
 };
-InitialPacking initial_packing(const Case& c);
+// frame: the frame of particles.from_frames when the caller has read it already (otherwise it is read).
+InitialPacking initial_packing(const Case& c, const Frame* frame = nullptr);
 
 // Which material each grain gets (ParticleSpec::assign); the same for the same seed, count and radii, so a
 // case that takes its packing from an earlier run's frames gets the materials that run had.

@@ -15,11 +15,11 @@ namespace tpd::io {
 
 using mechanics::Vec3;
 
-InitialPacking initial_packing(const Case& c) {
+InitialPacking initial_packing(const Case& c, const Frame* frame) {
   const ParticleSpec& ps = c.particles;
   InitialPacking out;
   if (!ps.from_frames.empty()) {
-    const Frame f = read_frame(ps.from_frames, ps.frame);
+    const Frame f = frame ? *frame : read_frame(ps.from_frames, ps.frame);
     out.positions = f.position;
     out.radii = f.radius;
     out.plane_points = f.wall_point;

@@ -146,6 +146,7 @@ void fines_make_the_network_stiffer_than_1e8(const fs::path& run) {
   io::Case c = io::load_case(case_path("fines_2d"));
   c.particles.from_frames = (run / "frames.h5").string();
   c.particles.frame = heat_start_frame(run);
+  c.packing.reset();  // the parsed packing was the lattice's: build the scene from the frame
   coupling::Scene scene = coupling::build_scene(c);
   scene.thermal->follow(scene.mechanics, 1.0);
   const thermal::HeatOperator& op = scene.thermal->op;
