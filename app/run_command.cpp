@@ -14,11 +14,12 @@
 #include <H5Cpp.h>
 #include <nlohmann/json.hpp>
 
+#include "app/interrupt_handler.hpp"
 #include "app/run_recorder.hpp"
 #include "app/run_summary.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/health_check.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 #include "io/case_error.hpp"
@@ -172,7 +173,7 @@ int run_case_here(const RunOptions& options) {
                                     : options.out_dir.empty() ? std::filesystem::path("runs") / c.name
                                                               : std::filesystem::path(options.out_dir);
   if (const int code = prepare_output_folder(out, options, resuming)) return code;
-  coupling::install_interrupt_handler();
+  install_interrupt_handler();
   std::optional<RunRecorder> recorder_slot;
   try {
     recorder_slot.emplace(c, scene, out, options, RunIdentity{case_file, case_text, overrides}, resuming ? &resumed : nullptr);

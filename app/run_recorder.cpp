@@ -9,7 +9,7 @@
 #include "analysis/cylinder_packing.hpp"
 #include "app/bed_study_output.hpp"
 #include "coupling/checkpoint.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "io/frames_reader.hpp"
 #include "io/series_reader.hpp"
 #include "mechanics/contact_graph.hpp"

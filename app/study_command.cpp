@@ -18,7 +18,7 @@
 #include "app/run_command.hpp"
 #include "app/run_comparison.hpp"
 #include "model/effects.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
 

@@ -77,9 +77,7 @@ std::optional<std::string> find_health_problem(const Scene& scene, double max_ov
     const double r = j >= 0 ? std::min(p.radius[i], p.radius[static_cast<std::size_t>(j)]) : p.radius[i];
     if (g.overlap[k] > max_overlap * r) {
       const std::size_t w = mechanics::wall_of_partner(j);
-      const std::string partner = j >= 0                       ? grain + std::to_string(j)
-                                  : w < s.walls.planes.size() ? "wall " + s.walls.planes[w].name
-                                                              : "wall " + s.walls.cylinders[w - s.walls.planes.size()].name;
+      const std::string partner = j >= 0 ? grain + std::to_string(j) : "wall " + s.walls.name(w);
       return grain + std::to_string(i) + " overlaps " + partner + " by " + number(g.overlap[k]) + " m, " +
              number(100.0 * g.overlap[k] / r) + " % of the smaller radius (the limit is contact.max_overlap = " +
              number(max_overlap) + ")";

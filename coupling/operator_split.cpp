@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "coupling/expansion.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "mechanics/relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
 

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "coupling/health_check.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "coupling/operator_split.hpp"
 #include "mechanics/observables.hpp"
 #include "mechanics/verlet_stepper.hpp"

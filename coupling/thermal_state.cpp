@@ -9,8 +9,7 @@ namespace tpd::coupling {
 
 std::vector<std::string> wall_names(const mechanics::MechanicsSystem& s) {
   std::vector<std::string> names;
-  for (const auto& w : s.walls.planes) names.push_back(w.name);
-  for (const auto& w : s.walls.cylinders) names.push_back(w.name);
+  for (std::size_t w = 0; w < s.walls.count(); ++w) names.push_back(s.walls.name(w));
   return names;
 }
 

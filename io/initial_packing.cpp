@@ -9,7 +9,7 @@
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
 #include "io/frames_reader.hpp"
-#include "mechanics/verlet_stepper.hpp"
+#include "mechanics/contact_law.hpp"
 
 namespace tpd::io {
 

@@ -24,21 +24,10 @@ void push(ContactGraph& g, std::uint32_t i, std::int32_t j, double overlap, doub
 // Wall w's contact with grain i, if they overlap.
 void wall_contact(const MechanicsSystem& s, std::size_t w, std::size_t i, ContactGraph& g) {
   const Particles& p = s.particles;
-  const std::size_t planes = s.walls.planes.size();
-  double overlap = 0.0;
-  std::uint16_t law = 0;
-  if (w < planes) {
-    const PlaneWall& wall = s.walls.planes[w];
-    overlap = p.radius[i] - dot(p.position[i] - wall.point, wall.normal);
-    law = wall.law_index;
-  } else {
-    const CylinderWall& wall = s.walls.cylinders[w - planes];
-    overlap = std::hypot(p.position[i].x - wall.axis_x, p.position[i].y - wall.axis_y) + p.radius[i] - wall.radius;
-    law = wall.law_index;
-  }
+  const double overlap = s.walls.overlap(w, p.position[i], p.radius[i]);
   if (overlap > 0.0)
     push(g, static_cast<std::uint32_t>(i), wall_partner(w), overlap, p.radius[i],
-         hertz_force(s.laws(p.material[i], law), p.radius[i], overlap));
+         hertz_force(s.laws(p.material[i], s.walls.law_index(w)), p.radius[i], overlap));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // starting from the formula's value.
 #include "mechanics/contact_law.hpp"
 
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <numbers>
@@ -81,6 +82,10 @@ PairLaw combine(const Material* a, const Material* b, double restitution, double
   law.friction = friction;
   law.damping_factor = damping_factor_from_restitution(restitution);
   return law;
+}
+
+double rayleigh_time(double radius, double density, double shear_modulus, double poisson_ratio) {
+  return std::numbers::pi * radius * std::sqrt(density / shear_modulus) / (0.1631 * poisson_ratio + 0.8766);
 }
 
 }  // namespace tpd::mechanics

@@ -100,4 +100,8 @@ inline ContactForce hertz_mindlin(const PairLaw& law, double overlap, double r_s
   return out;
 }
 
+// Rayleigh time dt_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766) of a grain of radius r [m] -> [s]: the
+// time scale of the contact's surface waves, which the mechanics step is a fraction of.
+double rayleigh_time(double radius, double density, double shear_modulus, double poisson_ratio);
+
 }  // namespace tpd::mechanics

@@ -71,8 +71,4 @@ void advance(MechanicsSystem& s, std::uint64_t count, const StepOptions& options
   }
 }
 
-double rayleigh_time(double radius, double density, double shear_modulus, double poisson_ratio) {
-  return std::numbers::pi * radius * std::sqrt(density / shear_modulus) / (0.1631 * poisson_ratio + 0.8766);
-}
-
 }  // namespace tpd::mechanics

@@ -15,7 +15,4 @@ struct StepOptions {
 // Advances the system by `count` steps of s.dt.
 void advance(MechanicsSystem& s, std::uint64_t count, const StepOptions& options = {});
 
-// Rayleigh time dt_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766) of a grain of radius r [m] -> [s].
-double rayleigh_time(double radius, double density, double shear_modulus, double poisson_ratio);
-
 }  // namespace tpd::mechanics

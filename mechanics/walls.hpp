@@ -3,6 +3,7 @@
 // cylinder when rho + r > R; the contact law is the particle-particle one with R* = r, m* = m.
 // A load-driven plane of mass M moves along its normal n: M ds/dt^2 = L + F_particles . n.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,10 +35,23 @@ struct CylinderWall {
   Vec3 force;  // [N]
 };
 
+// The walls of a run, in its one wall numbering: w = 0..P-1 are the planes, P..P+C-1 the cylinders (what
+// contacts, wall links, temperature programs and outputs index by).
 struct Walls {
   std::vector<PlaneWall> planes;
   std::vector<CylinderWall> cylinders;
   std::size_t count() const { return planes.size() + cylinders.size(); }
+  bool is_plane(std::size_t w) const { return w < planes.size(); }
+  const CylinderWall& cylinder(std::size_t w) const { return cylinders[w - planes.size()]; }  // w >= planes
+  const std::string& name(std::size_t w) const { return is_plane(w) ? planes[w].name : cylinder(w).name; }
+  std::uint16_t law_index(std::size_t w) const { return is_plane(w) ? planes[w].law_index : cylinder(w).law_index; }
+  // [m] overlap of a sphere at x of radius r with wall w: r - (x - p).n (plane), rho + r - R (cylinder);
+  // it touches when > 0.
+  double overlap(std::size_t w, const Vec3& x, double r) const {
+    if (is_plane(w)) return r - dot(x - planes[w].point, planes[w].normal);
+    const CylinderWall& c = cylinder(w);
+    return std::hypot(x.x - c.axis_x, x.y - c.axis_y) + r - c.radius;
+  }
 };
 
 }  // namespace tpd::mechanics

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "thermal/explicit_integrators.hpp"
+#include "thermal/rosenbrock4_integrator.hpp"
 
 namespace tpd::thermal {
 namespace {

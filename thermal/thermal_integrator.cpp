@@ -6,6 +6,7 @@
 
 #include "thermal/cvode_integrator.hpp"
 #include "thermal/explicit_integrators.hpp"
+#include "thermal/rosenbrock4_integrator.hpp"
 
 namespace tpd::thermal {
 

@@ -14,7 +14,7 @@
 #include "analysis/packing_measures.hpp"
 #include "app/analyze_command.hpp"
 #include "app/run_command.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 
 namespace tpd::test {
 namespace {

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/run_command.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "io/frames_reader.hpp"
 #include "io/series_reader.hpp"
 

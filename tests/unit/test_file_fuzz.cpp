@@ -16,7 +16,7 @@
 #include "app/analyze_command.hpp"
 #include "app/fit_command.hpp"
 #include "app/run_command.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "coupling/scene.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"

@@ -20,7 +20,7 @@
 
 #include "app/run_command.hpp"
 #include "app/run_comparison.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "coupling/scene.hpp"
 #include "io/case_file.hpp"
 #include "io/frames_reader.hpp"

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/run_command.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 

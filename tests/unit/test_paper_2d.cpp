@@ -14,7 +14,7 @@
 #include "analysis/bed_study.hpp"
 #include "app/bed_study_output.hpp"
 #include "app/run_command.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "io/frames_reader.hpp"
 #include "io/series_reader.hpp"
 

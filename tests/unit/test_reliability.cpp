@@ -22,7 +22,7 @@
 #include "app/fit_command.hpp"
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
 #include "io/checkpoint_file.hpp"

@@ -14,7 +14,7 @@
 
 #include "app/run_command.hpp"
 #include "file_support.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "io/frames_reader.hpp"
 
 namespace tpd::test {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "app/run_command.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "run_support.hpp"
 
 namespace tpd::test {

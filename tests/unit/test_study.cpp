@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/study_command.hpp"
-#include "coupling/interrupt.hpp"
+#include "coupling/stop_request.hpp"
 #include "file_support.hpp"
 
 namespace tpd::test {

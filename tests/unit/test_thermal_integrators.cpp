@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "thermal/explicit_integrators.hpp"
+#include "thermal/rosenbrock4_integrator.hpp"
 #include "thermal/thermal_integrator.hpp"
 #include "thermal_support.hpp"
 
