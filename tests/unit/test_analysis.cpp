@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "analysis/observed_order.hpp"
 #include "analysis/force_statistics.hpp"
 #include "analysis/packing_measures.hpp"
 #include "app/analyze_command.hpp"
@@ -114,6 +115,26 @@ TEST(Analysis, AnalyzesARun) {
   missing.run_dir = (dir / "nothing").string();
   EXPECT_EQ(app::analyze_run(missing), 2);
   fs::remove_all(dir);
+}
+
+// Observed orders: e = 3 h^2 gives p = 2 between every pair of neighbours; an unknown or zero error
+// gives no order.
+TEST(ObservedOrder, SlopeOfAPowerLaw) {
+  const std::vector<double> h = {0.1, 0.2, 0.4, 0.8};
+  std::vector<std::optional<double>> e;
+  for (double x : h) e.push_back(3.0 * x * x);
+  const auto p = analysis::observed_orders(h, e);
+  ASSERT_EQ(p.size(), 3u);
+  for (const auto& order : p) {
+    ASSERT_TRUE(order.has_value());
+    EXPECT_NEAR(*order, 2.0, 1e-12);
+  }
+  e[1] = std::nullopt;
+  e[3] = 0.0;
+  const auto q = analysis::observed_orders(h, e);
+  EXPECT_FALSE(q[0].has_value());
+  EXPECT_FALSE(q[1].has_value());
+  EXPECT_FALSE(q[2].has_value());
 }
 
 }  // namespace
