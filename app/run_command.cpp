@@ -104,15 +104,32 @@ int check_case(const RunOptions& options) {
 
 namespace {
 
-int run_case_here(const RunOptions& options) {
+// What a run starts from: its case (read from the file, or as a resumed run read it), the scene, and for a
+// resumed run the checkpoint with the stage cursor and the results so far.
+struct LoadedRun {
   io::Case c;
-  std::optional<coupling::Scene> system;
-  const bool resuming = !options.resume_dir.empty();
+  std::optional<coupling::Scene> scene;
+  bool resuming = false;
   io::CheckpointData resumed;
-  std::vector<std::string> overrides = options.overrides;
-  std::string case_file = options.case_file, case_text;
-  std::optional<coupling::StageCursor> resumed_cursor;
-  std::vector<coupling::StageResult> resumed_results;
+  RunIdentity identity;
+  std::optional<coupling::StageCursor> cursor;
+  std::vector<coupling::StageResult> results;
+};
+
+// Reads and checks everything before the output folder is touched. Returns an exit code when the run ends
+// here (2: bad input or a damaged checkpoint; 0: a finished run asked to resume), nothing otherwise.
+std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
+  io::Case& c = run.c;
+  std::optional<coupling::Scene>& system = run.scene;
+  const bool resuming = run.resuming = !options.resume_dir.empty();
+  io::CheckpointData& resumed = run.resumed;
+  std::vector<std::string>& overrides = run.identity.overrides;
+  overrides = options.overrides;
+  std::string& case_file = run.identity.case_file;
+  std::string& case_text = run.identity.case_text;
+  case_file = options.case_file;
+  std::optional<coupling::StageCursor>& resumed_cursor = run.cursor;
+  std::vector<coupling::StageResult>& resumed_results = run.results;
   try {
     if (resuming) {
       // The case as the run read it (its text, file name and --set overrides), whatever the file says now.
@@ -128,7 +145,7 @@ int run_case_here(const RunOptions& options) {
         const nlohmann::json j = nlohmann::json::parse(js, nullptr, false);
         if (j.is_object() && j.contains("interrupted") && !j["interrupted"].get<bool>()) {
           std::fprintf(stderr, "%s: the run has finished; nothing to resume\n", options.resume_dir.c_str());
-          return 0;
+          return 0;  // nothing to do
         }
       }
       case_file = resumed.text("case_file");
@@ -166,6 +183,16 @@ int run_case_here(const RunOptions& options) {
     std::cerr << "error: " << options.resume_dir << "/checkpoint.h5 is damaged (" << e.what() << "); start the run again\n";
     return 2;
   }
+  return std::nullopt;
+}
+
+int run_case_here(const RunOptions& options) {
+  LoadedRun run;
+  if (const auto code = load_run(options, run)) return *code;
+  io::Case& c = run.c;
+  std::optional<coupling::Scene>& system = run.scene;
+  const bool resuming = run.resuming;
+  std::optional<coupling::StageCursor>& resumed_cursor = run.cursor;
   coupling::Scene& scene = *system;
   MechanicsSystem& s = scene.mechanics;
   s.threads = options.threads;
@@ -176,7 +203,7 @@ int run_case_here(const RunOptions& options) {
   install_interrupt_handler();
   std::optional<RunRecorder> recorder_slot;
   try {
-    recorder_slot.emplace(c, scene, out, options, RunIdentity{case_file, case_text, overrides}, resuming ? &resumed : nullptr);
+    recorder_slot.emplace(c, scene, out, options, run.identity, resuming ? &run.resumed : nullptr);
   } catch (const std::exception& e) {  // files that do not fit the checkpoint
     std::cerr << "error: " << out.string() << ": " << e.what() << '\n';
     return 2;
@@ -189,7 +216,7 @@ int run_case_here(const RunOptions& options) {
                  c.stages.size(), resumed_cursor->mid_stage ? " (in the middle)" : "");
   try {
     results = coupling::run_stages(scene, c, recorder.observer(), resumed_cursor ? &*resumed_cursor : nullptr,
-                                   resuming ? resumed_results : std::vector<coupling::StageResult>{});
+                                   resuming ? run.results : std::vector<coupling::StageResult>{});
   } catch (const coupling::Diverged& e) {
     // A broken state: nothing of it was written; summary.json says so and the last good checkpoint stays.
     nlohmann::json j = diverged_summary(c, e.what(), recorder.wall_seconds(), resuming, recorder.last_checkpoint_time());

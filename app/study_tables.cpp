@@ -30,9 +30,7 @@ std::string cell(const std::optional<double>& x) {
 namespace {
 
 
-}  // namespace
-
-void write_tables(const fs::path& out, const std::string& case_file, const Row& reference, const std::vector<Row>& rows) {
+void write_csv(const fs::path& out, const Row& reference, const std::vector<Row>& rows) {
   const std::string header =
       "run,key,value,settings,status,wall_time [s],temperature_max_error [K],temperature_rms_error [K],mean_temperature_error [K],"
       "mean_force_error [-],packing_fraction_error [-],steady_time_error [-],steady_time [s],macro_steps [-],"
@@ -64,7 +62,9 @@ void write_tables(const fs::path& out, const std::string& case_file, const Row& 
     for (std::size_t i = 0; i < rows.size(); ++i) line(fs::path(rows[i].dir).filename().string(), rows[i]);
   }
   fs::rename(out / "study.csv.tmp", out / "study.csv");
+}
 
+void write_markdown(const fs::path& out, const std::string& case_file, const Row& reference, const std::vector<Row>& rows) {
   std::ofstream md(out / "study.md.tmp");
   md << "# Study of " << case_file << "\n\nReference: " << reference.variant.label << " ("
      << (reference.facts ? number_text(reference.facts->wall_time) + " s" : reference.status) << ")\n\n"
@@ -126,7 +126,9 @@ void write_tables(const fs::path& out, const std::string& case_file, const Row& 
   }
   md.close();
   fs::rename(out / "study.md.tmp", out / "study.md");
+}
 
+void write_json(const fs::path& out, const std::string& case_file, const Row& reference, const std::vector<Row>& rows) {
   nlohmann::json js;
   js["case_file"] = case_file;
   auto row_json = [](const Row& r) {
@@ -150,6 +152,14 @@ void write_tables(const fs::path& out, const std::string& case_file, const Row& 
   for (const Row& r : rows) js["runs"].push_back(row_json(r));
   std::ofstream(out / "study.json.tmp") << js.dump(1) << "\n";
   fs::rename(out / "study.json.tmp", out / "study.json");
+}
+
+}  // namespace
+
+void write_tables(const fs::path& out, const std::string& case_file, const Row& reference, const std::vector<Row>& rows) {
+  write_csv(out, reference, rows);
+  write_markdown(out, case_file, reference, rows);
+  write_json(out, case_file, reference, rows);
 }
 
 
