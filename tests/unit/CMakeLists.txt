@@ -34,6 +34,7 @@ tpd_test(test_signals sanitize)
 tpd_test(test_resume sanitize)
 tpd_test(test_study sanitize)
 tpd_test(test_reliability sanitize)
+tpd_test(test_bad_arguments sanitize)
 tpd_test(test_file_fuzz sanitize)
 
 # The hard cases of cases/hard/: one ctest entry per case (so ctest -j runs them side by side), in the
