@@ -65,12 +65,17 @@ ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSys
 }
 
 std::vector<double> ThermalState::wall_temperatures(double t) const {
-  std::vector<double> out(program.size(), 0.0);
+  std::vector<double> out;
+  wall_temperatures(t, out);
+  return out;
+}
+
+void ThermalState::wall_temperatures(double t, std::vector<double>& out) const {
+  out.assign(program.size(), 0.0);
   for (std::size_t w = 0; w < program.size(); ++w) {
     if (program[w]) out[w] = program[w]->at(t);
     if (w < override_temperature.size() && override_temperature[w]) out[w] = *override_temperature[w];
   }
-  return out;
 }
 
 void ThermalState::follow(const mechanics::MechanicsSystem& s, double t) {
@@ -79,7 +84,8 @@ void ThermalState::follow(const mechanics::MechanicsSystem& s, double t) {
     integrator->changed(op.set_network(network));
     op_revision = s.forces_valid ? s.state_revision : ~std::uint64_t{0};
   }
-  integrator->changed(op.set_wall_temperatures(wall_temperatures(t)));
+  wall_temperatures(t, wall_scratch);
+  integrator->changed(op.set_wall_temperatures(wall_scratch));
 }
 
 ThermalSample sample_thermal(const ThermalState& th) {

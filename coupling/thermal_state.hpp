@@ -36,6 +36,8 @@ struct ThermalState {
   std::uint64_t op_revision = ~std::uint64_t{0};  // MechanicsSystem::state_revision that `op` follows
 
   std::vector<double> wall_temperatures(double t) const;  // [K] per wall at run time t
+  void wall_temperatures(double t, std::vector<double>& out) const;  // the same into a buffer
+  std::vector<double> wall_scratch;  // [K] follow()'s buffer for them
   // Brings `op` to the contacts of s and the wall temperatures in force at time t (nothing to do when
   // neither changed) and tells the integrator what changed. The one place the operator is updated.
   void follow(const mechanics::MechanicsSystem& s, double t);

@@ -178,10 +178,12 @@ Change HeatOperator::set_network(const ConductanceNetwork& network) {
 }
 
 Change HeatOperator::set_wall_temperatures(const std::vector<double>& wall_temperature) {
-  std::vector<double> given = wall_temperature;
-  given.resize(network_.walls, 0.0);
-  if (given == wall_temperature_) return Change::none;
-  wall_temperature_ = std::move(given);
+  // Walls beyond the given list are at 0 K (no links reach them); compared in place, no copy.
+  bool same = true;
+  for (std::size_t w = 0; w < network_.walls && same; ++w)
+    same = (w < wall_temperature.size() ? wall_temperature[w] : 0.0) == wall_temperature_[w];
+  if (same) return Change::none;
+  for (std::size_t w = 0; w < network_.walls; ++w) wall_temperature_[w] = w < wall_temperature.size() ? wall_temperature[w] : 0.0;
   fill_source();
   return Change::wall_temperatures;
 }
