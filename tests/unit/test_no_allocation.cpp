@@ -18,6 +18,11 @@ namespace {
 std::atomic<long> allocations{0};
 }  // namespace
 
+// The counting operator new takes its memory from malloc, so the deletes give it back with free (GCC's
+// -Wmismatched-new-delete cannot see that they pair).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t size) {
   ++allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;
