@@ -109,8 +109,10 @@ void capture_scene(const Scene& scene, io::CheckpointData& out) {
   }
 }
 
-void restore_scene(Scene& scene, const io::CheckpointData& in) {
-  mechanics::MechanicsSystem& s = scene.mechanics;
+namespace {
+
+// Particles, walls, neighbour lists (checked against the particles) and the clock.
+void restore_mechanics(mechanics::MechanicsSystem& s, const io::CheckpointData& in) {
   mechanics::Particles& p = s.particles;
   const std::size_t N = p.size();
   p.position = vectors(in.real("particles/position"), N, "particles/position");
@@ -167,44 +169,52 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
   s.steps = static_cast<std::uint64_t>(in.integer("clock").at(0));
   s.forces_valid = in.integer("clock").at(1) != 0;
   ++s.state_revision;  // a new state: what was derived from the one before (contacts, heat operator) is stale
-  if (scene.thermal) {
-    ThermalState& th = *scene.thermal;
-    const auto T = sized(in.real("thermal/temperature"), N, "thermal/temperature");
-    th.temperature = Eigen::Map<const Eigen::VectorXd>(T.data(), static_cast<Eigen::Index>(N));
-    th.wall_energy = sized(in.real("thermal/wall_energy"), th.wall_energy.size(), "thermal/wall_energy");
-    th.initial_energy = in.real("thermal/initial_energy").at(0);
-    const double steady = in.real("thermal/steady_time").at(0);
-    th.steady_time = std::isnan(steady) ? std::nullopt : std::optional<double>(steady);
-    const auto overrides =
-        sized(in.real("thermal/override_temperature"), th.override_temperature.size(), "thermal/override_temperature");
-    for (std::size_t w = 0; w < overrides.size(); ++w)
-      th.override_temperature[w] = std::isnan(overrides[w]) ? std::nullopt : std::optional<double>(overrides[w]);
-    th.integrator->changed(thermal::Change::state);
-    if (in.integers.count("thermal/solver_stats")) {  // written since resumed runs count their whole history
-      const auto& v = in.integer("thermal/solver_stats");
-      if (v.size() != 8) throw io::CaseError("checkpoint: thermal/solver_stats holds " + std::to_string(v.size()) + " values, not 8");
-      th.resumed_stats = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
-    }
+}
+
+void restore_thermal(ThermalState& th, const io::CheckpointData& in, std::size_t N) {
+  const auto T = sized(in.real("thermal/temperature"), N, "thermal/temperature");
+  th.temperature = Eigen::Map<const Eigen::VectorXd>(T.data(), static_cast<Eigen::Index>(N));
+  th.wall_energy = sized(in.real("thermal/wall_energy"), th.wall_energy.size(), "thermal/wall_energy");
+  th.initial_energy = in.real("thermal/initial_energy").at(0);
+  const double steady = in.real("thermal/steady_time").at(0);
+  th.steady_time = std::isnan(steady) ? std::nullopt : std::optional<double>(steady);
+  const auto overrides =
+      sized(in.real("thermal/override_temperature"), th.override_temperature.size(), "thermal/override_temperature");
+  for (std::size_t w = 0; w < overrides.size(); ++w)
+    th.override_temperature[w] = std::isnan(overrides[w]) ? std::nullopt : std::optional<double>(overrides[w]);
+  th.integrator->changed(thermal::Change::state);
+  if (in.integers.count("thermal/solver_stats")) {  // written since resumed runs count their whole history
+    const auto& v = in.integer("thermal/solver_stats");
+    if (v.size() != 8) throw io::CaseError("checkpoint: thermal/solver_stats holds " + std::to_string(v.size()) + " values, not 8");
+    th.resumed_stats = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]};
   }
-  if (scene.expansion) {
-    SplitStats& st = scene.expansion->stats;
-    const auto& c = in.integer("split/counts");
-    const auto& v = in.real("split/values");
-    st.macro_steps = c.at(0);
-    st.substeps = c.at(1);
-    st.max_substeps = c.at(2);
-    st.unconverged = c.at(3);
-    st.thermal_steps = c.at(4);
-    if (c.size() >= 9) {  // written since the relaxation methods came
-      st.relaxations = c[5];
-      st.iterations = c[6];
-      st.linear_solves = c[7];
-      st.fire_finishes = c[8];
-    }
-    st.max_unbalanced = v.at(0);
-    st.min_step = v.at(1);
-    st.max_step = v.at(2);
+}
+
+void restore_split(SplitStats& st, const io::CheckpointData& in) {
+  const auto& c = in.integer("split/counts");
+  const auto& v = in.real("split/values");
+  st.macro_steps = c.at(0);
+  st.substeps = c.at(1);
+  st.max_substeps = c.at(2);
+  st.unconverged = c.at(3);
+  st.thermal_steps = c.at(4);
+  if (c.size() >= 9) {  // written since the relaxation methods came
+    st.relaxations = c[5];
+    st.iterations = c[6];
+    st.linear_solves = c[7];
+    st.fire_finishes = c[8];
   }
+  st.max_unbalanced = v.at(0);
+  st.min_step = v.at(1);
+  st.max_step = v.at(2);
+}
+
+}  // namespace
+
+void restore_scene(Scene& scene, const io::CheckpointData& in) {
+  restore_mechanics(scene.mechanics, in);
+  if (scene.thermal) restore_thermal(*scene.thermal, in, scene.mechanics.particles.size());
+  if (scene.expansion) restore_split(scene.expansion->stats, in);
 }
 
 void capture_progress(const StageCursor& cursor, const std::vector<StageResult>& done, io::CheckpointData& out) {
