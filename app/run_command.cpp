@@ -31,14 +31,6 @@ namespace {
 
 using mechanics::MechanicsSystem;
 
-std::string format_seconds(double s) {
-  char buf[64];
-  if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
-  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
-  return buf;
-}
-
 // The output folder's guard: an earlier run's outputs are never replaced silently, only with --force, and
 // then only those files. Returns 0, or 2 after saying why.
 int prepare_output_folder(const std::filesystem::path& out, const RunOptions& options, bool resuming) {

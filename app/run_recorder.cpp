@@ -63,6 +63,9 @@ std::vector<std::string> series_columns(const coupling::Scene& scene, bool analy
 const std::vector<std::string> cycle_columns = {"cycle [-]", "time [s]", "phi [-]", "phi_bed [-]", "bed_height [m]",
                                                 "core_grains [-]", "mean_temperature [K]"};
 
+
+}  // namespace
+
 std::string format_seconds(double s) {
   char buf[64];
   if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
@@ -70,8 +73,6 @@ std::string format_seconds(double s) {
   else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
   return buf;
 }
-
-}  // namespace
 
 RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::filesystem::path out,
                          const RunOptions& options, RunIdentity identity, const io::CheckpointData* resumed)

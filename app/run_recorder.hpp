@@ -27,6 +27,9 @@ struct RunIdentity {
   std::vector<std::string> overrides;
 };
 
+// "42 s", "3.5 min", "2.1 h": the progress lines' and the final line's durations.
+std::string format_seconds(double s);
+
 class RunRecorder {
  public:
   using Clock = std::chrono::steady_clock;

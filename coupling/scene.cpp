@@ -9,9 +9,9 @@
 
 namespace tpd::coupling {
 
-mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
+mechanics::MechanicsSystem build_mechanics(const io::Case& c, const mechanics::ForceModel& model) {
   using namespace mechanics;
-  MechanicsSystem s(build_schedule(c).force_model, c.skin);
+  MechanicsSystem s(model, c.skin);
   const bool friction = s.model.friction;
   std::vector<const Material*> grains;
   for (const std::string& name : c.particles.materials) grains.push_back(&c.materials.at(name));
@@ -81,7 +81,9 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c) {
 }
 
 Scene build_scene(const io::Case& c) {
-  Scene scene{build_schedule(c), build_mechanics(c), std::nullopt, std::nullopt};
+  Schedule schedule = build_schedule(c);
+  mechanics::MechanicsSystem mechanics = build_mechanics(c, schedule.force_model);
+  Scene scene{std::move(schedule), std::move(mechanics), std::nullopt, std::nullopt};
   if (scene.schedule.heat != HeatMode::none) {
     mechanics::advance(scene.mechanics, 0);  // contact list of the initial state
     scene.thermal = make_thermal_state(c, scene.mechanics);

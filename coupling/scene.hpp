@@ -39,7 +39,8 @@ struct Scene {
   std::optional<ExpansionState> expansion;  // exactly when effect expansion is on
 };
 
-mechanics::MechanicsSystem build_mechanics(const io::Case& c);
+// The mechanics of case c with the force model of its schedule.
+mechanics::MechanicsSystem build_mechanics(const io::Case& c, const mechanics::ForceModel& model);
 Scene build_scene(const io::Case& c);
 
 }  // namespace tpd::coupling

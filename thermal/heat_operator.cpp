@@ -44,24 +44,27 @@ void HeatOperator::build_pattern() {
   }
   // Compressed columns straight from the edges (ascending (i, j)): column c holds the rows r < c (edges
   // (r, c)), then c, then the rows r > c (edges (c, r)); the same pattern the triplet assembly makes.
-  std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0);
-  for (Eigen::Index c = 0; c < n; ++c) outer[static_cast<std::size_t>(c) + 1] = 1;
-  for (const Edge& e : edges) ++outer[static_cast<std::size_t>(e.i) + 1], ++outer[static_cast<std::size_t>(e.j) + 1];
-  for (std::size_t c = 0; c < static_cast<std::size_t>(n); ++c) outer[c + 1] += outer[c];
-  std::vector<int> inner(static_cast<std::size_t>(outer.back()));
-  std::vector<int> at(outer.begin(), outer.end() - 1);
+  // Written straight into L's compressed arrays (no second copy).
+  laplacian_.resize(n, n);  // compressed, every column empty
+  int* outer = laplacian_.outerIndexPtr();
+  for (Eigen::Index c = 0; c < n; ++c) outer[c + 1] = 1;
+  for (const Edge& e : edges) ++outer[e.i + 1], ++outer[e.j + 1];
+  for (Eigen::Index c = 0; c < n; ++c) outer[c + 1] += outer[c];
+  laplacian_.resizeNonZeros(outer[n]);
+  int* inner = laplacian_.innerIndexPtr();
+  std::vector<int> at(outer, outer + n);
   diagonal_.resize(static_cast<std::size_t>(n));
   slot_.resize(4 * edges.size() + network_.wall_links.size());
   std::size_t k = 0;
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto c = static_cast<std::size_t>(i);
-    inner[static_cast<std::size_t>(at[c])] = static_cast<int>(i);
+    inner[at[c]] = static_cast<int>(i);
     diagonal_[c] = at[c]++;
     for (; k < edges.size() && edges[k].i == i; ++k) {
       const std::size_t j = edges[k].j;
-      inner[static_cast<std::size_t>(at[c])] = static_cast<int>(j);  // row j of column i
+      inner[at[c]] = static_cast<int>(j);  // row j of column i
       slot_[4 * k + 3] = at[c]++;
-      inner[static_cast<std::size_t>(at[j])] = static_cast<int>(i);  // row i of column j
+      inner[at[j]] = static_cast<int>(i);  // row i of column j
       slot_[4 * k + 2] = at[j]++;
     }
   }
@@ -71,9 +74,6 @@ void HeatOperator::build_pattern() {
   }
   for (std::size_t w = 0; w < network_.wall_links.size(); ++w)
     slot_[4 * edges.size() + w] = diagonal_[network_.wall_links[w].i];
-  std::vector<double> zeros(inner.size(), 0.0);
-  laplacian_ = Eigen::Map<const Eigen::SparseMatrix<double>>(n, n, static_cast<Eigen::Index>(inner.size()), outer.data(),
-                                                             inner.data(), zeros.data());
   pattern_id_ = next_pattern_id();
   fill_values();
 }
