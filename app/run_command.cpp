@@ -23,6 +23,7 @@
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 #include "io/case_error.hpp"
+#include "io/checkpoint_archive.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/write_error.hpp"
 
@@ -103,6 +104,7 @@ struct LoadedRun {
   std::optional<coupling::Scene> scene;
   bool resuming = false;
   io::CheckpointData resumed;
+  std::optional<RecorderState> recorder_state;  // resuming: the recorder's state at the checkpoint
   RunIdentity identity;
   std::optional<coupling::StageCursor> cursor;
   std::vector<coupling::StageResult> results;
@@ -160,13 +162,13 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
       coupling::restore_scene(*system, resumed);
       resumed_cursor = coupling::restore_cursor(resumed);
       resumed_results = coupling::restore_results(resumed);
-      const std::size_t planes = system->mechanics.walls.planes.size();
-      if (resumed_cursor->stage > c.stages.size() || resumed.integer("run/counts").size() != 3 ||
-          resumed.real("run/values").size() != 4 || resumed.real("run/study_origin").size() != 1 ||
-          resumed.real("run/wall_start").size() != 3 * planes)
-        throw io::CaseError("the run's progress (cursor, counts, wall starts) does not fit its case");
-      for (std::int64_t k : resumed.integer("run/counts"))
-        if (k < 0) throw io::CaseError("the run's output counts are negative");
+      if (resumed_cursor->stage > c.stages.size())
+        throw io::CaseError("the run's progress (its stage cursor) does not fit its case");
+      RecorderState& st = run.recorder_state.emplace();
+      st.wall_start.resize(system->mechanics.walls.planes.size());
+      io::LoadArchive archive(resumed);
+      checkpoint_fields(archive, st);
+      if (!st.counts_valid()) throw io::CaseError("the run's output counts are negative");
     }
   } catch (const io::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
@@ -195,7 +197,7 @@ int run_case_here(const RunOptions& options) {
   install_interrupt_handler();
   std::optional<RunRecorder> recorder_slot;
   try {
-    recorder_slot.emplace(c, scene, out, options, run.identity, resuming ? &run.resumed : nullptr);
+    recorder_slot.emplace(c, scene, out, options, run.identity, resuming ? &*run.recorder_state : nullptr);
   } catch (const std::exception& e) {  // files that do not fit the checkpoint
     std::cerr << "error: " << out.string() << ": " << e.what() << '\n';
     return 2;

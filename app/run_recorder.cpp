@@ -10,6 +10,7 @@
 #include "app/bed_study_output.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/stop_request.hpp"
+#include "io/checkpoint_archive.hpp"
 #include "io/frames_reader.hpp"
 #include "io/series_reader.hpp"
 #include "mechanics/contact_graph.hpp"
@@ -75,7 +76,7 @@ std::string format_seconds(double s) {
 }
 
 RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::filesystem::path out,
-                         const RunOptions& options, RunIdentity identity, const io::CheckpointData* resumed)
+                         const RunOptions& options, RunIdentity identity, const RecorderState* resumed)
     : c_(c),
       out_(std::move(out)),
       options_(options),
@@ -90,38 +91,31 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
     has_cycles |= st.cycle > 0;
     has_heat_stage_ |= st.type == io::StageSpec::Type::heat;
   }
-  for (const auto& w : s.walls.planes) wall_start_.push_back(w.point);
+  for (const auto& w : s.walls.planes) state_.wall_start.push_back(w.point);
   if (resumed) {
     // A resumed run keeps what its files held at the checkpoint and drops what came after it.
-    const std::vector<std::int64_t>& kept = resumed->integer("run/counts");
-    series_.emplace((out_ / "series.csv").string(), series_columns(scene, analysis_, packing_), kept.at(0));
+    state_ = *resumed;
+    wall_before_ = resumed->wall_seconds;
+    series_.emplace((out_ / "series.csv").string(), series_columns(scene, analysis_, packing_), resumed->series_rows);
     if (packing_ && has_cycles) {
       const io::SeriesTable rows = io::read_series((out_ / "cycles.csv").string());
-      for (std::int64_t k = 0; k < kept.at(2); ++k) {
+      for (std::int64_t k = 0; k < resumed->cycle_rows; ++k) {
         const auto at = static_cast<std::size_t>(k);
         cycle_rows_.push_back({{"cycle", static_cast<int>(rows.column("cycle").at(at))}, {"time", rows.column("time").at(at)},
                                {"phi", rows.column("phi").at(at)}, {"phi_bed", rows.column("phi_bed").at(at)}});
       }
-      cycles_.emplace((out_ / "cycles.csv").string(), cycle_columns, kept.at(2));
+      cycles_.emplace((out_ / "cycles.csv").string(), cycle_columns, resumed->cycle_rows);
     }
-    const double origin = resumed->real("run/study_origin").at(0);
-    if (analysis_ && !std::isnan(origin)) {
+    if (analysis_ && resumed->study_origin) {
       // The study sees again the frames it saw before the checkpoint.
-      study_.set_origin(origin);
-      for (std::int64_t k = 0; k < kept.at(1); ++k) {
+      study_.set_origin(*resumed->study_origin);
+      for (std::int64_t k = 0; k < resumed->frames; ++k) {
         const analysis::BedSnapshot snap = snapshot_of(io::read_frame((out_ / "frames.h5").string(), k));
         study_.add(snap, analysis::measure_bed(snap));
       }
     }
     frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, scene.thermal.has_value(),
-                    static_cast<std::size_t>(kept.at(1)));
-    const auto& flat = resumed->real("run/wall_start");
-    for (std::size_t w = 0; w < wall_start_.size(); ++w) wall_start_[w] = {flat.at(3 * w), flat.at(3 * w + 1), flat.at(3 * w + 2)};
-    const auto& run = resumed->real("run/values");
-    series_f0_ = std::isnan(run.at(0)) ? std::nullopt : std::optional<double>(run.at(0));
-    last_sample_time_ = run.at(1);
-    last_sample_force_ = run.at(2);
-    wall_before_ = run.at(3);
+                    static_cast<std::size_t>(resumed->frames));
   } else {
     series_.emplace((out_ / "series.csv").string(), series_columns(scene, analysis_, packing_));
     if (packing_ && has_cycles) cycles_.emplace((out_ / "cycles.csv").string(), cycle_columns);
@@ -173,7 +167,7 @@ void RunRecorder::stage_begin(const coupling::Scene& sc, const io::StageSpec& st
   if (has_heat_stage_ && stage.type != io::StageSpec::Type::heat) return;
   const double t = sc.mechanics.time;
   study_.set_origin(t);
-  if (last_sample_time_ == t) series_f0_ = last_sample_force_;
+  if (state_.last_sample_time == t) state_.series_f0 = state_.last_sample_force;
 }
 
 std::pair<analysis::BedSnapshot, analysis::BedMeasures> RunRecorder::measure(const coupling::Scene& sc,
@@ -190,7 +184,7 @@ void RunRecorder::sample(const coupling::Scene& sc) {
   for (std::size_t w = 0; w < m.walls.planes.size(); ++w) {
     const auto& wall = m.walls.planes[w];
     row.push_back(-dot(wall.force, wall.normal));
-    row.push_back(dot(wall.point - wall_start_[w], wall.normal));
+    row.push_back(dot(wall.point - state_.wall_start[w], wall.normal));
   }
   for (const auto& wall : m.walls.cylinders) row.push_back(wall.force.z);
   if (sc.thermal) {
@@ -206,11 +200,11 @@ void RunRecorder::sample(const coupling::Scene& sc) {
   }
   if (analysis_) {
     const analysis::BedMeasures bed = measure(sc, contacts).second;
-    if (study_.origin() && m.time >= *study_.origin() && (!series_f0_ || m.time == *study_.origin()))
-      series_f0_ = bed.mean_force;
-    last_sample_time_ = m.time;
-    last_sample_force_ = bed.mean_force;
-    for (double v : bed_row(bed, series_f0_, !sc.thermal)) row.push_back(v);
+    if (study_.origin() && m.time >= *study_.origin() && (!state_.series_f0 || m.time == *study_.origin()))
+      state_.series_f0 = bed.mean_force;
+    state_.last_sample_time = m.time;
+    state_.last_sample_force = bed.mean_force;
+    for (double v : bed_row(bed, state_.series_f0, !sc.thermal)) row.push_back(v);
   }
   if (packing_) {
     const analysis::CylinderPacking p = measure_cylinder_bed(m, *c_.output.packing);
@@ -272,14 +266,13 @@ void RunRecorder::checkpoint(const coupling::Scene& sc, const coupling::StageCur
   std::string joined;
   for (const std::string& o : identity_.overrides) joined += o + "\n";
   d.texts["overrides"] = joined;
-  std::vector<double> start;
-  for (const auto& x : wall_start_) start.insert(start.end(), {x.x, x.y, x.z});
-  d.reals["run/wall_start"] = start;
-  d.reals["run/study_origin"] = {study_.origin() ? *study_.origin() : NAN};
-  d.reals["run/values"] = {series_f0_ ? *series_f0_ : NAN, last_sample_time_, last_sample_force_,
-                           wall_before_ + std::chrono::duration<double>(now - start_).count()};
-  d.integers["run/counts"] = {static_cast<std::int64_t>(series_->rows()), static_cast<std::int64_t>(frames_->frames()),
-                              static_cast<std::int64_t>(cycles_ ? cycles_->rows() : 0)};
+  state_.study_origin = study_.origin();
+  state_.wall_seconds = wall_before_ + std::chrono::duration<double>(now - start_).count();
+  state_.series_rows = static_cast<std::int64_t>(series_->rows());
+  state_.frames = static_cast<std::int64_t>(frames_->frames());
+  state_.cycle_rows = static_cast<std::int64_t>(cycles_ ? cycles_->rows() : 0);
+  io::SaveArchive archive(d);
+  checkpoint_fields(archive, state_);
   io::write_checkpoint((out_ / "checkpoint.h5").string(), d);
   last_checkpoint_ = now;
   last_checkpoint_time_ = sc.mechanics.time;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,28 @@ struct RunIdentity {
   std::vector<std::string> overrides;
 };
 
+// The run's own state that a checkpoint carries beside the scene's (run/*), and what the outputs held then.
+struct RecorderState {
+  std::vector<mechanics::Vec3> wall_start;  // [m] where the plane walls stood when the run began
+  std::optional<double> study_origin;       // [s] the bed study's origin, once it is known
+  std::optional<double> series_f0;          // [N] <F> at the study's origin, for the series' ratio column
+  double last_sample_time = -1.0, last_sample_force = 0.0;  // [s], [N] of the last series row
+  double wall_seconds = 0.0;                // [s] wall time of the run up to the checkpoint
+  std::int64_t series_rows = 0, frames = 0, cycle_rows = 0;  // rows or frames each output held
+
+  bool counts_valid() const { return series_rows >= 0 && frames >= 0 && cycle_rows >= 0; }
+};
+
+// The checkpointed fields (io/checkpoint_archive.hpp), named once for capture and restore.
+template <class Archive, class Self>
+  requires std::is_same_v<std::remove_const_t<Self>, RecorderState>
+void checkpoint_fields(Archive& a, Self& st) {
+  a.reals("run/wall_start", st.wall_start);
+  a.real_pack("run/study_origin", st.study_origin);
+  a.real_pack("run/values", st.series_f0, st.last_sample_time, st.last_sample_force, st.wall_seconds);
+  a.integer_pack("run/counts", 3, st.series_rows, st.frames, st.cycle_rows);
+}
+
 // "42 s", "3.5 min", "2.1 h": the progress lines' and the final line's durations.
 std::string format_seconds(double s);
 
@@ -34,9 +57,9 @@ class RunRecorder {
  public:
   using Clock = std::chrono::steady_clock;
   // Opens (or, resuming, reopens at the checkpoint's counts) the outputs in `out`; throws what the files
-  // do not fit. `resumed`: the checkpoint a resumed run goes on from (null for a new run).
+  // do not fit. `resumed`: the state at the checkpoint a resumed run goes on from (null for a new run).
   RunRecorder(const io::Case& c, const coupling::Scene& scene, std::filesystem::path out, const RunOptions& options,
-              RunIdentity identity, const io::CheckpointData* resumed);
+              RunIdentity identity, const RecorderState* resumed);
 
   // The observer the stage loop calls; it refers to this recorder, which must outlive the run.
   coupling::StageObserver observer();
@@ -68,11 +91,9 @@ class RunRecorder {
   std::optional<io::FramesWriter> frames_;
   nlohmann::json cycle_rows_ = nlohmann::json::array();
   analysis::HeatingStudy study_;  // counts from the start of the first heat stage, or of the run
-  // The run's checkpointed state (run/wall_start, run/study_origin with the study, run/values, run/counts).
-  std::vector<mechanics::Vec3> wall_start_;  // [m] where the plane walls stood when the run began
-  std::optional<double> series_f0_;           // [N] <F> at the study's origin, for the series' ratio column
-  double last_sample_time_ = -1.0, last_sample_force_ = 0.0;  // [s], [N]
-  double wall_before_ = 0.0;                  // [s] wall time of the run before it was resumed
+  // The run's checkpointed state; its study origin and counts are the study's and the writers' own.
+  RecorderState state_;
+  double wall_before_ = 0.0;  // [s] wall time of the run before it was resumed
   // Wall clocks and the progress lines.
   Clock::time_point start_ = Clock::now(), last_print_ = start_, stage_clock_ = start_, last_checkpoint_ = start_;
   std::string stage_running_;

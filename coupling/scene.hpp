@@ -2,6 +2,7 @@
 // model (friction history only with friction, no gravity pass without gravity) and the thermal state
 // (temperatures, network, integrator) only with conduction. dt = time_step_fraction * dt_Rayleigh(r_min).
 #pragma once
+#include <type_traits>
 #include <optional>
 
 #include "coupling/schedule.hpp"
@@ -25,6 +26,16 @@ struct SplitStats {
   double min_step = 0.0, max_step = 0.0;  // [s] macro-step lengths taken
   long thermal_steps = 0;       // integrator steps (CVODE's internal ones)
 };
+
+// The checkpointed fields (io/checkpoint_archive.hpp); files from before the relaxation methods hold
+// the first five counts.
+template <class Archive, class Self>
+  requires std::is_same_v<std::remove_const_t<Self>, SplitStats>
+void checkpoint_fields(Archive& a, Self& st) {
+  a.integer_pack("split/counts", 5, st.macro_steps, st.substeps, st.max_substeps, st.unconverged, st.thermal_steps,
+                 st.relaxations, st.iterations, st.linear_solves, st.fire_finishes);
+  a.real_pack("split/values", st.max_unbalanced, st.min_step, st.max_step);
+}
 
 struct ExpansionState {
   std::vector<double> beta;  // [1/K] per particle material index

@@ -4,6 +4,7 @@
 // until steady state, |Q_in - Q_out| <= tol Q_in. A stage may first change walls (fixed <-> velocity <->
 // load-driven, or move a wall to touch the bed). Wall temperature steps happen at their run times.
 #pragma once
+#include <type_traits>
 #include <functional>
 #include <optional>
 #include <string>
@@ -43,6 +44,14 @@ struct StageCursor {
   double peak = 0.0;                 // [W] heat stage: the largest wall heat flow seen
   double last_sample = -1.0, last_frame = -1.0;  // [s] when the last sample and frame were recorded
 };
+
+// The checkpointed fields (io/checkpoint_archive.hpp).
+template <class Archive, class Self>
+  requires std::is_same_v<std::remove_const_t<Self>, StageCursor>
+void checkpoint_fields(Archive& a, Self& c) {
+  a.integer_pack("cursor", 4, c.stage, c.mid_stage, c.done, c.quiet_checks);
+  a.real_pack("cursor", c.start_time, c.dt_macro, c.peak, c.last_sample, c.last_frame);
+}
 
 // Called between chunks of steps; the runner calls `sample` every series interval and `frame` every
 // frame interval (and both at the start and end of every stage), `progress` at every check, and

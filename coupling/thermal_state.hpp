@@ -2,6 +2,7 @@
 // temperatures, capacities C_i = m_i c_i, the walls' temperature programs, the chosen integrator and
 // the heat that has passed through each wall. Built by coupling/scene.cpp only when conduction is on.
 #pragma once
+#include <type_traits>
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
@@ -42,6 +43,25 @@ struct ThermalState {
   // neither changed) and tells the integrator what changed. The one place the operator is updated.
   void follow(const mechanics::MechanicsSystem& s, double t);
 };
+
+// The checkpointed fields (io/checkpoint_archive.hpp). The integrator's statistics are saved as the whole
+// run's and restored as what came before the resume; a restored state restarts the integrator.
+template <class Archive, class Self>
+  requires std::is_same_v<std::remove_const_t<Self>, ThermalState>
+void checkpoint_fields(Archive& a, Self& th) {
+  a.reals("thermal/temperature", th.temperature);
+  a.reals("thermal/wall_energy", th.wall_energy);
+  a.real_pack("thermal/initial_energy", th.initial_energy);
+  a.real_pack("thermal/steady_time", th.steady_time);
+  a.reals("thermal/override_temperature", th.override_temperature);
+  if constexpr (Archive::loading) {
+    thermal::checkpoint_fields(a, "thermal/solver_stats", th.resumed_stats);
+    th.integrator->changed(thermal::Change::state);
+  } else {
+    const thermal::IntegratorStats total = th.total_stats();
+    thermal::checkpoint_fields(a, "thermal/solver_stats", total);
+  }
+}
 
 ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSystem& s);
 

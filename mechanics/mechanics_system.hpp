@@ -1,6 +1,7 @@
 // The state one mechanics run advances: particles, walls, the neighbour list with its contact
 // history, the pair laws and the body force. Plain data; the operators and the stepper act on it.
 #pragma once
+#include <type_traits>
 #include <cstdint>
 #include <vector>
 
@@ -52,5 +53,19 @@ struct MechanicsSystem {
 
   std::size_t bytes() const;
 };
+
+// The checkpointed state (io/checkpoint_archive.hpp): particles, walls, both tangential histories, the
+// neighbour list and the clock. Restoring it is a new state: the caches derived from the old one go stale.
+template <class Archive, class Self>
+  requires std::is_same_v<std::remove_const_t<Self>, MechanicsSystem>
+void checkpoint_fields(Archive& a, Self& s) {
+  checkpoint_fields(a, s.particles);
+  checkpoint_fields(a, s.walls);
+  a.reals_resized("walls/history", s.wall_history);
+  NeighborList::checkpoint_fields(a, s.neighbors);
+  a.real_pack("clock", s.time, s.dt);
+  a.integer_pack("clock", 2, s.steps, s.forces_valid);
+  if constexpr (Archive::loading) ++s.state_revision;
+}
 
 }  // namespace tpd::mechanics

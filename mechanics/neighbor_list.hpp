@@ -26,15 +26,19 @@ class NeighborList {
 
   double skin() const { return skin_; }
   std::size_t rebuilds() const { return rebuilds_; }
-  // The reference state the validity test compares against, for checkpoints: with offset, partner and
-  // history it is the whole list, so a restored list rebuilds exactly when the original would have.
-  const std::vector<Vec3>& positions_at_build() const { return position_at_build_; }
-  const std::vector<double>& radii_at_build() const { return radius_at_build_; }
-  void restore_reference(std::vector<Vec3> positions, std::vector<double> radii, std::size_t rebuilds) {
-    position_at_build_ = std::move(positions);
-    radius_at_build_ = std::move(radii);
-    rebuilds_ = rebuilds;
-    stamp_ = next_stamp();
+  std::size_t particles_at_build() const { return radius_at_build_.size(); }
+  // The checkpointed fields (io/checkpoint_archive.hpp): the rows, their history and the reference state
+  // the validity test compares against, so a restored list rebuilds exactly when the original would have.
+  // The loader takes any sizes; coupling/checkpoint.cpp then checks the rows against the particles.
+  template <class Archive, class Self>
+  static void checkpoint_fields(Archive& a, Self& nb) {
+    a.integers_resized("neighbors/offset", nb.offset);
+    a.integers_resized("neighbors/partner", nb.partner);
+    a.reals_resized("neighbors/history", nb.history);
+    a.reals_resized("neighbors/position_at_build", nb.position_at_build_);
+    a.reals_resized("neighbors/radius_at_build", nb.radius_at_build_);
+    a.integer_pack("neighbors/rebuilds", 1, nb.rebuilds_);
+    if constexpr (Archive::loading) nb.stamp_ = next_stamp();
   }
   // Changes whenever the list is rebuilt or restored (unique over the process): what lists derived from
   // this one (the walls' candidates) compare to know they belong to the current list.

@@ -1,6 +1,7 @@
 // Particle state in field-wise structure-of-arrays form: one contiguous array per field, indexed by
 // particle. Spheres: m = rho 4/3 pi r0^3 is fixed for ever; I = 2/5 m r^2 follows the current radius.
 #pragma once
+#include <type_traits>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -29,5 +30,22 @@ struct Particles {
   void set_radius(std::size_t i, double r);
   std::size_t bytes() const;
 };
+
+// The checkpointed fields (io/checkpoint_archive.hpp), named once for capture and restore.
+template <class Archive, class Self>
+  requires std::is_same_v<std::remove_const_t<Self>, Particles>
+void checkpoint_fields(Archive& a, Self& p) {
+  a.reals("particles/position", p.position);
+  a.reals("particles/velocity", p.velocity);
+  a.reals("particles/angular_velocity", p.angular_velocity);
+  a.reals("particles/force", p.force);
+  a.reals("particles/torque", p.torque);
+  a.reals("particles/radius", p.radius);
+  a.reals("particles/reference_radius", p.reference_radius);
+  a.reals("particles/mass", p.mass);
+  a.reals("particles/inv_mass", p.inv_mass);
+  a.reals("particles/inv_inertia", p.inv_inertia);
+  a.integers_fixed("particles/material", p.material);  // never changes in a run: compared, not restored
+}
 
 }  // namespace tpd::mechanics

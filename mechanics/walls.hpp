@@ -3,9 +3,11 @@
 // cylinder when rho + r > R; the contact law is the particle-particle one with R* = r, m* = m.
 // A load-driven plane of mass M moves along its normal n: M ds/dt^2 = L + F_particles . n.
 #pragma once
+#include <type_traits>
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "mechanics/vec3.hpp"
@@ -53,5 +55,22 @@ struct Walls {
     return std::hypot(x.x - c.axis_x, x.y - c.axis_y) + r - c.radius;
   }
 };
+
+// The checkpointed fields (io/checkpoint_archive.hpp): what moves, per plane, and every wall's force.
+// The geometry of a cylinder and the planes' normals come from the case.
+template <class Archive, class Self>
+  requires std::is_same_v<std::remove_const_t<Self>, Walls>
+void checkpoint_fields(Archive& a, Self& walls) {
+  auto& planes = walls.planes;
+  const std::size_t P = planes.size();
+  a.real_items("walls/point", P, [&](std::size_t w) { return std::tie(planes[w].point); });
+  a.real_items("walls/force", walls.count(),
+               [&](std::size_t w) { return std::tie(w < P ? planes[w].force : walls.cylinders[w - P].force); });
+  a.real_items("walls/values", P, [&](std::size_t w) {
+    auto& p = planes[w];
+    return std::tie(p.normal_velocity, p.speed, p.load, p.mass);
+  });
+  a.integer_items("walls/motion", P, [&](std::size_t w) { return std::tie(planes[w].motion); });
+}
 
 }  // namespace tpd::mechanics

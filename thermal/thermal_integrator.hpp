@@ -40,6 +40,13 @@ struct IntegratorStats {
   long failed_carry_ons = 0;     // CVODE: steps on a new graph with the old history that failed and were redone afresh
 };
 
+// Packed into one checkpoint entry (io/checkpoint_archive.hpp); files older than the entry have none.
+template <class Archive, class Self>  // Self: IntegratorStats, const or not
+void checkpoint_fields(Archive& a, const char* key, Self& st) {
+  a.integer_pack(key, 0, st.steps, st.rhs_evaluations, st.linear_setups, st.linear_iterations, st.error_test_failures,
+                 st.nonlinear_failures, st.restarts, st.failed_carry_ons);
+}
+
 // Sums two runs' statistics (a run resumed from a checkpoint counts what it did before, too).
 inline IntegratorStats operator+(IntegratorStats a, const IntegratorStats& b) {
   a.steps += b.steps;
