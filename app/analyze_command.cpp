@@ -49,9 +49,15 @@ int analyze_run(const AnalyzeOptions& o) {
         break;
       }
   }
-  std::vector<std::string> columns = {"time [s]"};
-  for (const std::string& c : bed_columns(true)) columns.push_back(c);
-  io::SeriesWriter csv((dir / "analysis.csv").string(), columns);
+  // analysis.csv: the time since `from`, then the bed study's columns.
+  struct Sample {
+    double time;  // [s] since `from`
+    BedRow bed;
+  };
+  ColumnTable<Sample> table;
+  table.add("time", "s", [](const Sample& x) { return x.time; });
+  table.append(bed_columns(true), [](const Sample& x) { return x.bed; });
+  io::SeriesWriter csv((dir / "analysis.csv").string(), table.headers());
   analysis::HeatingStudy study(o.times, o.bins);
   study.set_origin(from);
   for (long k = 0; k < static_cast<long>(frame_times.size()); ++k) {
@@ -59,9 +65,7 @@ int analyze_run(const AnalyzeOptions& o) {
     const analysis::BedSnapshot snap = snapshot_of(io::read_frame(frames.string(), k));
     const analysis::BedMeasures m = measure_bed(snap);
     study.add(snap, m);
-    std::vector<double> row = {snap.time - from};
-    for (double v : bed_row(m, study.initial_mean_force(), true)) row.push_back(v);
-    csv.write(row);
+    csv.write(table.row({snap.time - from, {&m, study.initial_mean_force()}}));
   }
   nlohmann::json out = study_json(study.result(), from);
   out["run"] = summary.value("case", "");

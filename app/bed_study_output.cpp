@@ -42,25 +42,21 @@ analysis::BedSnapshot snapshot_of(io::Frame&& f) {
   return b;
 }
 
-std::vector<std::string> bed_columns(bool with_temperature) {
-  std::vector<std::string> c = {"mean_force [N]", "mean_force_ratio [-]", "coordination [-]",
-                                "coordination_without_rattlers [-]", "rattlers [-]", "solid_fraction [-]"};
-  if (with_temperature) c.emplace_back("mean_temperature [K]");
-  c.insert(c.end(), {"top_height [d_p]", "mean_r_3_2 [m^1.5]"});
-  return c;
-}
-
-std::vector<double> bed_row(const analysis::BedMeasures& m, std::optional<double> ratio_origin, bool with_temperature) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> row = {m.mean_force,
-                             ratio_origin && *ratio_origin > 0.0 ? m.mean_force / *ratio_origin : nan,
-                             m.coordination.all,
-                             m.coordination.without_rattlers,
-                             static_cast<double>(m.coordination.rattlers),
-                             m.solid_fraction};
-  if (with_temperature) row.push_back(m.mean_temperature);
-  row.insert(row.end(), {m.top_height, m.mean_r_3_2});
-  return row;
+ColumnTable<BedRow> bed_columns(bool with_temperature) {
+  ColumnTable<BedRow> t;
+  t.add("mean_force", "N", [](const BedRow& r) { return r.measures->mean_force; });
+  t.add("mean_force_ratio", "-", [](const BedRow& r) {
+    return r.ratio_origin && *r.ratio_origin > 0.0 ? r.measures->mean_force / *r.ratio_origin
+                                                   : std::numeric_limits<double>::quiet_NaN();
+  });
+  t.add("coordination", "-", [](const BedRow& r) { return r.measures->coordination.all; });
+  t.add("coordination_without_rattlers", "-", [](const BedRow& r) { return r.measures->coordination.without_rattlers; });
+  t.add("rattlers", "-", [](const BedRow& r) { return static_cast<double>(r.measures->coordination.rattlers); });
+  t.add("solid_fraction", "-", [](const BedRow& r) { return r.measures->solid_fraction; });
+  if (with_temperature) t.add("mean_temperature", "K", [](const BedRow& r) { return r.measures->mean_temperature; });
+  t.add("top_height", "d_p", [](const BedRow& r) { return r.measures->top_height; });
+  t.add("mean_r_3_2", "m^1.5", [](const BedRow& r) { return r.measures->mean_r_3_2; });
+  return t;
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/bed_study.hpp"
+#include "app/column_table.hpp"
 #include "io/frames_reader.hpp"
 #include "mechanics/mechanics_system.hpp"
 #include "mechanics/contact_graph.hpp"
@@ -19,11 +20,15 @@ analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
                                   const mechanics::ContactGraph& contacts, const double* temperature);
 analysis::BedSnapshot snapshot_of(io::Frame&& f);
 
-// The columns bed_row writes, after the time column; <T> only with_temperature (a run's series.csv has
-// its own temperature columns).
-std::vector<std::string> bed_columns(bool with_temperature);
-// ratio_origin: <F> at the study's origin [N], or nullopt (the ratio is then NaN).
-std::vector<double> bed_row(const analysis::BedMeasures& m, std::optional<double> ratio_origin, bool with_temperature);
+// One row of the bed study: the measures of a frame, and <F> at the study's origin [N] (nullopt: the
+// ratio is NaN).
+struct BedRow {
+  const analysis::BedMeasures* measures;
+  std::optional<double> ratio_origin;
+};
+// The bed study's columns of series.csv and analysis.csv; <T> only with_temperature (a run's series.csv
+// has its own temperature columns).
+ColumnTable<BedRow> bed_columns(bool with_temperature);
 
 nlohmann::json study_json(const analysis::StudyResult& r, double origin);
 

@@ -36,36 +36,63 @@ analysis::CylinderPacking measure_cylinder_bed(const MechanicsSystem& s, const i
                                     spec.gap * d_mean);
 }
 
-std::vector<std::string> series_columns(const coupling::Scene& scene, bool analysis, bool packing) {
+}  // namespace
+
+// series.csv's columns: the mechanics, each wall, the heat side with conduction, the bed study with
+// [output.analysis] and the bed's packing with [output.packing].
+ColumnTable<SeriesSample> series_table(const coupling::Scene& scene, bool analysis, bool packing) {
   const MechanicsSystem& s = scene.mechanics;
-  std::vector<std::string> cols = {"time [s]", "kinetic_energy [J]", "contacts [-]", "wall_contacts [-]",
-                                   "mean_coordination [-]"};
-  for (const auto& w : s.walls.planes) {
-    cols.push_back(w.name + "_normal_force [N]");
-    cols.push_back(w.name + "_offset [m]");
+  ColumnTable<SeriesSample> t;
+  t.add("time", "s", [](const SeriesSample& x) { return x.scene->mechanics.time; });
+  t.add("kinetic_energy", "J", [](const SeriesSample& x) { return x.kinetic_energy; });
+  t.add("contacts", "-", [](const SeriesSample& x) { return static_cast<double>(x.contacts->pairs); });
+  t.add("wall_contacts", "-", [](const SeriesSample& x) { return static_cast<double>(x.contacts->wall_contacts()); });
+  t.add("mean_coordination", "-", [](const SeriesSample& x) { return x.contacts->mean_coordination(); });
+  for (std::size_t w = 0; w < s.walls.planes.size(); ++w) {
+    const std::string& name = s.walls.planes[w].name;
+    t.add(name + "_normal_force", "N", [w](const SeriesSample& x) {
+      const auto& wall = x.scene->mechanics.walls.planes[w];
+      return -dot(wall.force, wall.normal);
+    });
+    t.add(name + "_offset", "m", [w](const SeriesSample& x) {
+      const auto& wall = x.scene->mechanics.walls.planes[w];
+      return dot(wall.point - (*x.wall_start)[w], wall.normal);
+    });
   }
-  for (const auto& w : s.walls.cylinders) cols.push_back(w.name + "_vertical_force [N]");
+  for (std::size_t c = 0; c < s.walls.cylinders.size(); ++c)
+    t.add(s.walls.cylinders[c].name + "_vertical_force", "N",
+          [c](const SeriesSample& x) { return x.scene->mechanics.walls.cylinders[c].force.z; });
   if (scene.thermal) {
-    for (const char* c : {"mean_temperature [K]", "min_temperature [K]", "max_temperature [K]"}) cols.push_back(c);
-    const auto names = coupling::wall_names(s);
-    for (std::size_t w = 0; w < names.size(); ++w) {
+    t.add("mean_temperature", "K", [](const SeriesSample& x) { return x.thermal->mean; });
+    t.add("min_temperature", "K", [](const SeriesSample& x) { return x.thermal->min; });
+    t.add("max_temperature", "K", [](const SeriesSample& x) { return x.thermal->max; });
+    for (std::size_t w = 0; w < s.walls.count(); ++w) {
       if (!scene.thermal->program[w]) continue;
-      cols.push_back(names[w] + "_heat_rate [W]");
-      cols.push_back(names[w] + "_heat [J]");
+      t.add(s.walls.name(w) + "_heat_rate", "W", [w](const SeriesSample& x) { return x.thermal->wall_heat[w]; });
+      t.add(s.walls.name(w) + "_heat", "J", [w](const SeriesSample& x) { return x.scene->thermal->wall_energy[w]; });
     }
-    cols.push_back("energy_balance_residual [J]");
+    t.add("energy_balance_residual", "J", [](const SeriesSample& x) { return x.thermal->energy_residual; });
   }
-  if (analysis)
-    for (const std::string& col : bed_columns(!scene.thermal)) cols.push_back(col);
-  if (packing) cols.insert(cols.end(), {"bed_height [m]", "phi_bed [-]", "phi_core [-]"});
-  return cols;
+  if (analysis) t.append(bed_columns(!scene.thermal), [](const SeriesSample& x) { return x.bed; });
+  if (packing) {
+    t.add("bed_height", "m", [](const SeriesSample& x) { return x.packing->bed_height; });
+    t.add("phi_bed", "-", [](const SeriesSample& x) { return x.packing->phi_bed; });
+    t.add("phi_core", "-", [](const SeriesSample& x) { return x.packing->phi_core; });
+  }
+  return t;
 }
 
-const std::vector<std::string> cycle_columns = {"cycle [-]", "time [s]", "phi [-]", "phi_bed [-]", "bed_height [m]",
-                                                "core_grains [-]", "mean_temperature [K]"};
-
-
-}  // namespace
+ColumnTable<CycleSample> cycle_table() {
+  ColumnTable<CycleSample> t;
+  t.add("cycle", "-", [](const CycleSample& x) { return static_cast<double>(x.cycle); });
+  t.add("time", "s", [](const CycleSample& x) { return x.time; });
+  t.add("phi", "-", [](const CycleSample& x) { return x.packing.phi_core; });
+  t.add("phi_bed", "-", [](const CycleSample& x) { return x.packing.phi_bed; });
+  t.add("bed_height", "m", [](const CycleSample& x) { return x.packing.bed_height; });
+  t.add("core_grains", "-", [](const CycleSample& x) { return x.packing.core_grains; });
+  t.add("mean_temperature", "K", [](const CycleSample& x) { return x.mean_temperature; });
+  return t;
+}
 
 std::string format_seconds(double s) {
   char buf[64];
@@ -79,6 +106,8 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
                          const RunOptions& options, RunIdentity identity, const RecorderState* resumed)
     : c_(c),
       out_(std::move(out)),
+      series_table_(series_table(scene, c.output.analysis.has_value(), c.output.packing.has_value())),
+      cycle_table_(cycle_table()),
       options_(options),
       identity_(std::move(identity)),
       analysis_(c.output.analysis.has_value()),
@@ -96,7 +125,7 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
     // A resumed run keeps what its files held at the checkpoint and drops what came after it.
     state_ = *resumed;
     wall_before_ = resumed->wall_seconds;
-    series_.emplace((out_ / "series.csv").string(), series_columns(scene, analysis_, packing_), resumed->series_rows);
+    series_.emplace((out_ / "series.csv").string(), series_table_.headers(), resumed->series_rows);
     if (packing_ && has_cycles) {
       const io::SeriesTable rows = io::read_series((out_ / "cycles.csv").string());
       for (std::int64_t k = 0; k < resumed->cycle_rows; ++k) {
@@ -104,7 +133,7 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
         cycle_rows_.push_back({{"cycle", static_cast<int>(rows.column("cycle").at(at))}, {"time", rows.column("time").at(at)},
                                {"phi", rows.column("phi").at(at)}, {"phi_bed", rows.column("phi_bed").at(at)}});
       }
-      cycles_.emplace((out_ / "cycles.csv").string(), cycle_columns, resumed->cycle_rows);
+      cycles_.emplace((out_ / "cycles.csv").string(), cycle_table_.headers(), resumed->cycle_rows);
     }
     if (analysis_ && resumed->study_origin) {
       // The study sees again the frames it saw before the checkpoint.
@@ -117,8 +146,8 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
     frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, scene.thermal.has_value(),
                     static_cast<std::size_t>(resumed->frames));
   } else {
-    series_.emplace((out_ / "series.csv").string(), series_columns(scene, analysis_, packing_));
-    if (packing_ && has_cycles) cycles_.emplace((out_ / "cycles.csv").string(), cycle_columns);
+    series_.emplace((out_ / "series.csv").string(), series_table_.headers());
+    if (packing_ && has_cycles) cycles_.emplace((out_ / "cycles.csv").string(), cycle_table_.headers());
     frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, coupling::wall_names(s),
                     scene.thermal.has_value());
   }
@@ -155,10 +184,10 @@ coupling::StageObserver RunRecorder::observer() {
 }
 
 void RunRecorder::write_cycle(const coupling::Scene& sc, int cycle) {
-  const analysis::CylinderPacking p = measure_cylinder_bed(sc.mechanics, *c_.output.packing);
-  const double T = sc.thermal ? sc.thermal->temperature.mean() : NAN;
-  cycles_->write({static_cast<double>(cycle), sc.mechanics.time, p.phi_core, p.phi_bed, p.bed_height, p.core_grains, T});
-  cycle_rows_.push_back({{"cycle", cycle}, {"time", sc.mechanics.time}, {"phi", p.phi_core}, {"phi_bed", p.phi_bed}});
+  const CycleSample x{cycle, sc.mechanics.time, measure_cylinder_bed(sc.mechanics, *c_.output.packing),
+                      sc.thermal ? sc.thermal->temperature.mean() : NAN};
+  cycles_->write(cycle_table_.row(x));
+  cycle_rows_.push_back({{"cycle", cycle}, {"time", x.time}, {"phi", x.packing.phi_core}, {"phi_bed", x.packing.phi_bed}});
 }
 
 void RunRecorder::stage_begin(const coupling::Scene& sc, const io::StageSpec& stage) {
@@ -178,39 +207,32 @@ std::pair<analysis::BedSnapshot, analysis::BedMeasures> RunRecorder::measure(con
 
 void RunRecorder::sample(const coupling::Scene& sc) {
   const MechanicsSystem& m = sc.mechanics;
-  const mechanics::ContactGraph& contacts = mechanics::current_contacts(m);
-  std::vector<double> row = {m.time, mechanics::kinetic_energy(m), static_cast<double>(contacts.pairs),
-                             static_cast<double>(contacts.wall_contacts()), contacts.mean_coordination()};
-  for (std::size_t w = 0; w < m.walls.planes.size(); ++w) {
-    const auto& wall = m.walls.planes[w];
-    row.push_back(-dot(wall.force, wall.normal));
-    row.push_back(dot(wall.point - state_.wall_start[w], wall.normal));
-  }
-  for (const auto& wall : m.walls.cylinders) row.push_back(wall.force.z);
+  SeriesSample x;
+  x.scene = &sc;
+  x.contacts = &mechanics::current_contacts(m);
+  x.wall_start = &state_.wall_start;
+  x.kinetic_energy = mechanics::kinetic_energy(m);
+  coupling::ThermalSample thermal;
   if (sc.thermal) {
-    const coupling::ThermalState& th = *sc.thermal;
-    const coupling::ThermalSample t = coupling::sample_thermal(th);
-    row.insert(row.end(), {t.mean, t.min, t.max});
-    for (std::size_t w = 0; w < th.program.size(); ++w) {
-      if (!th.program[w]) continue;
-      row.push_back(t.wall_heat[w]);
-      row.push_back(th.wall_energy[w]);
-    }
-    row.push_back(t.energy_residual);
+    thermal = coupling::sample_thermal(*sc.thermal);
+    x.thermal = &thermal;
   }
+  analysis::BedMeasures bed;
   if (analysis_) {
-    const analysis::BedMeasures bed = measure(sc, contacts).second;
+    bed = measure(sc, *x.contacts).second;
     if (study_.origin() && m.time >= *study_.origin() && (!state_.series_f0 || m.time == *study_.origin()))
       state_.series_f0 = bed.mean_force;
     state_.last_sample_time = m.time;
     state_.last_sample_force = bed.mean_force;
-    for (double v : bed_row(bed, state_.series_f0, !sc.thermal)) row.push_back(v);
+    x.bed = {&bed, state_.series_f0};
   }
+  analysis::CylinderPacking packing;
   if (packing_) {
-    const analysis::CylinderPacking p = measure_cylinder_bed(m, *c_.output.packing);
-    row.insert(row.end(), {p.bed_height, p.phi_bed, p.phi_core});
+    packing = measure_cylinder_bed(m, *c_.output.packing);
+    x.packing = &packing;
   }
-  series_->write(row);
+  series_table_.row(x, row_);
+  series_->write(row_);
 }
 
 void RunRecorder::frame(const coupling::Scene& sc) {

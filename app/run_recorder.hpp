@@ -13,6 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/bed_study.hpp"
+#include "analysis/cylinder_packing.hpp"
+#include "app/bed_study_output.hpp"
+#include "app/column_table.hpp"
 #include "app/run_command.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
@@ -50,6 +53,28 @@ void checkpoint_fields(Archive& a, Self& st) {
   a.integer_pack("run/counts", 3, st.series_rows, st.frames, st.cycle_rows);
 }
 
+// What one series.csv row reads: the scene and what is measured once per sample (each pointer null when
+// its section is off).
+struct SeriesSample {
+  const coupling::Scene* scene = nullptr;
+  const mechanics::ContactGraph* contacts = nullptr;
+  const std::vector<mechanics::Vec3>* wall_start = nullptr;  // [m] RecorderState::wall_start
+  double kinetic_energy = 0.0;                               // [J]
+  const coupling::ThermalSample* thermal = nullptr;          // effect conduction
+  BedRow bed{nullptr, std::nullopt};                         // [output.analysis]
+  const analysis::CylinderPacking* packing = nullptr;        // [output.packing]
+};
+ColumnTable<SeriesSample> series_table(const coupling::Scene& scene, bool analysis, bool packing);
+
+// One cycles.csv row: the bed at the end of a thermal cycle (cycle 0: before the first).
+struct CycleSample {
+  int cycle = 0;
+  double time = 0.0;  // [s]
+  analysis::CylinderPacking packing;
+  double mean_temperature = 0.0;  // [K]; NaN without conduction
+};
+ColumnTable<CycleSample> cycle_table();
+
 // "42 s", "3.5 min", "2.1 h": the progress lines' and the final line's durations.
 std::string format_seconds(double s);
 
@@ -83,6 +108,9 @@ class RunRecorder {
 
   const io::Case& c_;
   std::filesystem::path out_;
+  ColumnTable<SeriesSample> series_table_;
+  ColumnTable<CycleSample> cycle_table_;
+  std::vector<double> row_;  // the series row being written
   RunOptions options_;
   RunIdentity identity_;
   bool analysis_ = false, packing_ = false, has_heat_stage_ = false;
