@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "analysis/observed_order.hpp"
+#include "app/column_table.hpp"
 
 namespace tpd::app {
 
@@ -29,59 +30,144 @@ std::string cell(const std::optional<double>& x) {
 
 namespace {
 
+// One cell of the study's tables: empty, a number (to `digits` significant digits), a count or a text.
+struct Cell {
+  enum class Kind { empty, number, count, text } kind = Kind::empty;
+  double number = 0.0;
+  int digits = 4;
+  long count = 0;
+  std::string text;
+  bool quoted = false;  // study.csv quotes it (settings, keys and values hold commas)
+
+  static Cell of(const std::optional<double>& x, int digits = 4) {
+    Cell c;
+    if (x) c.kind = Kind::number, c.number = *x, c.digits = digits;
+    return c;
+  }
+  static Cell of(long n) {
+    Cell c;
+    c.kind = Kind::count, c.count = n;
+    return c;
+  }
+  static Cell of(std::string t, bool quoted = false) {
+    Cell c;
+    c.kind = Kind::text, c.text = std::move(t), c.quoted = quoted;
+    return c;
+  }
+  std::string csv() const {
+    std::string s = plain();
+    if (quoted) {
+      s.insert(s.begin(), '"');
+      s.push_back('"');
+    }
+    return s;
+  }
+  std::string plain() const {
+    switch (kind) {
+      case Kind::number: {
+        std::ostringstream s;
+        s << std::setprecision(digits) << number;
+        return s.str();
+      }
+      case Kind::count: return std::to_string(count);
+      case Kind::text: return text;
+      case Kind::empty: break;
+    }
+    return "";
+  }
+  nlohmann::json json() const {
+    switch (kind) {
+      case Kind::number: return number;
+      case Kind::count: return count;
+      case Kind::text: return text;
+      case Kind::empty: break;
+    }
+    return nullptr;
+  }
+};
+
+// The study's columns, each declared once: study.csv's header (name [unit]) and its value, study.md's
+// header (empty: not in study.md) and study.json's key ("facts/..." and "errors/..." inside a run's
+// groups, written when the run has them; empty: not in study.json).
+struct StudyColumn {
+  Column<Row, Cell> column;
+  std::string label;
+  std::string json;
+  bool csv = true;
+};
+
+std::vector<StudyColumn> study_columns() {
+  using R = const Row&;
+  auto fact = [](auto get) {
+    return [get](R r) { return r.facts ? get(*r.facts) : Cell(); };
+  };
+  auto error = [](std::optional<double> RunErrors::*m) {
+    return [m](R r) { return r.errors ? Cell::of((*r.errors).*m) : Cell(); };
+  };
+  return {
+      {{"run", "", [](R r) { return Cell::of(r.variant.key == "reference" ? std::string("reference") : fs::path(r.dir).filename().string()); }}, "", ""},
+      {{"key", "", [](R r) { return Cell::of(r.variant.key, true); }}, "", "key"},
+      {{"value", "", [](R r) { return Cell::of(r.variant.value, true); }}, "", "value"},
+      {{"settings", "", [](R r) { return Cell::of(r.variant.label, true); }}, "settings", "label"},
+      {{"status", "", [](R r) { return Cell::of(r.status); }}, "status", "status"},
+      {{"dir", "", [](R r) { return Cell::of(r.dir); }}, "", "dir", false},
+      {{"wall_time", "s", fact([](const RunFacts& f) { return Cell::of(f.wall_time, 6); })}, "wall [s]", "facts/wall_time"},
+      {{"simulated_time", "s", fact([](const RunFacts& f) { return Cell::of(f.simulated_time, 6); })}, "", "facts/simulated_time", false},
+      {{"temperature_max_error", "K", error(&RunErrors::temperature_max)}, "max dT [K]", "errors/temperature_max"},
+      {{"temperature_rms_error", "K", error(&RunErrors::temperature_rms)}, "RMS dT [K]", "errors/temperature_rms"},
+      {{"mean_temperature_error", "K", error(&RunErrors::mean_temperature)}, "<T> [K]", "errors/mean_temperature"},
+      {{"mean_force_error", "-", error(&RunErrors::mean_force)}, "<F> rel.", "errors/mean_force"},
+      {{"packing_fraction_error", "-", error(&RunErrors::packing_fraction)}, "phi abs.", "errors/packing_fraction"},
+      {{"steady_time_error", "-", error(&RunErrors::steady_time)}, "t_steady rel.", "errors/steady_time"},
+      {{"steady_time", "s", fact([](const RunFacts& f) { return Cell::of(f.steady_time); })}, "t_steady [s]", "facts/steady_time"},
+      {{"macro_steps", "-", fact([](const RunFacts& f) { return Cell::of(f.macro_steps); })}, "macro-steps", "facts/macro_steps"},
+      {{"thermal_steps", "-", fact([](const RunFacts& f) { return Cell::of(f.thermal_steps); })}, "thermal steps", "facts/thermal_steps"},
+      {{"mechanics_steps", "-", fact([](const RunFacts& f) { return Cell::of(f.mechanics_steps); })}, "", "facts/mechanics_steps"},
+      {{"frames_compared", "-", [](R r) { return r.errors ? Cell::of(static_cast<long>(r.errors->frames_compared)) : Cell(); }}, "",
+       "errors/frames_compared"},
+  };
+}
 
 void write_csv(const fs::path& out, const Row& reference, const std::vector<Row>& rows) {
-  const std::string header =
-      "run,key,value,settings,status,wall_time [s],temperature_max_error [K],temperature_rms_error [K],mean_temperature_error [K],"
-      "mean_force_error [-],packing_fraction_error [-],steady_time_error [-],steady_time [s],macro_steps [-],"
-      "thermal_steps [-],mechanics_steps [-],frames_compared [-]";
-  auto csv_quote = [](const std::string& s) { return "\"" + s + "\""; };
+  const std::vector<StudyColumn> columns = study_columns();
   {
     std::ofstream csv(out / "study.csv.tmp");
-    csv << header << "\n";
-    auto line = [&](const std::string& name, const Row& r) {
-      csv << name << "," << csv_quote(r.variant.key) << "," << csv_quote(r.variant.value) << "," << csv_quote(r.variant.label)
-          << "," << r.status << ",";
-      if (r.facts) csv << std::setprecision(6) << r.facts->wall_time;
-      csv << ",";
-      if (r.errors)
-        csv << cell(r.errors->temperature_max) << "," << cell(r.errors->temperature_rms) << "," << cell(r.errors->mean_temperature)
-            << "," << cell(r.errors->mean_force)
-            << "," << cell(r.errors->packing_fraction) << "," << cell(r.errors->steady_time);
-      else
-        csv << ",,,,,";
-      csv << ",";
-      if (r.facts)
-        csv << cell(r.facts->steady_time) << "," << r.facts->macro_steps << "," << r.facts->thermal_steps << ","
-            << r.facts->mechanics_steps;
-      else
-        csv << ",,,";
-      csv << "," << (r.errors ? std::to_string(r.errors->frames_compared) : "") << "\n";
+    auto line = [&](auto text) {
+      bool first = true;
+      for (const StudyColumn& c : columns) {
+        if (!c.csv) continue;
+        csv << (first ? "" : ",") << text(c);
+        first = false;
+      }
+      csv << "\n";
     };
-    line("reference", reference);
-    for (std::size_t i = 0; i < rows.size(); ++i) line(fs::path(rows[i].dir).filename().string(), rows[i]);
+    line([](const StudyColumn& c) { return c.column.header(); });
+    for (const Row* r : [&] {
+           std::vector<const Row*> all = {&reference};
+           for (const Row& x : rows) all.push_back(&x);
+           return all;
+         }())
+      line([&](const StudyColumn& c) { return c.column.value(*r).csv(); });
   }
   fs::rename(out / "study.csv.tmp", out / "study.csv");
 }
 
 void write_markdown(const fs::path& out, const std::string& case_file, const Row& reference, const std::vector<Row>& rows) {
   std::ofstream md(out / "study.md.tmp");
+  const std::vector<StudyColumn> columns = study_columns();
   md << "# Study of " << case_file << "\n\nReference: " << reference.variant.label << " ("
-     << (reference.facts ? number_text(reference.facts->wall_time) + " s" : reference.status) << ")\n\n"
-     << "| settings | status | wall [s] | max dT [K] | RMS dT [K] | <T> [K] | <F> rel. | phi abs. | t_steady rel. | t_steady [s] | macro-steps | thermal steps |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << (reference.facts ? number_text(reference.facts->wall_time) + " s" : reference.status) << ")\n\n|";
+  for (const StudyColumn& c : columns)
+    if (!c.label.empty()) md << " " << c.label << " |";
+  md << "\n|";
+  for (const StudyColumn& c : columns)
+    if (!c.label.empty()) md << "---|";
+  md << "\n";
   for (const Row& r : rows) {
-    md << "| " << r.variant.label << " | " << r.status << " | " << (r.facts ? number_text(r.facts->wall_time) : "") << " | ";
-    if (r.errors)
-      md << cell(r.errors->temperature_max) << " | " << cell(r.errors->temperature_rms) << " | "
-         << cell(r.errors->mean_temperature) << " | " << cell(r.errors->mean_force)
-         << " | " << cell(r.errors->packing_fraction) << " | " << cell(r.errors->steady_time) << " | ";
-    else
-      md << " | | | | | | ";
-    if (r.facts)
-      md << cell(r.facts->steady_time) << " | " << r.facts->macro_steps << " | " << r.facts->thermal_steps << " |\n";
-    else
-      md << " | | |\n";
+    md << "|";
+    for (const StudyColumn& c : columns)
+      if (!c.label.empty()) md << " " << c.column.value(r).plain() << " |";
+    md << "\n";
   }
   // Observed orders: for each swept numeric key, the log-log slope of the error against the value
   // between neighbouring values (error ~ value^p).
@@ -131,19 +217,18 @@ void write_markdown(const fs::path& out, const std::string& case_file, const Row
 void write_json(const fs::path& out, const std::string& case_file, const Row& reference, const std::vector<Row>& rows) {
   nlohmann::json js;
   js["case_file"] = case_file;
-  auto row_json = [](const Row& r) {
-    nlohmann::json j{{"settings", r.variant.settings}, {"label", r.variant.label}, {"key", r.variant.key},
-                     {"value", r.variant.value}, {"status", r.status}, {"dir", r.dir}};
-    if (r.facts)
-      j["facts"] = {{"wall_time", r.facts->wall_time}, {"simulated_time", r.facts->simulated_time},
-                    {"steady_time", r.facts->steady_time ? nlohmann::json(*r.facts->steady_time) : nlohmann::json()},
-                    {"macro_steps", r.facts->macro_steps}, {"thermal_steps", r.facts->thermal_steps},
-                    {"mechanics_steps", r.facts->mechanics_steps}};
-    if (r.errors) {
-      auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); };
-      j["errors"] = {{"frames_compared", r.errors->frames_compared}, {"temperature_max", opt(r.errors->temperature_max)},
-                     {"temperature_rms", opt(r.errors->temperature_rms)}, {"mean_temperature", opt(r.errors->mean_temperature)}, {"mean_force", opt(r.errors->mean_force)},
-                     {"packing_fraction", opt(r.errors->packing_fraction)}, {"steady_time", opt(r.errors->steady_time)}};
+  const std::vector<StudyColumn> columns = study_columns();
+  auto row_json = [&](const Row& r) {
+    nlohmann::json j{{"settings", r.variant.settings}};
+    for (const StudyColumn& c : columns) {
+      if (c.json.empty()) continue;
+      const std::size_t slash = c.json.find('/');
+      if (slash == std::string::npos) {
+        j[c.json] = c.column.value(r).json();
+        continue;
+      }
+      const std::string group = c.json.substr(0, slash);
+      if ((group == "facts" && r.facts) || (group == "errors" && r.errors)) j[group][c.json.substr(slash + 1)] = c.column.value(r).json();
     }
     return j;
   };
