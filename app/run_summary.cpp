@@ -28,6 +28,89 @@ void write_json_atomically(const std::filesystem::path& path, const nlohmann::js
   std::filesystem::rename(tmp, path);
 }
 
+namespace {
+
+// The schedule the run executed (coupling/schedule.hpp), by name.
+nlohmann::json schedule_json(const coupling::Schedule& schedule) {
+  // The schedule the run executed (coupling/schedule.hpp), by name.
+  std::vector<std::string> mechanics_step, heat_stage;
+  for (coupling::MechanicsOp op : schedule.mechanics_step) mechanics_step.push_back(coupling::name_of(op, schedule.force_model));
+  for (coupling::MacroOp op : schedule.macro_step) heat_stage.push_back(coupling::name_of(op, schedule.response));
+  return {{"mechanics_step", mechanics_step}, {"heat", coupling::name_of(schedule.heat)}, {"heat_stage", heat_stage}};
+}
+
+nlohmann::json walls_json(const mechanics::MechanicsSystem& s) {
+  nlohmann::json walls = nlohmann::json::object();
+  for (const auto& w : s.walls.planes)
+    walls[w.name] = {{"force", vec_json(w.force)}, {"normal_force", -dot(w.force, w.normal)}, {"point", vec_json(w.point)}};
+  for (const auto& w : s.walls.cylinders) walls[w.name] = {{"force", vec_json(w.force)}};
+  return walls;
+}
+
+nlohmann::json stages_json(const std::vector<coupling::StageResult>& results) {
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& r : results)
+    stages.push_back({{"name", r.name}, {"type", coupling::name_of(r.type)}, {"ended_by", coupling::name_of(r.ended_by)}, {"start_time", r.start_time},
+                      {"end_time", r.end_time}, {"steps", r.steps}, {"kinetic_energy", r.kinetic_energy}});
+  return stages;
+}
+
+// The operator split's settings and what it did (effect expansion).
+nlohmann::json split_json(const coupling::ExpansionState& expansion) {
+  const coupling::SplitStats& st = expansion.stats;
+  const io::CouplingSpec& cp = expansion.spec;
+  return {{"splitting", model::name_of(cp.splitting)},
+                   {"mechanics", model::name_of(cp.mechanics)},
+                   {"adaptive", cp.adaptive},
+                   {"cvode_after_rebuild", cp.reinit_after_rebuild ? "reinit" : "carry_on"},
+                   {"force_criterion", mechanics::name_of(cp.force_criterion)},
+                   {"relaxation", {{"method", mechanics::name_of(cp.relaxation)},
+                                   {"density_scaling", cp.relaxation != mechanics::RelaxMethod::damped && cp.density_scaling},
+                                   {"relaxations", st.relaxations},
+                                   {"substeps", st.substeps},
+                                   {"newton_steps", st.iterations},
+                                   {"linear_solves", st.linear_solves},
+                                   {"finished_by_fire", st.fire_finishes},
+                                   {"max_unbalanced", st.max_unbalanced},
+                                   {"unconverged", st.unconverged}}},
+                   {"macro_steps", st.macro_steps},
+                   {"mechanics_substeps", st.substeps},
+                   {"mean_substeps_per_macro_step", st.macro_steps ? double(st.substeps) / st.macro_steps : 0.0},
+                   {"max_substeps_per_macro_step", st.max_substeps},
+                   {"unconverged_relaxations", st.unconverged},
+                   {"max_unbalanced_force_ratio", st.max_unbalanced},
+                   {"macro_step_min", st.min_step},
+                   {"macro_step_max", st.max_step},
+                   {"thermal_steps", st.thermal_steps}};
+}
+
+// The heat side at the end (effect conduction): temperatures, walls, the energy balance, the solver.
+nlohmann::json thermal_json(coupling::ThermalState& th, const mechanics::MechanicsSystem& s) {
+  th.follow(s, s.time);
+  const coupling::ThermalSample t = coupling::sample_thermal(th);
+  const thermal::IntegratorStats st = th.total_stats();
+  nlohmann::json heat = nlohmann::json::object();
+  const auto names = coupling::wall_names(s);
+  for (std::size_t w = 0; w < names.size(); ++w)
+    if (th.program[w])
+      heat[names[w]] = {{"temperature", th.wall_temperatures(s.time)[w]}, {"heat_rate", t.wall_heat[w]},
+                        {"heat", th.wall_energy[w]}};
+  return {{"integrator", th.integrator->describe()},
+                  {"temperature", {{"mean", t.mean}, {"min", t.min}, {"max", t.max}}},
+                  {"walls", heat},
+                  {"energy_balance_residual", t.energy_residual},
+                  {"steady_state_time", th.steady_time ? nlohmann::json(*th.steady_time) : nlohmann::json(nullptr)},
+                  {"solver", {{"steps", st.steps}, {"rhs_evaluations", st.rhs_evaluations},
+                              {"linear_setups", st.linear_setups}, {"linear_iterations", st.linear_iterations},
+                              {"error_test_failures", st.error_test_failures},
+                              {"nonlinear_failures", st.nonlinear_failures}, {"restarts", st.restarts},
+                              {"failed_carry_ons", st.failed_carry_ons}}},
+                  // The heat operator's updates since the process started (thermal/heat_operator.hpp).
+                  {"operator", {{"pattern_rebuilds", th.op.pattern_rebuilds()}, {"value_updates", th.op.value_updates()}}}};
+}
+
+}  // namespace
+
 nlohmann::json run_summary(const io::Case& c, coupling::Scene& scene, const std::vector<coupling::StageResult>& results,
                            double wall_seconds, bool interrupted, bool resumed) {
   mechanics::MechanicsSystem& s = scene.mechanics;
@@ -55,73 +138,11 @@ nlohmann::json run_summary(const io::Case& c, coupling::Scene& scene, const std:
   j["status"] = interrupted ? "interrupted" : "done";
   j["interrupted"] = interrupted;
   j["resumed"] = resumed;
-  nlohmann::json walls = nlohmann::json::object();
-  for (const auto& w : s.walls.planes)
-    walls[w.name] = {{"force", vec_json(w.force)}, {"normal_force", -dot(w.force, w.normal)}, {"point", vec_json(w.point)}};
-  for (const auto& w : s.walls.cylinders) walls[w.name] = {{"force", vec_json(w.force)}};
-  j["walls"] = walls;
-  nlohmann::json stages = nlohmann::json::array();
-  for (const auto& r : results)
-    stages.push_back({{"name", r.name}, {"type", coupling::name_of(r.type)}, {"ended_by", coupling::name_of(r.ended_by)}, {"start_time", r.start_time},
-                      {"end_time", r.end_time}, {"steps", r.steps}, {"kinetic_energy", r.kinetic_energy}});
-  j["stages"] = stages;
-  // The schedule the run executed (coupling/schedule.hpp), by name.
-  const coupling::Schedule& schedule = scene.schedule;
-  std::vector<std::string> mechanics_step, heat_stage;
-  for (coupling::MechanicsOp op : schedule.mechanics_step) mechanics_step.push_back(coupling::name_of(op, schedule.force_model));
-  for (coupling::MacroOp op : schedule.macro_step) heat_stage.push_back(coupling::name_of(op, schedule.response));
-  j["schedule"] = {{"mechanics_step", mechanics_step}, {"heat", coupling::name_of(schedule.heat)}, {"heat_stage", heat_stage}};
-  if (scene.expansion) {
-    const coupling::SplitStats& st = scene.expansion->stats;
-    const io::CouplingSpec& cp = scene.expansion->spec;
-    j["coupling"] = {{"splitting", model::name_of(cp.splitting)},
-                     {"mechanics", model::name_of(cp.mechanics)},
-                     {"adaptive", cp.adaptive},
-                     {"cvode_after_rebuild", cp.reinit_after_rebuild ? "reinit" : "carry_on"},
-                     {"force_criterion", mechanics::name_of(cp.force_criterion)},
-                     {"relaxation", {{"method", mechanics::name_of(cp.relaxation)},
-                                     {"density_scaling", cp.relaxation != mechanics::RelaxMethod::damped && cp.density_scaling},
-                                     {"relaxations", st.relaxations},
-                                     {"substeps", st.substeps},
-                                     {"newton_steps", st.iterations},
-                                     {"linear_solves", st.linear_solves},
-                                     {"finished_by_fire", st.fire_finishes},
-                                     {"max_unbalanced", st.max_unbalanced},
-                                     {"unconverged", st.unconverged}}},
-                     {"macro_steps", st.macro_steps},
-                     {"mechanics_substeps", st.substeps},
-                     {"mean_substeps_per_macro_step", st.macro_steps ? double(st.substeps) / st.macro_steps : 0.0},
-                     {"max_substeps_per_macro_step", st.max_substeps},
-                     {"unconverged_relaxations", st.unconverged},
-                     {"max_unbalanced_force_ratio", st.max_unbalanced},
-                     {"macro_step_min", st.min_step},
-                     {"macro_step_max", st.max_step},
-                     {"thermal_steps", st.thermal_steps}};
-  }
-  if (scene.thermal) {
-    coupling::ThermalState& th = *scene.thermal;
-    th.follow(s, s.time);
-    const coupling::ThermalSample t = coupling::sample_thermal(th);
-    const thermal::IntegratorStats st = th.total_stats();
-    nlohmann::json heat = nlohmann::json::object();
-    const auto names = coupling::wall_names(s);
-    for (std::size_t w = 0; w < names.size(); ++w)
-      if (th.program[w])
-        heat[names[w]] = {{"temperature", th.wall_temperatures(s.time)[w]}, {"heat_rate", t.wall_heat[w]},
-                          {"heat", th.wall_energy[w]}};
-    j["thermal"] = {{"integrator", th.integrator->describe()},
-                    {"temperature", {{"mean", t.mean}, {"min", t.min}, {"max", t.max}}},
-                    {"walls", heat},
-                    {"energy_balance_residual", t.energy_residual},
-                    {"steady_state_time", th.steady_time ? nlohmann::json(*th.steady_time) : nlohmann::json(nullptr)},
-                    {"solver", {{"steps", st.steps}, {"rhs_evaluations", st.rhs_evaluations},
-                                {"linear_setups", st.linear_setups}, {"linear_iterations", st.linear_iterations},
-                                {"error_test_failures", st.error_test_failures},
-                                {"nonlinear_failures", st.nonlinear_failures}, {"restarts", st.restarts},
-                                {"failed_carry_ons", st.failed_carry_ons}}},
-                    // The heat operator's updates since the process started (thermal/heat_operator.hpp).
-                    {"operator", {{"pattern_rebuilds", th.op.pattern_rebuilds()}, {"value_updates", th.op.value_updates()}}}};
-  }
+  j["walls"] = walls_json(s);
+  j["stages"] = stages_json(results);
+  j["schedule"] = schedule_json(scene.schedule);
+  if (scene.expansion) j["coupling"] = split_json(*scene.expansion);
+  if (scene.thermal) j["thermal"] = thermal_json(*scene.thermal, s);
   return j;
 }
 

@@ -136,135 +136,157 @@ std::vector<std::string> default_reference(const std::string& case_file, const s
   return out;
 }
 
-int run_study(const StudyOptions& options) {
-  Row reference;
-  std::vector<Row> rows;
+namespace {
+
+// A study laid out before anything runs: its folder, the case text, the reference and the runs.
+struct StudyPlan {
   fs::path out;
   std::string case_text;
-  try {
-    if (options.vary.empty()) throw io::CaseError("tpd study: give at least one --vary KEY=V1,V2,...");
-    std::vector<Knob> knobs;
-    for (const std::string& v : options.vary) knobs.push_back(parse_knob(v));
-    for (const std::string& r : options.reference)
-      if (r.find('=') == std::string::npos || r.front() == '=') throw io::CaseError("--reference " + r + ": expected KEY=VALUE");
-    case_text = io::read_case_text(options.case_file);
-    const io::Case c = io::load_case(options.case_file, options.overrides);
-    out = options.out_dir.empty() ? fs::path("runs") / (c.name + "_study") : fs::path(options.out_dir);
+  Row reference;
+  std::vector<Row> rows;
+};
 
-    // The reference: the defaults, then every --reference on top.
-    std::vector<std::string> ref_settings = default_reference(options.case_file, options.overrides, options.vary);
-    for (const std::string& r : options.reference) {
-      const auto same = std::find_if(ref_settings.begin(), ref_settings.end(), [&](const std::string& s) { return key_of(s) == key_of(r); });
-      if (same != ref_settings.end()) *same = r;
-      else ref_settings.push_back(r);
-    }
-    std::string ref_label;
-    for (const std::string& s : ref_settings) ref_label += (ref_label.empty() ? "" : ", ") + s;
-    reference.variant = {ref_label, ref_settings, "reference", ""};
-    reference.dir = (out / "reference").string();
-    for (const Variant& v : variants(knobs, options.grid)) {
-      Row r;
-      r.variant = v;
-      r.dir = (out / ("run_" + std::string(rows.size() < 9 ? "0" : "") + std::to_string(rows.size() + 1))).string();
-      rows.push_back(r);
-    }
-    // Every setting is checked before anything runs.
-    auto all_overrides = [&](const Variant& v) {
-      std::vector<std::string> o = options.overrides;
-      o.insert(o.end(), v.settings.begin(), v.settings.end());
-      return o;
-    };
-    // The user's values first, so that an error names a value the user gave (the reference's are derived).
-    for (const Row& r : rows) io::load_case(options.case_file, all_overrides(r.variant));
-    io::load_case(options.case_file, all_overrides(reference.variant));
-    if (fs::exists(out) && !fs::is_directory(out)) throw io::CaseError("--out " + out.string() + ": a file, not a folder");
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw io::CaseError("--out " + out.string() + ": cannot create the folder (" + ec.message() + ")");
+std::vector<std::string> all_overrides(const StudyOptions& options, const Variant& v) {
+  std::vector<std::string> o = options.overrides;
+  o.insert(o.end(), v.settings.begin(), v.settings.end());
+  return o;
+}
 
-    std::size_t done = 0;
-    const std::size_t total = rows.size() + 1;
-    auto run_one = [&](Row& r) -> int {
-      ++done;
-      const std::vector<std::string> o = all_overrides(r.variant);
-      const nlohmann::json id = identity(case_text, o);
-      std::cerr << "study: [" << done << "/" << total << "] " << (r.variant.label.empty() ? "as in the case" : r.variant.label)
-                << std::flush;
-      if (reusable(r.dir, id)) {
-        r.status = "reused";
-        r.facts = read_run_facts(r.dir);
-        std::cerr << ": reused (" << number_text(r.facts->wall_time) << " s)\n";
-        return 0;
-      }
-      std::cerr << "\n";
-      RunOptions ro;
-      ro.case_file = options.case_file;
-      ro.out_dir = r.dir;
-      ro.overrides = o;
-      ro.force = true;
-      ro.quiet = options.quiet;
-      fs::remove(fs::path(r.dir) / "study_run.json");
-      const int code = run_case(ro);
-      if (code == 130) {
-        r.status = "interrupted";
-        return code;
-      }
-      if (code != 0) {
-        r.status = "failed (exit " + std::to_string(code) + ")";
-        return code;
-      }
-      std::ofstream(fs::path(r.dir) / "study_run.json") << id.dump() << "\n";
-      r.status = "ok";
-      r.facts = read_run_facts(r.dir);
-      std::cerr << "study:   " << number_text(r.facts->wall_time) << " s wall\n";
-      return 0;
-    };
+// Reads the options and checks every setting of every run; throws CaseError.
+StudyPlan plan_study(const StudyOptions& options) {
+  StudyPlan plan;
+  if (options.vary.empty()) throw io::CaseError("tpd study: give at least one --vary KEY=V1,V2,...");
+  std::vector<Knob> knobs;
+  for (const std::string& v : options.vary) knobs.push_back(parse_knob(v));
+  for (const std::string& r : options.reference)
+    if (r.find('=') == std::string::npos || r.front() == '=') throw io::CaseError("--reference " + r + ": expected KEY=VALUE");
+  plan.case_text = io::read_case_text(options.case_file);
+  const io::Case c = io::load_case(options.case_file, options.overrides);
+  const fs::path out = plan.out = options.out_dir.empty() ? fs::path("runs") / (c.name + "_study") : fs::path(options.out_dir);
 
-    int code = run_one(reference);
+  // The reference: the defaults, then every --reference on top.
+  std::vector<std::string> ref_settings = default_reference(options.case_file, options.overrides, options.vary);
+  for (const std::string& r : options.reference) {
+    const auto same = std::find_if(ref_settings.begin(), ref_settings.end(), [&](const std::string& s) { return key_of(s) == key_of(r); });
+    if (same != ref_settings.end()) *same = r;
+    else ref_settings.push_back(r);
+  }
+  std::string ref_label;
+  for (const std::string& s : ref_settings) ref_label += (ref_label.empty() ? "" : ", ") + s;
+  plan.reference.variant = {ref_label, ref_settings, "reference", ""};
+  plan.reference.dir = (out / "reference").string();
+  for (const Variant& v : variants(knobs, options.grid)) {
+    Row r;
+    r.variant = v;
+    const std::size_t n = plan.rows.size() + 1;
+    r.dir = (out / ("run_" + std::string(n < 10 ? "0" : "") + std::to_string(n))).string();
+    plan.rows.push_back(r);
+  }
+  // Every setting is checked before anything runs; the user's values first, so that an error names a
+  // value the user gave (the reference's are derived).
+  for (const Row& r : plan.rows) io::load_case(options.case_file, all_overrides(options, r.variant));
+  io::load_case(options.case_file, all_overrides(options, plan.reference.variant));
+  if (fs::exists(out) && !fs::is_directory(out)) throw io::CaseError("--out " + out.string() + ": a file, not a folder");
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw io::CaseError("--out " + out.string() + ": cannot create the folder (" + ec.message() + ")");
+  return plan;
+}
+
+// One run of the study, or its earlier output when that was made from the same case and settings.
+// Returns run_case's exit code (0 when reused).
+int run_one(const StudyOptions& options, const StudyPlan& plan, Row& r, std::size_t done, std::size_t total) {
+  const std::vector<std::string> o = all_overrides(options, r.variant);
+  const nlohmann::json id = identity(plan.case_text, o);
+  std::cerr << "study: [" << done << "/" << total << "] " << (r.variant.label.empty() ? "as in the case" : r.variant.label)
+            << std::flush;
+  if (reusable(r.dir, id)) {
+    r.status = "reused";
+    r.facts = read_run_facts(r.dir);
+    std::cerr << ": reused (" << number_text(r.facts->wall_time) << " s)\n";
+    return 0;
+  }
+  std::cerr << "\n";
+  RunOptions ro;
+  ro.case_file = options.case_file;
+  ro.out_dir = r.dir;
+  ro.overrides = o;
+  ro.force = true;
+  ro.quiet = options.quiet;
+  fs::remove(fs::path(r.dir) / "study_run.json");
+  const int code = run_case(ro);
+  if (code != 0) {
+    r.status = code == 130 ? "interrupted" : "failed (exit " + std::to_string(code) + ")";
+    return code;
+  }
+  std::ofstream(fs::path(r.dir) / "study_run.json") << id.dump() << "\n";
+  r.status = "ok";
+  r.facts = read_run_facts(r.dir);
+  std::cerr << "study:   " << number_text(r.facts->wall_time) << " s wall\n";
+  return 0;
+}
+
+// study.png by scripts/plot_study.py; a missing matplotlib leaves the tables and says how to draw it.
+void draw_plot(const fs::path& out) {
+  const std::string script = std::string(TPD_SCRIPTS_DIR) + "/plot_study.py";
+  // Debian's python3 (python3-matplotlib, scripts/setup.sh) before whatever python3 the PATH finds first.
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string command =
+      python + " '" + script + "' '" + (out / "study.csv").string() + "' '" + (out / "study.png").string() + "'";
+  if (std::system(command.c_str()) != 0)
+    std::cerr << "tpd study: could not draw study.png (python3 with matplotlib needed); the tables are written. "
+              << "Draw it with: " << command << "\n";
+}
+
+// The reference, then every run against it; the tables, the plot.
+int run_planned(const StudyOptions& options, StudyPlan& plan) {
+  Row& reference = plan.reference;
+  const std::size_t total = plan.rows.size() + 1;
+  int code = run_one(options, plan, reference, 1, total);
+  if (code != 0) {
+    std::cerr << "tpd study: the reference run " << reference.status << "; nothing to compare with\n";
+    write_tables(plan.out, options.case_file, reference, plan.rows);
+    return code == 130 ? 130 : 1;
+  }
+  bool failures = false;
+  std::size_t done = 1;
+  for (Row& r : plan.rows) {
+    code = run_one(options, plan, r, ++done, total);
+    if (code == 130) break;
     if (code != 0) {
-      std::cerr << "tpd study: the reference run " << reference.status << "; nothing to compare with\n";
-      write_tables(out, options.case_file, reference, rows);
-      return code == 130 ? 130 : 1;
+      failures = true;
+      continue;
     }
-    bool failures = false;
-    for (Row& r : rows) {
-      code = run_one(r);
-      if (code == 130) break;
-      if (code != 0) {
-        failures = true;
-        continue;
-      }
-      try {
-        r.errors = compare_runs(r.dir, reference.dir);
-      } catch (const io::CaseError& e) {
-        r.status = std::string("not comparable: ") + e.what();
-        failures = true;
-        continue;
-      }
-      std::cerr << "study:   max |T - T_ref| " << cell(r.errors->temperature_max) << " K, <T> "
-                << cell(r.errors->mean_temperature) << " K, <F> " << cell(r.errors->mean_force)
-                << ", phi " << cell(r.errors->packing_fraction) << "\n";
+    try {
+      r.errors = compare_runs(r.dir, reference.dir);
+    } catch (const io::CaseError& e) {
+      r.status = std::string("not comparable: ") + e.what();
+      failures = true;
+      continue;
     }
-    write_tables(out, options.case_file, reference, rows);
-    if (code == 130) {
-      std::cerr << "tpd study: interrupted; " << out.string() << "/study.csv holds the runs that finished\n";
-      return 130;
-    }
-    if (options.plot) {
-      const std::string script = std::string(TPD_SCRIPTS_DIR) + "/plot_study.py";
-      // Debian's python3 (python3-matplotlib, scripts/setup.sh) before whatever python3 the PATH finds first.
-      const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-      const std::string command = python + " '" + script + "' '" + (out / "study.csv").string() + "' '" +
-                                  (out / "study.png").string() + "'";
-      if (std::system(command.c_str()) != 0)
-        std::cerr << "tpd study: could not draw study.png (python3 with matplotlib needed); the tables are written. "
-                  << "Draw it with: " << command << "\n";
-    }
-    std::cout << "study: " << rows.size() << " runs against the reference (" << ref_label << ")\n"
-              << "tables: " << (out / "study.md").string() << ", " << (out / "study.csv").string() << "\n";
-    std::ifstream md(out / "study.md");
-    std::cout << md.rdbuf();
-    return failures ? 1 : 0;
+    std::cerr << "study:   max |T - T_ref| " << cell(r.errors->temperature_max) << " K, <T> "
+              << cell(r.errors->mean_temperature) << " K, <F> " << cell(r.errors->mean_force) << ", phi "
+              << cell(r.errors->packing_fraction) << "\n";
+  }
+  write_tables(plan.out, options.case_file, reference, plan.rows);
+  if (code == 130) {
+    std::cerr << "tpd study: interrupted; " << plan.out.string() << "/study.csv holds the runs that finished\n";
+    return 130;
+  }
+  if (options.plot) draw_plot(plan.out);
+  std::cout << "study: " << plan.rows.size() << " runs against the reference (" << reference.variant.label << ")\n"
+            << "tables: " << (plan.out / "study.md").string() << ", " << (plan.out / "study.csv").string() << "\n";
+  std::ifstream md(plan.out / "study.md");
+  std::cout << md.rdbuf();
+  return failures ? 1 : 0;
+}
+
+}  // namespace
+
+int run_study(const StudyOptions& options) {
+  try {
+    StudyPlan plan = plan_study(options);
+    return run_planned(options, plan);
   } catch (const io::CaseError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
