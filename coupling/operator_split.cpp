@@ -101,6 +101,49 @@ void macro_step(Scene& scene, double t, double h, Eigen::VectorXd& predicted, st
   }
 }
 
+// How often a heat stage tests for the steady state; a stage that runs for a set time needs no tests.
+double check_interval(const io::StageSpec& stage, const io::Case& c) {
+  return stage.check_interval > 0.0 ? stage.check_interval
+         : !stage.until_steady        ? 0.0
+         : c.output.series_interval > 0.0 ? c.output.series_interval
+                                          : stage.duration / 1000.0;
+}
+
+// [s] the next time after t where something happens: the stage's end, a sample, a frame, a check, or a
+// step of a wall's temperature program (step_time: the next of these, infinite when none).
+double next_event(const ThermalState& th, const io::Case& c, double t, double end, double check, double& step_time) {
+  const double event = std::min({end, next_multiple(t, c.output.series_interval), next_multiple(t, c.output.frame_interval),
+                                 next_multiple(t, check)});
+  step_time = std::numeric_limits<double>::infinity();
+  for (const auto& p : th.program)
+    if (p)
+      for (const auto& st : p->steps)
+        if (st.first > t) step_time = std::min(step_time, st.first);
+  return std::min(event, step_time);
+}
+
+void count_macro_step(SplitStats& st, double h) {
+  ++st.macro_steps;
+  st.min_step = st.macro_steps == 1 ? h : std::min(st.min_step, h);
+  st.max_step = std::max(st.max_step, h);
+}
+
+// The adaptive controller: the next macro-step from the largest temperature change of this one [K].
+// Only a step that ran its full length says how long the next may be.
+void adapt_macro_step(const io::CouplingSpec& cp, double change, double h, double& dt_macro) {
+  const double factor = change > 0.0 ? std::clamp(0.9 * cp.target_change / change, 0.5, 2.0) : 2.0;
+  if (h >= dt_macro * (1.0 - 1e-12) || factor < 1.0) dt_macro = std::clamp(h * factor, cp.min_step, cp.max_step);
+}
+
+// The steady-state test: heat in and out balance within the tolerance of the largest flow seen (peak).
+bool reached_steady(const ThermalState& th, std::vector<double>& q, double& peak, double tolerance) {
+  th.op.wall_heat(th.temperature.data(), q.data());
+  double in = 0.0, out = 0.0;
+  for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
+  peak = std::max({peak, in, out});
+  return is_steady(in, out, peak, tolerance);
+}
+
 }  // namespace
 
 bool relax_before_heat_stage(Scene& scene) {
@@ -117,13 +160,8 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   const io::CouplingSpec cp = split ? scene.expansion->spec : io::CouplingSpec{};
   th.follow(s, s.time);
   th.integrator->changed(thermal::Change::state);
-  const thermal::HeatOperator& op = th.op;
   const double end = r.start_time + stage.duration;
-  // How often the steady state is tested; a stage that runs for a set time needs no tests.
-  const double check = stage.check_interval > 0.0 ? stage.check_interval
-                       : !stage.until_steady        ? 0.0
-                       : c.output.series_interval > 0.0 ? c.output.series_interval
-                                                        : stage.duration / 1000.0;
+  const double check = check_interval(stage, c);
   r.ended_by = stage.until_steady ? StageEnd::time_limit : StageEnd::duration;
   // Without expansion the packing is frozen: one integration from event to event, no macro-steps.
   if (!cursor.mid_stage) {
@@ -144,19 +182,13 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     if (split) scene.expansion->stats.thermal_steps += now - counted;
     counted = now;
   };
-  std::vector<double> q(op.walls());
+  std::vector<double> q(th.op.walls());
   Eigen::VectorXd before, predicted;
   std::vector<double> scratch;
   while (s.time < end * (1.0 - 1e-15)) {
     const double t = s.time;
-    double event = std::min({end, next_multiple(t, c.output.series_interval), next_multiple(t, c.output.frame_interval),
-                             next_multiple(t, check)});
-    double step_time = std::numeric_limits<double>::infinity();
-    for (const auto& p : th.program)
-      if (p)
-        for (const auto& st : p->steps)
-          if (st.first > t) step_time = std::min(step_time, st.first);
-    event = std::min(event, step_time);
+    double step_time = 0.0;
+    const double event = next_event(th, c, t, end, check, step_time);
     const double h = std::min(dt_macro, event - t);
     before = th.temperature;
     macro_step(scene, t, h, predicted, scratch);
@@ -167,33 +199,18 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       r.ended_by = StageEnd::interrupted;
       break;
     }
-    if (split) {
-      SplitStats& st = scene.expansion->stats;
-      ++st.macro_steps;
-      st.min_step = st.macro_steps == 1 ? h : std::min(st.min_step, h);
-      st.max_step = std::max(st.max_step, h);
-    }
+    if (split) count_macro_step(scene.expansion->stats, h);
     if (s.time == step_time) th.follow(s, s.time);
-    if (split && cp.adaptive) {
-      const double change = (th.temperature - before).cwiseAbs().maxCoeff();  // [K]
-      const double factor = change > 0.0 ? std::clamp(0.9 * cp.target_change / change, 0.5, 2.0) : 2.0;
-      // Only a step that ran its full length says how long the next may be.
-      if (h >= dt_macro * (1.0 - 1e-12) || factor < 1.0) dt_macro = std::clamp(h * factor, cp.min_step, cp.max_step);
-    }
+    if (split && cp.adaptive) adapt_macro_step(cp, (th.temperature - before).cwiseAbs().maxCoeff(), h, dt_macro);
     if (on_grid(s.time, c.output.series_interval) && observer.sample) observer.sample(scene);
     if (on_grid(s.time, c.output.frame_interval) && observer.frame) observer.frame(scene);
     if (on_grid(s.time, check) || s.time >= end) {
       if (observer.progress) observer.progress(scene, stage, r.start_time);
-      if (stage.until_steady && s.time - r.start_time >= stage.min_duration) {
-        op.wall_heat(th.temperature.data(), q.data());
-        double in = 0.0, out = 0.0;
-        for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
-        peak = std::max({peak, in, out});
-        if (is_steady(in, out, peak, stage.steady_tolerance)) {
-          r.ended_by = StageEnd::steady_state;
-          th.steady_time = s.time;
-          break;
-        }
+      if (stage.until_steady && s.time - r.start_time >= stage.min_duration &&
+          reached_steady(th, q, peak, stage.steady_tolerance)) {
+        r.ended_by = StageEnd::steady_state;
+        th.steady_time = s.time;
+        break;
       }
       if (s.time >= end * (1.0 - 1e-15)) break;
       // A restart point: the integrator starts afresh from the state here in every run, so that a run

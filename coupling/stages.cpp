@@ -129,6 +129,33 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
   r.steps = done;
 }
 
+// A stage's start: its wall changes, the relaxation of a heat stage with quasi-static expansion, the
+// first sample and frame of the run (again after a relaxation: if an earlier stage has already recorded
+// this instant, the relaxed state is recorded again at the same time), the stage's wall temperatures.
+// False when a stop came inside the first relaxation: then nothing of the stage is recorded, and a
+// resumed run starts the stage again from the last checkpoint (the end of the stage before).
+bool begin_stage(Scene& scene, const io::StageSpec& stage, const StageObserver& observer, StageCursor& cursor,
+                 bool& first) {
+  MechanicsSystem& s = scene.mechanics;
+  if (observer.stage_starting) observer.stage_starting(scene, stage);
+  cursor.start_time = s.time;
+  apply_wall_changes(s, stage.wall_changes);
+  const bool relaxed = stage.type == io::StageSpec::Type::heat && relax_before_heat_stage(scene);
+  if (relaxed && stop_requested()) return false;
+  if (observer.stage_begin) observer.stage_begin(scene, stage);
+  if (first || relaxed) {
+    if (!s.forces_valid) advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state
+    observer.sample(scene);
+    observer.frame(scene);
+    first = false;
+  }
+  if (stage.type == io::StageSpec::Type::heat)
+    for (const auto& [wall, temperature] : stage.wall_temperatures)
+      for (std::size_t w = 0; w < s.walls.count(); ++w)
+        if (s.walls.name(w) == wall) scene.thermal->override_temperature[w] = temperature;
+  return true;
+}
+
 }  // namespace
 
 std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const StageObserver& given,
@@ -173,35 +200,12 @@ std::vector<StageResult> run_stages(Scene& scene, const io::Case& c, const Stage
     StageResult r;
     r.name = stage.name;
     r.type = stage.type;
-    if (!cursor.mid_stage) {
-      if (observer.stage_starting) observer.stage_starting(scene, stage);
-      cursor.start_time = s.time;
-      apply_wall_changes(s, stage.wall_changes);
-      // A heat stage with quasi-static expansion starts from a relaxed packing; if an earlier stage has
-      // already recorded this instant, the relaxed state is recorded again at the same time.
-      const bool relaxed = stage.type == io::StageSpec::Type::heat && relax_before_heat_stage(scene);
-      if (relaxed && stop_requested()) {
-        // Stopped inside the stage's first relaxation: nothing of the stage is recorded, and a resumed run
-        // starts the stage again from the last checkpoint (the end of the stage before).
-        r.start_time = cursor.start_time;
-        r.end_time = s.time;
-        r.ended_by = StageEnd::interrupted;
-        results.push_back(r);
-        break;
-      }
-      if (observer.stage_begin) observer.stage_begin(scene, stage);
-      if (first || relaxed) {
-        if (!s.forces_valid) advance(s, 0, StepOptions{stage.local_damping});  // forces and contacts of the initial state
-        observer.sample(scene);
-        observer.frame(scene);
-        first = false;
-      }
-      if (stage.type == io::StageSpec::Type::heat && !stage.wall_temperatures.empty()) {
-        const std::vector<std::string> names = wall_names(s);
-        for (const auto& [wall, temperature] : stage.wall_temperatures)
-          for (std::size_t w = 0; w < names.size(); ++w)
-            if (names[w] == wall) scene.thermal->override_temperature[w] = temperature;
-      }
+    if (!cursor.mid_stage && !begin_stage(scene, stage, observer, cursor, first)) {
+      r.start_time = cursor.start_time;
+      r.end_time = s.time;
+      r.ended_by = StageEnd::interrupted;
+      results.push_back(r);
+      break;
     }
     r.start_time = cursor.start_time;
     if (stage.type == io::StageSpec::Type::heat) run_heat_stage(scene, c, stage, observer, r, cursor, results);
