@@ -31,6 +31,46 @@ bool NeighborList::update(const Particles& p) {
   return true;
 }
 
+// A box around every finite grain in cells of edge >= 2 r_max + skin (at most 8 N + 64 of them).
+struct NeighborList::CellGrid {
+  Vec3 lo;                // [m] the box's lower corner
+  double ex, ey, ez;      // [m] cell edges
+  long nx, ny, nz;        // cells along x, y, z
+
+  CellGrid(const Particles& p, double skin) {
+    const std::size_t n = p.size();
+    lo = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    Vec3 hi = -lo;
+    double r_max = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& x = p.position[i];
+      // A diverged grain (not finite) is binned into cell 0 and left to the run's health check.
+      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) continue;
+      lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+      hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+      r_max = std::max(r_max, p.radius[i]);
+    }
+    double h = 2.0 * r_max + skin;  // [m] cell edge
+    if (lo.x > hi.x) lo = hi = Vec3{};  // no finite position at all
+    auto cells_along = [&](double extent) { return std::max<long>(1, static_cast<long>(std::min(extent / h, 1e9))); };
+    nx = cells_along(hi.x - lo.x), ny = cells_along(hi.y - lo.y), nz = cells_along(hi.z - lo.z);
+    // A scattered few particles must not allocate a huge grid: cap the cell count at 8 N.
+    while (static_cast<double>(nx) * ny * nz > 8.0 * static_cast<double>(n) + 64.0) {
+      h *= 1.5;
+      nx = cells_along(hi.x - lo.x), ny = cells_along(hi.y - lo.y), nz = cells_along(hi.z - lo.z);
+    }
+    ex = (hi.x - lo.x) / nx, ey = (hi.y - lo.y) / ny, ez = (hi.z - lo.z) / nz;
+  }
+  std::size_t cells() const { return static_cast<std::size_t>(nx * ny * nz); }
+  long cell_of(const Vec3& x) const {
+    auto along = [](double v, double lo_v, double edge, long count) {
+      if (!(edge > 0.0) || !std::isfinite(v)) return 0L;
+      return std::clamp(static_cast<long>(std::clamp((v - lo_v) / edge, 0.0, 1e12)), 0L, count - 1);
+    };
+    return (along(x.z, lo.z, ez, nz) * ny + along(x.y, lo.y, ey, ny)) * nx + along(x.x, lo.x, ex, nx);
+  }
+};
+
 void NeighborList::rebuild(const Particles& p) {
   ++rebuilds_;
   stamp_ = next_stamp();
@@ -43,49 +83,32 @@ void NeighborList::rebuild(const Particles& p) {
     history.clear();
     return;
   }
-  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-          std::numeric_limits<double>::max()};
-  Vec3 hi = -lo;
-  double r_max = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = p.position[i];
-    // A diverged grain (not finite) is binned into cell 0 and left to the run's health check.
-    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z)) continue;
-    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
-    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
-    r_max = std::max(r_max, p.radius[i]);
-  }
-  double h = 2.0 * r_max + skin_;  // [m] cell edge
-  if (lo.x > hi.x) lo = hi = Vec3{};  // no finite position at all
-  auto cells_along = [&](double extent) { return std::max<long>(1, static_cast<long>(std::min(extent / h, 1e9))); };
-  long nx = cells_along(hi.x - lo.x), ny = cells_along(hi.y - lo.y), nz = cells_along(hi.z - lo.z);
-  // A scattered few particles must not allocate a huge grid: cap the cell count at 8 N.
-  while (static_cast<double>(nx) * ny * nz > 8.0 * static_cast<double>(n) + 64.0) {
-    h *= 1.5;
-    nx = cells_along(hi.x - lo.x), ny = cells_along(hi.y - lo.y), nz = cells_along(hi.z - lo.z);
-  }
-  const double ex = (hi.x - lo.x) / nx, ey = (hi.y - lo.y) / ny, ez = (hi.z - lo.z) / nz;
-  auto index_along = [](double v, double lo_v, double edge, long count) {
-    if (!(edge > 0.0) || !std::isfinite(v)) return 0L;
-    return std::clamp(static_cast<long>(std::clamp((v - lo_v) / edge, 0.0, 1e12)), 0L, count - 1);
-  };
-  const std::size_t cells = static_cast<std::size_t>(nx * ny * nz);
+  const CellGrid grid(p, skin_);
+  bin(p, grid);
+  find_partners(p, grid);
+  if (keep_history_) carry_history();
+  offset.swap(new_offset_);
+  partner.swap(new_partner_);
+}
+
+void NeighborList::bin(const Particles& p, const CellGrid& g) {
+  const std::size_t n = p.size(), cells = g.cells();
   cell_start_.assign(cells + 1, 0);
   particle_cell_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = p.position[i];
-    const long c = (index_along(x.z, lo.z, ez, nz) * ny + index_along(x.y, lo.y, ey, ny)) * nx +
-                   index_along(x.x, lo.x, ex, nx);
+    const long c = g.cell_of(p.position[i]);
     particle_cell_[i] = static_cast<std::uint32_t>(c);
     ++cell_start_[c + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_particles_.resize(n);
-  {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[particle_cell_[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) cell_particles_[fill[particle_cell_[i]]++] = static_cast<std::uint32_t>(i);
+}
 
+void NeighborList::find_partners(const Particles& p, const CellGrid& g) {
+  const std::size_t n = p.size();
+  const long nx = g.nx, ny = g.ny, nz = g.nz;
   new_offset_.assign(n + 1, 0);
   new_partner_.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -115,28 +138,28 @@ void NeighborList::rebuild(const Particles& p) {
     std::sort(new_partner_.begin() + static_cast<long>(row_begin), new_partner_.end());
     new_offset_[i + 1] = static_cast<std::uint32_t>(new_partner_.size());
   }
+}
 
-  if (keep_history_) {
-    new_history_.assign(new_partner_.size(), Vec3{});
-    if (offset.size() == n + 1) {
-      for (std::size_t i = 0; i < n; ++i) {
-        std::uint32_t a = offset[i], b = new_offset_[i];
-        const std::uint32_t a_end = offset[i + 1], b_end = new_offset_[i + 1];
-        while (a < a_end && b < b_end) {
-          if (partner[a] < new_partner_[b]) {
-            ++a;
-          } else if (partner[a] > new_partner_[b]) {
-            ++b;
-          } else {
-            new_history_[b++] = history[a++];
-          }
+// Both lists' rows are sorted: one merge per row finds the pairs in both.
+void NeighborList::carry_history() {
+  const std::size_t n = new_offset_.size() - 1;
+  new_history_.assign(new_partner_.size(), Vec3{});
+  if (offset.size() == n + 1) {
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t a = offset[i], b = new_offset_[i];
+      const std::uint32_t a_end = offset[i + 1], b_end = new_offset_[i + 1];
+      while (a < a_end && b < b_end) {
+        if (partner[a] < new_partner_[b]) {
+          ++a;
+        } else if (partner[a] > new_partner_[b]) {
+          ++b;
+        } else {
+          new_history_[b++] = history[a++];
         }
       }
     }
-    history.swap(new_history_);
   }
-  offset.swap(new_offset_);
-  partner.swap(new_partner_);
+  history.swap(new_history_);
 }
 
 std::size_t NeighborList::bytes() const {

@@ -51,6 +51,12 @@ class NeighborList {
   std::size_t rebuilds_ = 0;
   std::uint64_t stamp_ = 0;
   static std::uint64_t next_stamp();
+  // The three passes of a rebuild: bin the grains into cells, list each grain's partners in its own and
+  // the adjacent cells, carry the tangential history of the pairs that stay over to the new list.
+  struct CellGrid;
+  void bin(const Particles& p, const CellGrid& g);
+  void find_partners(const Particles& p, const CellGrid& g);
+  void carry_history();
   std::vector<Vec3> position_at_build_;  // [m]
   std::vector<double> radius_at_build_;  // [m]
   // Cell-list scratch, kept between rebuilds to avoid reallocation.
