@@ -266,8 +266,7 @@ void all_forces(MechanicsSystem& s) {
   for (std::size_t w = 0; w < walls; ++w) {
     Vec3 sum{};
     for (std::size_t b = 0; b < blocks; ++b) sum += s.wall_partials[b * walls + w];
-    if (s.walls.is_plane(w)) s.walls.planes[w].force = sum;
-    else s.walls.cylinders[w - s.walls.planes.size()].force = sum;
+    s.walls.force(w) = sum;
   }
 }
 

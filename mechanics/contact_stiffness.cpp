@@ -130,30 +130,13 @@ void assemble_stiffness(const MechanicsSystem& s, const StaticDofs& dofs, const 
     }
   }
   const WallNeighbors& near = s.wall_neighbors;
-  const std::size_t planes = s.walls.planes.size();
   for (std::size_t w = 0; w < s.walls.count(); ++w) {
     for (std::uint32_t c = near.offset[w]; c < near.offset[w + 1]; ++c) {
       const std::size_t i = near.candidate[c];
-      double overlap = 0.0;
-      Vec3 nrm;  // particle -> wall
-      std::uint16_t law_index = 0;
-      if (w < planes) {
-        const PlaneWall& wall = s.walls.planes[w];
-        overlap = p.radius[i] - dot(p.position[i] - wall.point, wall.normal);
-        nrm = -wall.normal;
-        law_index = wall.law_index;
-      } else {
-        const CylinderWall& wall = s.walls.cylinders[w - planes];
-        const Vec3 rho{p.position[i].x - wall.axis_x, p.position[i].y - wall.axis_y, 0.0};
-        const double rho_len = norm(rho);
-        if (rho_len == 0.0) continue;
-        overlap = rho_len + p.radius[i] - wall.radius;
-        nrm = (1.0 / rho_len) * rho;
-        law_index = wall.law_index;
-      }
+      const auto [overlap, nrm] = s.walls.touch(w, p.position[i], p.radius[i]);  // [m], particle -> wall
       if (overlap <= 0.0) continue;
       const V3 nv = e(nrm);
-      const PairLaw& law = s.laws(p.material[i], law_index);
+      const PairLaw& law = s.laws(p.material[i], s.walls.law_index(w));
       const double r_star = p.radius[i];
       const double k_n = 1.5 * hertz_force(law, r_star, overlap) / overlap;
       Eigen::Matrix<double, 1, 7> G = Eigen::Matrix<double, 1, 7>::Zero();
@@ -170,7 +153,7 @@ void assemble_stiffness(const MechanicsSystem& s, const StaticDofs& dofs, const 
         L += B.transpose() * T * B;
       }
       grain_map(dofs, i, map);
-      map[6] = w < planes ? dofs.wall(w) : -1;
+      map[6] = s.walls.is_plane(w) ? dofs.wall(w) : -1;
       scatter<7>(L, map, out);
     }
   }
@@ -241,36 +224,19 @@ void apply_displacement(MechanicsSystem& s, const StaticDofs& dofs, const Eigen:
     }
   }
   const WallNeighbors& near = s.wall_neighbors;
-  const std::size_t planes = s.walls.planes.size();
   for (std::size_t w = 0; w < s.walls.count(); ++w) {
+    const Vec3 wall_u = s.walls.is_plane(w) ? wall_move[w] : Vec3{};  // [m] the wall's own move
     for (std::uint32_t c = near.offset[w]; c < near.offset[w + 1]; ++c) {
       const std::size_t i = near.candidate[c];
       Vec3& h = s.wall_history[w * n + i];
-      double overlap = 0.0;
-      Vec3 nrm, wall_u;
-      std::uint16_t law_index = 0;
-      if (w < planes) {
-        const PlaneWall& wall = s.walls.planes[w];
-        overlap = p.radius[i] - dot(p.position[i] - wall.point, wall.normal);
-        nrm = -wall.normal;
-        wall_u = wall_move[w];
-        law_index = wall.law_index;
-      } else {
-        const CylinderWall& wall = s.walls.cylinders[w - planes];
-        const Vec3 rho{p.position[i].x - wall.axis_x, p.position[i].y - wall.axis_y, 0.0};
-        const double rho_len = norm(rho);
-        overlap = rho_len + p.radius[i] - wall.radius;
-        if (rho_len == 0.0) overlap = 0.0;
-        else nrm = (1.0 / rho_len) * rho;
-        law_index = wall.law_index;
-      }
+      const auto [overlap, nrm] = s.walls.touch(w, p.position[i], p.radius[i]);
       if (overlap <= 0.0) {
         h = Vec3{};
         continue;
       }
       const double r_c = p.radius[i] - 0.5 * overlap;
       const Vec3 delta = wall_u - u[i] - cross(theta[i], r_c * nrm);
-      const double rho = carry_spring(h, nrm, delta, s.laws(p.material[i], law_index), p.radius[i], overlap);
+      const double rho = carry_spring(h, nrm, delta, s.laws(p.material[i], s.walls.law_index(w)), p.radius[i], overlap);
       if (rho > 0.0) slips.ratio.emplace_back(wall_key(i, w), rho);
     }
   }

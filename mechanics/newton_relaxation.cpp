@@ -37,95 +37,111 @@ struct PatternCache {
   }
 };
 
-// Scales q grain by grain (and wall by wall) as the header says. The scales only fall, and a pair's closing
-// is judged with the scales already set, so a grain held back by one neighbour also holds back those that
-// were to move with it: repeated until no pair closes by more than its limit.
-void limit_step(const MechanicsSystem& s, const StaticDofs& dofs, const Eigen::VectorXd& R, Eigen::VectorXd& q) {
+// The step's parts that limit_step scales: each grain's move u [m] and driving force |F_i| [N], each load-
+// driven plane's move along its normal [m], and the scales (1: the whole step).
+struct StepScales {
+  std::vector<double> grain, wall;
+  std::vector<Vec3> u;
+  std::vector<double> drive;
+  std::vector<double> wall_move;
+  bool changed = false;
+
+  // Scales a pair (grain-grain or grain-wall) whose closing [m] exceeds its limit.
+  void hold(double& a, double& b, double closing, double limit) {
+    if (closing <= limit * (1.0 + 1e-9)) return;
+    const double f = limit / closing;
+    a *= f;
+    b *= f;
+    changed = true;
+  }
+};
+
+// No grain (and no wall) moves by more than a quarter of the skin.
+StepScales move_limits(const MechanicsSystem& s, const StaticDofs& dofs, const Eigen::VectorXd& R, const Eigen::VectorXd& q) {
   const Particles& p = s.particles;
-  const std::size_t n = p.size();
+  const std::size_t n = p.size(), planes = s.walls.planes.size();
   const auto& comps = dofs.components();
-  const std::size_t planes = s.walls.planes.size();
   const double max_move = 0.25 * s.neighbors.skin();  // [m]
-  std::vector<double> scale(n, 1.0), wall_scale(planes, 1.0);
-  std::vector<Vec3> u(n);
-  std::vector<double> drive(n);  // [N] |F_i|
+  StepScales sc{std::vector<double>(n, 1.0), std::vector<double>(planes, 1.0), std::vector<Vec3>(n),
+                std::vector<double>(n), std::vector<double>(planes, 0.0)};
   for (std::size_t i = 0; i < n; ++i) {
     double g[6] = {0, 0, 0, 0, 0, 0}, f[6] = {0, 0, 0, 0, 0, 0};
     for (std::size_t c = 0; c < comps.size(); ++c) {
       g[comps[c]] = q[static_cast<Eigen::Index>(dofs.grain_offset(i) + c)];
       f[comps[c]] = R[static_cast<Eigen::Index>(dofs.grain_offset(i) + c)];
     }
-    u[i] = {g[0], g[1], g[2]};
-    drive[i] = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-    const double move = std::max(norm(u[i]), p.radius[i] * std::sqrt(g[3] * g[3] + g[4] * g[4] + g[5] * g[5]));
-    if (move > max_move) scale[i] = max_move / move;
+    sc.u[i] = {g[0], g[1], g[2]};
+    sc.drive[i] = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    const double move = std::max(norm(sc.u[i]), p.radius[i] * std::sqrt(g[3] * g[3] + g[4] * g[4] + g[5] * g[5]));
+    if (move > max_move) sc.grain[i] = max_move / move;
   }
-  std::vector<double> wall_s(planes, 0.0);  // [m] along the wall's normal
   for (std::size_t w = 0; w < planes; ++w) {
     if (dofs.wall(w) < 0) continue;
-    wall_s[w] = q[dofs.wall(w)];
-    if (std::abs(wall_s[w]) > max_move) wall_scale[w] = max_move / std::abs(wall_s[w]);
+    sc.wall_move[w] = q[dofs.wall(w)];
+    if (std::abs(sc.wall_move[w]) > max_move) sc.wall[w] = max_move / std::abs(sc.wall_move[w]);
   }
-  // The closing allowed to a pair at distance gap (< 0: overlap) whose driving force would need drive_overlap.
-  auto allowed = [](double gap, double drive_overlap) {
-    return gap > 0.0 ? gap + drive_overlap : std::numeric_limits<double>::infinity();
-  };
+  return sc;
+}
+
+// The closing allowed to a pair at distance gap (< 0: overlap) whose driving force would need drive_overlap.
+double allowed(double gap, double drive_overlap) {
+  return gap > 0.0 ? gap + drive_overlap : std::numeric_limits<double>::infinity();
+}
+
+void hold_pairs(const MechanicsSystem& s, StepScales& sc) {
+  const Particles& p = s.particles;
   const NeighborList& nl = s.neighbors;
-  const WallNeighbors& near = s.wall_neighbors;
-  for (int pass = 0; pass < 50; ++pass) {
-    bool changed = false;
-    auto hold = [&](double& a, double& b, double closing, double limit) {
-      if (closing <= limit * (1.0 + 1e-9)) return;
-      const double f = limit / closing;
-      a *= f;
-      b *= f;
-      changed = true;
-    };
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t j = nl.partner[k];
-        const Vec3 d = p.position[j] - p.position[i];
-        const double dist = norm(d);
-        const double closing = -dot(d, scale[j] * u[j] - scale[i] * u[i]) / dist;  // [m]
-        if (!(closing > 0.0)) continue;
-        const double sum = p.radius[i] + p.radius[j];
-        const double r_star = p.radius[i] * p.radius[j] / sum;
-        const double limit =
-            allowed(dist - sum, overlap_for(s.laws(p.material[i], p.material[j]), r_star, std::max(drive[i], drive[j])));
-        hold(scale[i], scale[j], closing, limit);
-      }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const std::uint32_t j = nl.partner[k];
+      const Vec3 d = p.position[j] - p.position[i];
+      const double dist = norm(d);
+      const double closing = -dot(d, sc.grain[j] * sc.u[j] - sc.grain[i] * sc.u[i]) / dist;  // [m]
+      if (!(closing > 0.0)) continue;
+      const double sum = p.radius[i] + p.radius[j];
+      const double r_star = p.radius[i] * p.radius[j] / sum;
+      const double limit =
+          allowed(dist - sum, overlap_for(s.laws(p.material[i], p.material[j]), r_star, std::max(sc.drive[i], sc.drive[j])));
+      sc.hold(sc.grain[i], sc.grain[j], closing, limit);
     }
-    for (std::size_t w = 0; w < s.walls.count(); ++w) {
-      for (std::uint32_t c = near.offset[w]; c < near.offset[w + 1]; ++c) {
-        const std::size_t i = near.candidate[c];
-        double gap = 0.0, closing = 0.0;
-        std::uint16_t law_index = 0;
-        if (w < planes) {
-          const PlaneWall& wall = s.walls.planes[w];
-          gap = dot(p.position[i] - wall.point, wall.normal) - p.radius[i];
-          closing = -dot(scale[i] * u[i], wall.normal) + wall_scale[w] * wall_s[w];
-          law_index = wall.law_index;
-        } else {
-          const CylinderWall& wall = s.walls.cylinders[w - planes];
-          const Vec3 rho{p.position[i].x - wall.axis_x, p.position[i].y - wall.axis_y, 0.0};
-          const double rho_len = norm(rho);
-          if (rho_len == 0.0) continue;
-          gap = wall.radius - rho_len - p.radius[i];
-          closing = dot(scale[i] * u[i], (1.0 / rho_len) * rho);
-          law_index = wall.law_index;
-        }
-        if (!(closing > 0.0)) continue;
-        const double limit = allowed(gap, overlap_for(s.laws(p.material[i], law_index), p.radius[i], drive[i]));
-        double fixed_wall = 1.0;
-        hold(scale[i], w < planes && dofs.wall(w) >= 0 ? wall_scale[w] : fixed_wall, closing, limit);
-      }
-    }
-    if (!changed) break;
   }
-  for (std::size_t i = 0; i < n; ++i)
-    if (scale[i] < 1.0) q.segment(static_cast<Eigen::Index>(dofs.grain_offset(i)), dofs.per_grain()) *= scale[i];
-  for (std::size_t w = 0; w < planes; ++w)
-    if (dofs.wall(w) >= 0) q[dofs.wall(w)] *= wall_scale[w];
+}
+
+void hold_walls(const MechanicsSystem& s, const StaticDofs& dofs, StepScales& sc) {
+  const Particles& p = s.particles;
+  const WallNeighbors& near = s.wall_neighbors;
+  for (std::size_t w = 0; w < s.walls.count(); ++w) {
+    const bool plane = s.walls.is_plane(w);
+    const double wall_closing = plane ? sc.wall[w] * sc.wall_move[w] : 0.0;  // [m] a load-driven plane's own move
+    for (std::uint32_t c = near.offset[w]; c < near.offset[w + 1]; ++c) {
+      const std::size_t i = near.candidate[c];
+      const auto [overlap, toward] = s.walls.touch(w, p.position[i], p.radius[i]);
+      if (!plane && dot(toward, toward) == 0.0) continue;  // on the cylinder's axis
+      const double gap = -overlap;
+      const double closing = dot(sc.grain[i] * sc.u[i], toward) + wall_closing;  // [m]
+      if (!(closing > 0.0)) continue;
+      const double limit = allowed(gap, overlap_for(s.laws(p.material[i], s.walls.law_index(w)), p.radius[i], sc.drive[i]));
+      double fixed_wall = 1.0;
+      sc.hold(sc.grain[i], plane && dofs.wall(w) >= 0 ? sc.wall[w] : fixed_wall, closing, limit);
+    }
+  }
+}
+
+// Scales q grain by grain (and wall by wall) as the header says. The scales only fall, and a pair's closing
+// is judged with the scales already set, so a grain held back by one neighbour also holds back those that
+// were to move with it: repeated until no pair closes by more than its limit.
+void limit_step(const MechanicsSystem& s, const StaticDofs& dofs, const Eigen::VectorXd& R, Eigen::VectorXd& q) {
+  StepScales sc = move_limits(s, dofs, R, q);
+  for (int pass = 0; pass < 50; ++pass) {
+    sc.changed = false;
+    hold_pairs(s, sc);
+    hold_walls(s, dofs, sc);
+    if (!sc.changed) break;
+  }
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (sc.grain[i] < 1.0) q.segment(static_cast<Eigen::Index>(dofs.grain_offset(i)), dofs.per_grain()) *= sc.grain[i];
+  for (std::size_t w = 0; w < s.walls.planes.size(); ++w)
+    if (dofs.wall(w) >= 0) q[dofs.wall(w)] *= sc.wall[w];
 }
 
 // How many bodies (grains and walls) each grain touches now.
@@ -142,18 +158,10 @@ std::vector<int> touching_counts(const MechanicsSystem& s) {
         ++touching[j];
       }
     }
-  const std::size_t planes = s.walls.planes.size();
   for (std::size_t w = 0; w < s.walls.count(); ++w)
     for (std::uint32_t c = s.wall_neighbors.offset[w]; c < s.wall_neighbors.offset[w + 1]; ++c) {
       const std::size_t i = s.wall_neighbors.candidate[c];
-      double overlap = 0.0;
-      if (w < planes) {
-        overlap = p.radius[i] - dot(p.position[i] - s.walls.planes[w].point, s.walls.planes[w].normal);
-      } else {
-        const CylinderWall& cyl = s.walls.cylinders[w - planes];
-        overlap = std::hypot(p.position[i].x - cyl.axis_x, p.position[i].y - cyl.axis_y) + p.radius[i] - cyl.radius;
-      }
-      if (overlap > 0.0) ++touching[i];
+      if (s.walls.overlap(w, p.position[i], p.radius[i]) > 0.0) ++touching[i];
     }
   return touching;
 }

@@ -54,6 +54,24 @@ struct Walls {
     const CylinderWall& c = cylinder(w);
     return std::hypot(x.x - c.axis_x, x.y - c.axis_y) + r - c.radius;
   }
+  // A sphere at x of radius r against wall w: the overlap [m] (> 0: touching) and the unit normal from the
+  // sphere towards the wall (a plane's -n; a cylinder's radial direction, with rho = |x - axis| computed
+  // as a norm: the form the contact stiffness and the relaxation's step limit use). On a cylinder's axis
+  // the normal is undefined: overlap 0, normal 0.
+  struct Touch {
+    double overlap;  // [m]
+    Vec3 normal;     // [-]
+  };
+  Touch touch(std::size_t w, const Vec3& x, double r) const {
+    if (is_plane(w)) return {r - dot(x - planes[w].point, planes[w].normal), -planes[w].normal};
+    const CylinderWall& c = cylinder(w);
+    const Vec3 rho{x.x - c.axis_x, x.y - c.axis_y, 0.0};
+    const double len = norm(rho);
+    if (len == 0.0) return {0.0, Vec3{}};
+    return {len + r - c.radius, (1.0 / len) * rho};
+  }
+  Vec3& force(std::size_t w) { return is_plane(w) ? planes[w].force : cylinders[w - planes.size()].force; }  // [N]
+  const Vec3& force(std::size_t w) const { return is_plane(w) ? planes[w].force : cylinder(w).force; }
 };
 
 // The checkpointed fields (io/checkpoint_archive.hpp): what moves, per plane, and every wall's force.
@@ -64,8 +82,7 @@ void checkpoint_fields(Archive& a, Self& walls) {
   auto& planes = walls.planes;
   const std::size_t P = planes.size();
   a.real_items("walls/point", P, [&](std::size_t w) { return std::tie(planes[w].point); });
-  a.real_items("walls/force", walls.count(),
-               [&](std::size_t w) { return std::tie(w < P ? planes[w].force : walls.cylinders[w - P].force); });
+  a.real_items("walls/force", walls.count(), [&](std::size_t w) { return std::tie(walls.force(w)); });
   a.real_items("walls/values", P, [&](std::size_t w) {
     auto& p = planes[w];
     return std::tie(p.normal_velocity, p.speed, p.load, p.mass);
