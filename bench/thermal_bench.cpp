@@ -76,6 +76,41 @@ Run integrate(const HeatOperator& op, IntegratorSpec spec, double horizon, const
   return run;
 }
 
+// The CVODE linear solvers timed on a bed of n grains (those that fit its size), or the ones asked for.
+std::vector<LinearSolverKind> solvers_for(std::size_t n, const ThermalBenchOptions& o) {
+  std::vector<LinearSolverKind> solvers = {LinearSolverKind::cholmod, LinearSolverKind::pcg};
+  if (n <= 20000) solvers.insert(solvers.begin(), LinearSolverKind::ldlt);
+  if (n <= 10000) solvers.push_back(LinearSolverKind::klu);
+  if (n <= 10000) solvers.push_back(LinearSolverKind::spgmr);
+  if (!o.solvers.empty()) {
+    solvers.clear();
+    for (const std::string& name : o.solvers)
+      for (LinearSolverKind k : {LinearSolverKind::ldlt, LinearSolverKind::cholmod, LinearSolverKind::pcg,
+                                 LinearSolverKind::klu, LinearSolverKind::spgmr})
+        if (name_of(k) == name) solvers.push_back(k);
+  }
+  return solvers;
+}
+
+// Euler at equal error: its error is first order in h = f x limit, error ~ a f, time ~ t(1) / f; a from
+// the measured (unextrapolated) runs; below f = 1 it cannot go (stability).
+void print_euler_speedup(const std::vector<Run>& runs, const std::vector<Run>& euler, std::size_t n) {
+  double a = NAN;
+  for (const Run& e : euler)
+    if (!std::isnan(e.error) && e.error > 0) a = std::isnan(a) ? e.error / e.setting : std::min(a, e.error / e.setting);
+  const double t_stable = euler.front().seconds;  // f = 1
+  const std::string best = "cvode/" + name_of(resolve_linear_solver(LinearSolverKind::automatic, n));
+  std::printf("\nspeed-up of %s over explicit Euler at equal error:\n", best.c_str());
+  std::printf("| rtol | error [K] | cvode [s] | Euler at that error [s] | speed-up |\n|---|---|---|---|---|\n");
+  for (const Run& r : runs) {
+    if (r.method != best || std::isnan(r.error)) continue;
+    const double f = std::isnan(a) ? 1.0 : std::min(1.0, r.error / a);
+    const double t_euler = t_stable / f;
+    std::printf("| %.0e | %.2e | %.3f | %.3f | %.3g |\n", r.setting, r.error, r.seconds, t_euler, t_euler / r.seconds);
+  }
+  std::fflush(stdout);
+}
+
 void bench_bed(const std::string& name, const HeatOperator& op, const ThermalBenchOptions& o) {
   const std::size_t n = op.size();
   const double horizon = 50.0 * median_time_constant(op);
@@ -106,18 +141,7 @@ void bench_bed(const std::string& name, const HeatOperator& op, const ThermalBen
     std::fflush(stdout);
     runs.push_back(r);
   };
-  std::vector<LinearSolverKind> solvers = {LinearSolverKind::cholmod, LinearSolverKind::pcg};
-  if (n <= 20000) solvers.insert(solvers.begin(), LinearSolverKind::ldlt);
-  if (n <= 10000) solvers.push_back(LinearSolverKind::klu);
-  if (n <= 10000) solvers.push_back(LinearSolverKind::spgmr);
-  if (!o.solvers.empty()) {
-    solvers.clear();
-    for (const std::string& name : o.solvers)
-      for (LinearSolverKind k : {LinearSolverKind::ldlt, LinearSolverKind::cholmod, LinearSolverKind::pcg,
-                                 LinearSolverKind::klu, LinearSolverKind::spgmr})
-        if (name_of(k) == name) solvers.push_back(k);
-  }
-  for (LinearSolverKind ls : solvers) {
+  for (LinearSolverKind ls : solvers_for(n, o)) {
     for (double rtol : o.rtols) {
       IntegratorSpec spec;
       spec.linear_solver = ls;
@@ -147,22 +171,7 @@ void bench_bed(const std::string& name, const HeatOperator& op, const ThermalBen
     report(integrate(op, spec, horizon, &reference, "euler", f, o.max_explicit_steps));
     euler.push_back(runs.back());
   }
-  // Euler at equal error: its error is first order in h = f x limit, error ~ a f, time ~ t(1) / f;
-  // a from the measured (unextrapolated) runs; below f = 1 it cannot go (stability).
-  double a = NAN;
-  for (const Run& e : euler)
-    if (!std::isnan(e.error) && e.error > 0) a = std::isnan(a) ? e.error / e.setting : std::min(a, e.error / e.setting);
-  const double t_stable = euler.front().seconds;  // f = 1
-  const std::string best = "cvode/" + name_of(resolve_linear_solver(LinearSolverKind::automatic, n));
-  std::printf("\nspeed-up of %s over explicit Euler at equal error:\n", best.c_str());
-  std::printf("| rtol | error [K] | cvode [s] | Euler at that error [s] | speed-up |\n|---|---|---|---|---|\n");
-  for (const Run& r : runs) {
-    if (r.method != best || std::isnan(r.error)) continue;
-    const double f = std::isnan(a) ? 1.0 : std::min(1.0, r.error / a);
-    const double t_euler = t_stable / f;
-    std::printf("| %.0e | %.2e | %.3f | %.3f | %.3g |\n", r.setting, r.error, r.seconds, t_euler, t_euler / r.seconds);
-  }
-  std::fflush(stdout);
+  print_euler_speedup(runs, euler, n);
 }
 
 }  // namespace

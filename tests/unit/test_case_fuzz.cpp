@@ -47,29 +47,34 @@ std::string joined(const std::vector<std::string>& lines) {
   return out;
 }
 
-// One random mutation of a case file's text.
-std::string mutate(const std::string& text, std::mt19937_64& rng) {
+// Replaces one number of the text (not in a comment line) by an odd value.
+template <class Pick>
+void replace_number(std::vector<std::string>& lines, Pick& pick) {
   static const std::regex number(R"((^|[=\[,{ ])(-?[0-9]+(\.[0-9]*)?([eE]-?[0-9]+)?)(?=[ ,\]}\n#]|$))");
   static const std::vector<std::string> values = {"0", "0.0", "-1", "-1.0e-3", "1e308", "-1e308", "1e-300", "nan",
                                                   "inf", "-inf", "\"x\"", "[]", "true", "[1.0, 2.0]", "{}", "3"};
+  std::vector<std::pair<std::size_t, std::size_t>> spans;  // (line, position)
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    if (lines[l].rfind("#", 0) == 0) continue;
+    for (std::sregex_iterator it(lines[l].begin(), lines[l].end(), number), end; it != end; ++it)
+      spans.emplace_back(l, static_cast<std::size_t>(it->position(2)));
+  }
+  if (spans.empty()) return;
+  const auto [l, at] = spans[pick(spans.size())];
+  std::smatch m;
+  const std::string rest = lines[l].substr(at);
+  std::regex_search(rest, m, std::regex(R"(-?[0-9]+(\.[0-9]*)?([eE]-?[0-9]+)?)"));
+  lines[l] = lines[l].substr(0, at) + values[pick(values.size())] + rest.substr(static_cast<std::size_t>(m.length(0)));
+}
+
+// One random mutation of a case file's text.
+std::string mutate(const std::string& text, std::mt19937_64& rng) {
   std::vector<std::string> lines = lines_of(text);
   auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); };
   switch (pick(7)) {
-    case 0: {  // replace one number
-      std::vector<std::pair<std::size_t, std::size_t>> spans;  // (line, position)
-      for (std::size_t l = 0; l < lines.size(); ++l) {
-        if (lines[l].rfind("#", 0) == 0) continue;
-        for (std::sregex_iterator it(lines[l].begin(), lines[l].end(), number), end; it != end; ++it)
-          spans.emplace_back(l, static_cast<std::size_t>(it->position(2)));
-      }
-      if (spans.empty()) break;
-      const auto [l, at] = spans[pick(spans.size())];
-      std::smatch m;
-      const std::string rest = lines[l].substr(at);
-      std::regex_search(rest, m, std::regex(R"(-?[0-9]+(\.[0-9]*)?([eE]-?[0-9]+)?)"));
-      lines[l] = lines[l].substr(0, at) + values[pick(values.size())] + rest.substr(static_cast<std::size_t>(m.length(0)));
+    case 0:  // replace one number
+      replace_number(lines, pick);
       break;
-    }
     case 1:  // drop a line
       lines.erase(lines.begin() + static_cast<long>(pick(lines.size())));
       break;
