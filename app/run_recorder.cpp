@@ -148,7 +148,7 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
   } else {
     series_.emplace((out_ / "series.csv").string(), series_table_.headers());
     if (packing_ && has_cycles) cycles_.emplace((out_ / "cycles.csv").string(), cycle_table_.headers());
-    frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, coupling::wall_names(s),
+    frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, s.walls.names(),
                     scene.thermal.has_value());
   }
   start_ = last_print_ = stage_clock_ = last_checkpoint_ = Clock::now();
@@ -212,9 +212,9 @@ void RunRecorder::sample(const coupling::Scene& sc) {
   x.contacts = &mechanics::current_contacts(m);
   x.wall_start = &state_.wall_start;
   x.kinetic_energy = mechanics::kinetic_energy(m);
-  coupling::ThermalSample thermal;
+  thermal::ThermalSample thermal;
   if (sc.thermal) {
-    thermal = coupling::sample_thermal(*sc.thermal);
+    thermal = thermal::sample_thermal(*sc.thermal);
     x.thermal = &thermal;
   }
   analysis::BedMeasures bed;

@@ -60,7 +60,7 @@ struct SeriesSample {
   const mechanics::ContactGraph* contacts = nullptr;
   const std::vector<mechanics::Vec3>* wall_start = nullptr;  // [m] RecorderState::wall_start
   double kinetic_energy = 0.0;                               // [J]
-  const coupling::ThermalSample* thermal = nullptr;          // effect conduction
+  const thermal::ThermalSample* thermal = nullptr;          // effect conduction
   BedRow bed{nullptr, std::nullopt};                         // [output.analysis]
   const analysis::CylinderPacking* packing = nullptr;        // [output.packing]
 };

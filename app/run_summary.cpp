@@ -85,12 +85,12 @@ nlohmann::json split_json(const coupling::ExpansionState& expansion) {
 }
 
 // The heat side at the end (effect conduction): temperatures, walls, the energy balance, the solver.
-nlohmann::json thermal_json(coupling::ThermalState& th, const mechanics::MechanicsSystem& s) {
+nlohmann::json thermal_json(thermal::ThermalState& th, const mechanics::MechanicsSystem& s) {
   th.follow(s, s.time);
-  const coupling::ThermalSample t = coupling::sample_thermal(th);
+  const thermal::ThermalSample t = thermal::sample_thermal(th);
   const thermal::IntegratorStats st = th.total_stats();
   nlohmann::json heat = nlohmann::json::object();
-  const auto names = coupling::wall_names(s);
+  const auto names = s.walls.names();
   for (std::size_t w = 0; w < names.size(); ++w)
     if (th.program[w])
       heat[names[w]] = {{"temperature", th.wall_temperatures(s.time)[w]}, {"heat_rate", t.wall_heat[w]},

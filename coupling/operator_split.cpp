@@ -75,7 +75,7 @@ long respond(Scene& scene, double h) {
 
 // One macro-step [t, t + h]: the schedule's operators in its order.
 void macro_step(Scene& scene, double t, double h, Eigen::VectorXd& predicted, std::vector<double>& scratch) {
-  ThermalState& th = *scene.thermal;
+  thermal::ThermalState& th = *scene.thermal;
   const Eigen::VectorXd* expand_to = &th.temperature;  // the temperatures the radii follow
   double graph_time = t + h;                           // [s] wall temperatures of the updated graph
   for (MacroOp op : scene.schedule.macro_step) {
@@ -111,7 +111,7 @@ double check_interval(const io::StageSpec& stage, const io::Case& c) {
 
 // [s] the next time after t where something happens: the stage's end, a sample, a frame, a check, or a
 // step of a wall's temperature program (step_time: the next of these, infinite when none).
-double next_event(const ThermalState& th, const io::Case& c, double t, double end, double check, double& step_time) {
+double next_event(const thermal::ThermalState& th, const io::Case& c, double t, double end, double check, double& step_time) {
   const double event = std::min({end, next_multiple(t, c.output.series_interval), next_multiple(t, c.output.frame_interval),
                                  next_multiple(t, check)});
   step_time = std::numeric_limits<double>::infinity();
@@ -136,7 +136,7 @@ void adapt_macro_step(const io::CouplingSpec& cp, double change, double h, doubl
 }
 
 // The steady-state test: heat in and out balance within the tolerance of the largest flow seen (peak).
-bool reached_steady(const ThermalState& th, std::vector<double>& q, double& peak, double tolerance) {
+bool reached_steady(const thermal::ThermalState& th, std::vector<double>& q, double& peak, double tolerance) {
   th.op.wall_heat(th.temperature.data(), q.data());
   double in = 0.0, out = 0.0;
   for (double v : q) (v > 0.0 ? in : out) += std::abs(v);
@@ -155,7 +155,7 @@ bool relax_before_heat_stage(Scene& scene) {
 void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
                     StageResult& r, StageCursor& cursor, const std::vector<StageResult>& done) {
   mechanics::MechanicsSystem& s = scene.mechanics;
-  ThermalState& th = *scene.thermal;
+  thermal::ThermalState& th = *scene.thermal;
   const bool split = scene.schedule.heat == HeatMode::split;
   const io::CouplingSpec cp = split ? scene.expansion->spec : io::CouplingSpec{};
   th.follow(s, s.time);

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "coupling/schedule.hpp"
-#include "coupling/thermal_state.hpp"
+#include "coupling/thermal_setup.hpp"
 #include "io/case_file.hpp"
 #include "mechanics/mechanics_system.hpp"
 
@@ -46,7 +46,7 @@ struct ExpansionState {
 struct Scene {
   Schedule schedule;  // what runs, from the case's effects (coupling/schedule.hpp)
   mechanics::MechanicsSystem mechanics;
-  std::optional<ThermalState> thermal;      // exactly when effect conduction is on
+  std::optional<thermal::ThermalState> thermal;      // exactly when effect conduction is on
   std::optional<ExpansionState> expansion;  // exactly when effect expansion is on
 };
 

@@ -129,12 +129,6 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   return c;
 }
 
-double WallTemperature::at(double t) const {
-  double value = temperature;
-  for (const auto& [time, temp] : steps)
-    if (t >= time) value = temp;
-  return value;
-}
 
 std::string read_case_text(const std::string& file) {
   // A folder, a FIFO or a device (/dev/zero) would give a wrong message or never end.

@@ -12,6 +12,7 @@
 #include "mechanics/relaxation.hpp"
 #include "model/coupling_choices.hpp"
 #include "model/effects.hpp"
+#include "thermal/temperature_program.hpp"
 #include "thermal/thermal_integrator.hpp"
 #include "mechanics/material.hpp"
 #include "mechanics/packing.hpp"
@@ -75,14 +76,11 @@ struct ParticleSpec {
   std::uint64_t seed = 1;
 };
 
-// A wall's temperature program: isothermal at `temperature`, then at each step's temperature from its
-// time on (run time, the clock of summary.json's simulated_time).
-struct WallTemperature {
+// [[conduction.walls]]: the named wall's temperature program (thermal/temperature_program.hpp: temperature
+// [K], then steps ([s], [K])) and the conductivity of its contacts.
+struct WallTemperature : thermal::TemperatureProgram {
   std::string wall;
-  double temperature = 0.0;                          // [K]
-  std::vector<std::pair<double, double>> steps;      // ([s], [K]) in increasing time
   std::optional<double> conductivity;                // [W/(m K)]; default: the wall material's, else none
-  double at(double t) const;                         // [K] the temperature in force at time t
 };
 
 struct ConductionSpec {

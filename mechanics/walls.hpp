@@ -46,6 +46,11 @@ struct Walls {
   bool is_plane(std::size_t w) const { return w < planes.size(); }
   const CylinderWall& cylinder(std::size_t w) const { return cylinders[w - planes.size()]; }  // w >= planes
   const std::string& name(std::size_t w) const { return is_plane(w) ? planes[w].name : cylinder(w).name; }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (std::size_t w = 0; w < count(); ++w) out.push_back(name(w));
+    return out;
+  }
   std::uint16_t law_index(std::size_t w) const { return is_plane(w) ? planes[w].law_index : cylinder(w).law_index; }
   // [m] overlap of a sphere at x of radius r with wall w: r - (x - p).n (plane), rho + r - R (cylinder);
   // it touches when > 0.

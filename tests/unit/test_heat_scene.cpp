@@ -70,7 +70,7 @@ TEST(HeatScene, CyclesHoldEachPhaseUntilSteady) {
   // After a cold phase the column is back at 300 K everywhere; the energy balance holds throughout.
   EXPECT_NEAR(scene.thermal->temperature.maxCoeff(), 300.0, 0.5);
   scene.thermal->follow(scene.mechanics, scene.mechanics.time);
-  const coupling::ThermalSample sample = coupling::sample_thermal(*scene.thermal);
+  const thermal::ThermalSample sample = thermal::sample_thermal(*scene.thermal);
   EXPECT_LT(std::abs(sample.energy_residual), 1e-6 * std::abs(scene.thermal->wall_energy[0]));
 }
 

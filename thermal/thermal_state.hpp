@@ -1,6 +1,7 @@
 // What a run with effect `conduction` carries and a run without it does not have at all: the
-// temperatures, capacities C_i = m_i c_i, the walls' temperature programs, the chosen integrator and
-// the heat that has passed through each wall. Built by coupling/scene.cpp only when conduction is on.
+// temperatures, capacities C_i = m_i c_i, the walls' temperature programs T_w(t), the chosen integrator,
+// the heat that has passed through each wall, and the operator C dT/dt = -L T + b of the current contacts.
+// Built by coupling/thermal_setup.cpp from the case, only when conduction is on.
 #pragma once
 #include <type_traits>
 #include <Eigen/Core>
@@ -9,22 +10,24 @@
 #include <string>
 #include <vector>
 
-#include "io/case_file.hpp"
 #include "mechanics/mechanics_system.hpp"
+#include "thermal/conductance_network.hpp"
+#include "thermal/temperature_program.hpp"
 #include "thermal/heat_operator.hpp"
 #include "thermal/thermal_integrator.hpp"
 
-namespace tpd::coupling {
+namespace tpd::thermal {
+
 
 struct ThermalState {
   Eigen::VectorXd temperature;       // [K] per particle
   Eigen::VectorXd capacity;          // [J/K] per particle
   std::vector<double> conductivity;  // [W/(m K)] per particle material index
-  std::vector<thermal::WallConduction> wall_conduction;     // per wall, planes first then cylinders
-  std::vector<std::optional<io::WallTemperature>> program;  // per wall; none: insulated
-  std::unique_ptr<thermal::ThermalIntegrator> integrator;
-  thermal::IntegratorStats resumed_stats;  // the integrator's statistics before the run was last resumed
-  thermal::IntegratorStats total_stats() const { return resumed_stats + integrator->stats(); }
+  std::vector<WallConduction> wall_conduction;     // per wall, planes first then cylinders
+  std::vector<std::optional<TemperatureProgram>> program;  // per wall; none: insulated
+  std::unique_ptr<ThermalIntegrator> integrator;
+  IntegratorStats resumed_stats;  // the integrator's statistics before the run was last resumed
+  IntegratorStats total_stats() const { return resumed_stats + integrator->stats(); }
   std::vector<double> wall_energy;   // [J] heat that has entered through each wall since the start
   double initial_energy = 0.0;       // [J] sum C T at the start
   std::optional<double> steady_time; // [s] when a heat stage last found the steady state
@@ -32,8 +35,8 @@ struct ThermalState {
 
   // The heat operator of the current contacts, kept and updated in place (thermal/heat_operator.hpp),
   // and the network it was last given (a buffer reused from one update to the next).
-  thermal::HeatOperator op;
-  thermal::ConductanceNetwork network;
+  HeatOperator op;
+  ConductanceNetwork network;
   std::uint64_t op_revision = ~std::uint64_t{0};  // MechanicsSystem::state_revision that `op` follows
 
   std::vector<double> wall_temperatures(double t) const;  // [K] per wall at run time t
@@ -55,15 +58,13 @@ void checkpoint_fields(Archive& a, Self& th) {
   a.real_pack("thermal/steady_time", th.steady_time);
   a.reals("thermal/override_temperature", th.override_temperature);
   if constexpr (Archive::loading) {
-    thermal::checkpoint_fields(a, "thermal/solver_stats", th.resumed_stats);
-    th.integrator->changed(thermal::Change::state);
+    checkpoint_fields(a, "thermal/solver_stats", th.resumed_stats);
+    th.integrator->changed(Change::state);
   } else {
-    const thermal::IntegratorStats total = th.total_stats();
-    thermal::checkpoint_fields(a, "thermal/solver_stats", total);
+    const IntegratorStats total = th.total_stats();
+    checkpoint_fields(a, "thermal/solver_stats", total);
   }
 }
-
-ThermalState make_thermal_state(const io::Case& c, const mechanics::MechanicsSystem& s);
 
 // What series.csv and summary.json report of the heat side.
 struct ThermalSample {
@@ -74,7 +75,4 @@ struct ThermalSample {
 // From th.op: call th.follow first.
 ThermalSample sample_thermal(const ThermalState& th);
 
-// The wall names in the system's numbering (planes first, then cylinders).
-std::vector<std::string> wall_names(const mechanics::MechanicsSystem& s);
-
-}  // namespace tpd::coupling
+}  // namespace tpd::thermal
