@@ -56,9 +56,9 @@ nlohmann::json stages_json(const std::vector<coupling::StageResult>& results) {
 }
 
 // The operator split's settings and what it did (effect expansion).
-nlohmann::json split_json(const coupling::ExpansionState& expansion) {
-  const coupling::SplitStats& st = expansion.stats;
-  const io::CouplingSpec& cp = expansion.spec;
+nlohmann::json coupling_json(const coupling::CouplingState& cs) {
+  const coupling::CouplingStats& st = cs.stats;
+  const io::CouplingSpec& cp = cs.spec;
   return {{"splitting", model::name_of(cp.splitting)},
                    {"mechanics", model::name_of(cp.mechanics)},
                    {"adaptive", cp.adaptive},
@@ -141,7 +141,7 @@ nlohmann::json run_summary(const io::Case& c, coupling::Scene& scene, const std:
   j["walls"] = walls_json(s);
   j["stages"] = stages_json(results);
   j["schedule"] = schedule_json(scene.schedule);
-  if (scene.expansion) j["coupling"] = split_json(*scene.expansion);
+  if (scene.coupling) j["coupling"] = coupling_json(*scene.coupling);
   if (scene.thermal) j["thermal"] = thermal_json(*scene.thermal, s);
   return j;
 }

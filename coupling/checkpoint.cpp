@@ -15,7 +15,7 @@ void capture_scene(const Scene& scene, io::CheckpointData& out) {
   io::SaveArchive a(out);
   checkpoint_fields(a, scene.mechanics);
   if (scene.thermal) checkpoint_fields(a, *scene.thermal);
-  if (scene.expansion) checkpoint_fields(a, scene.expansion->stats);
+  if (scene.coupling) checkpoint_fields(a, scene.coupling->stats);
 }
 
 namespace {
@@ -44,7 +44,7 @@ void restore_scene(Scene& scene, const io::CheckpointData& in) {
   checkpoint_fields(a, scene.mechanics);
   check_lists(scene.mechanics);
   if (scene.thermal) checkpoint_fields(a, *scene.thermal);
-  if (scene.expansion) checkpoint_fields(a, scene.expansion->stats);
+  if (scene.coupling) checkpoint_fields(a, scene.coupling->stats);
 }
 
 void capture_progress(const StageCursor& cursor, const std::vector<StageResult>& done, io::CheckpointData& out) {

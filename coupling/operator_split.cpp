@@ -26,7 +26,7 @@ bool on_grid(double t, double interval) {
 }
 
 void expand(Scene& scene, const Eigen::VectorXd& T) {
-  ExpansionState& e = *scene.expansion;
+  CouplingState& e = *scene.coupling;
   apply_expansion(scene.mechanics.particles, T, e.beta, e.spec.reference_temperature);
   scene.mechanics.forces_valid = false;
 }
@@ -34,7 +34,7 @@ void expand(Scene& scene, const Eigen::VectorXd& T) {
 // The mechanics' answer to the new radii over a macro-step of h [s]; returns the substeps.
 long respond(Scene& scene, double h) {
   mechanics::MechanicsSystem& s = scene.mechanics;
-  ExpansionState& e = *scene.expansion;
+  CouplingState& e = *scene.coupling;
   long substeps = 0;
   if (scene.schedule.response == model::MechanicsMode::quasi_static) {
     mechanics::RelaxOptions o;
@@ -122,7 +122,7 @@ double next_event(const thermal::ThermalState& th, const io::Case& c, double t, 
   return std::min(event, step_time);
 }
 
-void count_macro_step(SplitStats& st, double h) {
+void count_macro_step(CouplingStats& st, double h) {
   ++st.macro_steps;
   st.min_step = st.macro_steps == 1 ? h : std::min(st.min_step, h);
   st.max_step = std::max(st.max_step, h);
@@ -157,7 +157,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   mechanics::MechanicsSystem& s = scene.mechanics;
   thermal::ThermalState& th = *scene.thermal;
   const bool split = scene.schedule.heat == HeatMode::split;
-  const io::CouplingSpec cp = split ? scene.expansion->spec : io::CouplingSpec{};
+  const io::CouplingSpec cp = split ? scene.coupling->spec : io::CouplingSpec{};
   th.follow(s, s.time);
   th.integrator->changed(thermal::Change::state);
   const double end = r.start_time + stage.duration;
@@ -179,7 +179,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   auto account = [&] {
     const long now = th.integrator->stats().steps;
     cursor.done += static_cast<std::uint64_t>(now - counted);
-    if (split) scene.expansion->stats.thermal_steps += now - counted;
+    if (split) scene.coupling->stats.thermal_steps += now - counted;
     counted = now;
   };
   std::vector<double> q(th.op.walls());
@@ -199,7 +199,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       r.ended_by = StageEnd::interrupted;
       break;
     }
-    if (split) count_macro_step(scene.expansion->stats, h);
+    if (split) count_macro_step(scene.coupling->stats, h);
     if (s.time == step_time) th.follow(s, s.time);
     if (split && cp.adaptive) adapt_macro_step(cp, (th.temperature - before).cwiseAbs().maxCoeff(), h, dt_macro);
     if (on_grid(s.time, c.output.series_interval) && observer.sample) observer.sample(scene);

@@ -89,10 +89,10 @@ Scene build_scene(const io::Case& c) {
     scene.thermal = make_thermal_state(c, scene.mechanics);
   }
   if (scene.schedule.heat == HeatMode::split) {
-    ExpansionState e;
+    CouplingState e;
     for (const std::string& name : c.particles.materials) e.beta.push_back(c.materials.at(name).thermal_expansion);
     e.spec = *c.coupling;
-    scene.expansion = std::move(e);
+    scene.coupling = std::move(e);
   }
   return scene;
 }

@@ -13,7 +13,7 @@
 namespace tpd::coupling {
 
 // What the operator split has done (effect expansion only).
-struct SplitStats {
+struct CouplingStats {
   long macro_steps = 0;
   long substeps = 0;            // mechanics steps (relaxation or dynamics) over all macro-steps
   long max_substeps = 0;        // in one macro-step
@@ -27,27 +27,35 @@ struct SplitStats {
   long thermal_steps = 0;       // integrator steps (CVODE's internal ones)
 };
 
-// The checkpointed fields (io/checkpoint_archive.hpp); files from before the relaxation methods hold
-// the first five counts.
+// The checkpointed fields (io/checkpoint_archive.hpp), under coupling/*; files from before the relaxation
+// methods hold the first five counts, and older files name the entries split/*.
 template <class Archive, class Self>
-  requires std::is_same_v<std::remove_const_t<Self>, SplitStats>
+  requires std::is_same_v<std::remove_const_t<Self>, CouplingStats>
 void checkpoint_fields(Archive& a, Self& st) {
-  a.integer_pack("split/counts", 5, st.macro_steps, st.substeps, st.max_substeps, st.unconverged, st.thermal_steps,
+  if constexpr (Archive::loading) {
+    a.former_name("coupling/counts", "split/counts");
+    a.former_name("coupling/values", "split/values");
+  }
+  a.integer_pack("coupling/counts", 5, st.macro_steps, st.substeps, st.max_substeps, st.unconverged, st.thermal_steps,
                  st.relaxations, st.iterations, st.linear_solves, st.fire_finishes);
-  a.real_pack("split/values", st.max_unbalanced, st.min_step, st.max_step);
+  a.real_pack("coupling/values", st.max_unbalanced, st.min_step, st.max_step);
 }
 
-struct ExpansionState {
+// The coupling of heat and mechanics that effect expansion needs, one name from the case file to the
+// checkpoint: the [coupling] section (io::CouplingSpec), this state (Scene::coupling), its statistics
+// (checkpoint coupling/*, summary.json "coupling"). The effect itself, r = r0 (1 + beta (T - T0)), is
+// coupling/expansion.hpp; beta is kept here per material.
+struct CouplingState {
   std::vector<double> beta;  // [1/K] per particle material index
   io::CouplingSpec spec;
-  SplitStats stats;
+  CouplingStats stats;
 };
 
 struct Scene {
   Schedule schedule;  // what runs, from the case's effects (coupling/schedule.hpp)
   mechanics::MechanicsSystem mechanics;
   std::optional<thermal::ThermalState> thermal;      // exactly when effect conduction is on
-  std::optional<ExpansionState> expansion;  // exactly when effect expansion is on
+  std::optional<CouplingState> coupling;  // the operator split of [coupling]: exactly when effect expansion is on
 };
 
 // The mechanics of case c with the force model of its schedule.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -114,31 +115,33 @@ class LoadArchive {
  public:
   static constexpr bool loading = true;
   explicit LoadArchive(const CheckpointData& d) : d_(d) {}
+  // An entry that older files hold under another name: read from there when the new name is missing.
+  void former_name(const std::string& key, const std::string& former) { former_[key] = former; }
 
   template <class T>
   void reals(const std::string& key, std::vector<T>& v) { unflatten(key, v, false); }
   template <class T>
   void reals_resized(const std::string& key, std::vector<T>& v) { unflatten(key, v, true); }
   void reals(const std::string& key, Eigen::VectorXd& v) {
-    const std::vector<double>& in = d_.real(key);
+    const std::vector<double>& in = real(key);
     if (in.size() != static_cast<std::size_t>(v.size())) archive_detail::wrong_size(key, in.size(), static_cast<std::size_t>(v.size()));
     v = Eigen::Map<const Eigen::VectorXd>(in.data(), v.size());
   }
   template <class T>
   void integers(const std::string& key, std::vector<T>& v) {
-    const auto& in = d_.integer(key);
+    const auto& in = integer(key);
     if (in.size() != v.size()) archive_detail::wrong_size(key, in.size(), v.size());
     narrow_all(in, v);
   }
   template <class T>
   void integers_resized(const std::string& key, std::vector<T>& v) {
-    const auto& in = d_.integer(key);
+    const auto& in = integer(key);
     v.resize(in.size());
     narrow_all(in, v);
   }
   template <class T>
   void integers_fixed(const std::string& key, const std::vector<T>& v) {
-    const auto& in = d_.integer(key);
+    const auto& in = integer(key);
     bool same = in.size() == v.size();
     for (std::size_t i = 0; same && i < v.size(); ++i) same = in[i] == archive_detail::widen(v[i]);
     if (!same) throw CaseError("checkpoint: " + key + " is not this case's (the file is damaged, or it belongs to another case)");
@@ -146,15 +149,15 @@ class LoadArchive {
 
   template <class... T>
   void real_pack(const std::string& key, T&... x) {
-    const std::vector<double>& in = d_.real(key);
+    const std::vector<double>& in = real(key);
     if (in.size() != sizeof...(T)) archive_detail::wrong_size(key, in.size(), sizeof...(T));
     std::size_t k = 0;
     (archive_detail::take(&in[k++], x), ...);
   }
   template <class... T>
   void integer_pack(const std::string& key, std::size_t required, T&... x) {
-    if (required == 0 && !d_.integers.count(key)) return;
-    const auto& in = d_.integer(key);
+    if (required == 0 && !has_integers(key)) return;
+    const auto& in = integer(key);
     const std::size_t need = required == 0 ? sizeof...(T) : required;
     if (in.size() < need || in.size() > sizeof...(T)) archive_detail::wrong_size(key, in.size(), sizeof...(T));
     std::size_t k = 0;  // the first in.size() fields are assigned; the later ones keep their defaults
@@ -162,7 +165,7 @@ class LoadArchive {
   }
   template <class Get>
   void real_items(const std::string& key, std::size_t n, Get get) {
-    const std::vector<double>& in = d_.real(key);
+    const std::vector<double>& in = real(key);
     std::size_t per = 0;
     if (n > 0) std::apply([&](auto&... x) { per = (archive_detail::width(&x) + ...); }, get(0));
     if (in.size() != n * per) archive_detail::wrong_size(key, in.size(), n * per);
@@ -172,7 +175,7 @@ class LoadArchive {
   }
   template <class Get>
   void integer_items(const std::string& key, std::size_t n, Get get) {
-    const auto& in = d_.integer(key);
+    const auto& in = integer(key);
     std::size_t per = 0;
     if (n > 0) per = std::tuple_size_v<decltype(get(0))>;
     if (in.size() != n * per) archive_detail::wrong_size(key, in.size(), n * per);
@@ -183,7 +186,7 @@ class LoadArchive {
  private:
   template <class T>
   void unflatten(const std::string& key, std::vector<T>& v, bool resize) {
-    const std::vector<double>& in = d_.real(key);
+    const std::vector<double>& in = real(key);
     const std::size_t w = archive_detail::width(static_cast<const T*>(nullptr));
     if (resize) {
       if (in.size() % w != 0) archive_detail::wrong_size(key, in.size(), in.size() / w * w, " (3 per item)");
@@ -197,7 +200,16 @@ class LoadArchive {
   void narrow_all(const std::vector<std::int64_t>& in, std::vector<T>& v) {
     for (std::size_t i = 0; i < v.size(); ++i) archive_detail::narrow(in[i], v[i]);
   }
+  std::string stored(const std::string& key, bool real) const {
+    const bool here = real ? d_.reals.count(key) > 0 : d_.integers.count(key) > 0;
+    const auto f = former_.find(key);
+    return here || f == former_.end() ? key : f->second;
+  }
+  const std::vector<double>& real(const std::string& key) const { return d_.real(stored(key, true)); }
+  const std::vector<std::int64_t>& integer(const std::string& key) const { return d_.integer(stored(key, false)); }
+  bool has_integers(const std::string& key) const { return d_.integers.count(stored(key, false)) > 0; }
   const CheckpointData& d_;
+  std::map<std::string, std::string> former_;
 };
 
 }  // namespace tpd::io

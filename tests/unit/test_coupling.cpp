@@ -185,7 +185,7 @@ TEST(Coupling, ContactOnlySceneHasNoThermalDataAndNoThermalStage) {
   const io::Case c = io::load_case(TPD_SOURCE_DIR "/tests/cases/contact_only.toml");
   coupling::Scene scene = coupling::build_scene(c);
   EXPECT_FALSE(scene.thermal.has_value());
-  EXPECT_FALSE(scene.expansion.has_value());
+  EXPECT_FALSE(scene.coupling.has_value());
   EXPECT_FALSE(scene.mechanics.model.friction);
   EXPECT_FALSE(scene.mechanics.model.gravity);
   coupling::run_stages(scene, c, {});
