@@ -77,22 +77,15 @@ namespace tpd::bench {
 int run_scene_bench(std::size_t n, std::size_t steps) {
   std::printf("# %zu grains, %zu steps per timing: mechanics::advance alone vs a contact+friction+gravity scene\n", n, steps);
   std::printf("%8s %18s %18s %8s\n", "round", "stepper alone [s]", "scene stages [s]", "ratio");
-  io::Case c;
-  c.name = "bench_scene";
-  model::add(c.effects, model::Effect::contact);
-  model::add(c.effects, model::Effect::friction);
-  model::add(c.effects, model::Effect::gravity);
-  io::StageSpec stage;
-  stage.name = "run";
-  stage.type = io::StageSpec::Type::run;
+  io::Case c = settled_bed_case(n);
   for (int round = 1; round <= 3; ++round) {
     MechanicsSystem alone = settled_glass_bed(n);
     auto t0 = std::chrono::steady_clock::now();
     advance(alone, steps);
     const double t_alone = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    coupling::Scene scene{coupling::build_schedule(c), settled_glass_bed(n), std::nullopt, std::nullopt};
-    stage.duration = static_cast<double>(steps) * scene.mechanics.dt;
-    c.stages = {stage};
+    coupling::Scene scene = coupling::build_scene(c);
+    advance(scene.mechanics, 500, StepOptions{0.7});  // relaxed as settled_glass_bed relaxes the stepper's bed
+    c.stages.front().duration = static_cast<double>(steps) * scene.mechanics.dt;
     t0 = std::chrono::steady_clock::now();
     coupling::run_stages(scene, c, {});
     const double t_scene = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

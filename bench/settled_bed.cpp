@@ -1,11 +1,15 @@
 // hcp stack: spacing = d, every grain touching its 12 neighbours; gravity compresses the vertical and
-// diagonal contacts. A random settled bed has about 6 contacts per grain; this one has 4-8.
+// diagonal contacts. A random settled bed has about 6 contacts per grain; this one has 4-8. Built as a case
+// (its text below) by the scene builder every run uses, so the benchmarks time the scenes runs have.
 #include "bench/settled_bed.hpp"
 
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include <sstream>
+
+#include "coupling/scene.hpp"
 #include "mechanics/packing.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
@@ -13,36 +17,32 @@ namespace tpd::bench {
 
 using namespace mechanics;
 
-MechanicsSystem settled_glass_bed(std::size_t n, std::size_t relax_steps) {
-  const Material glass = builtin_materials().at("glass");
-  const double d = 2e-3;  // [m]
-  MechanicsSystem s(ForceModel{3, true, true}, 0.1 * d);
+io::Case settled_bed_case(std::size_t n) {
+  const double d = 2e-3;                                                     // [m]
   const double side = d * std::ceil(std::cbrt(static_cast<double>(n))) + d;  // [m] box edge
-  LatticeSpec lat;
-  lat.kind = LatticeKind::hcp;
-  lat.dimension = 3;
-  lat.spacing = d;
-  lat.region_min = {0.5 * d, 0.5 * d, 0.5 * d};
-  lat.region_max = {side - 0.5 * d, side - 0.5 * d, 1e3};
-  for (const Vec3& x : lattice_sites(lat, n, 1, [](const Vec3&) { return true; }))
-    s.particles.add(x, 0.5 * d, glass.density, 0);
-  const PairLaw law = combine(&glass, &glass, 0.5, glass.friction);
-  s.laws = ContactTable(2, {law, law, law, law});
-  auto plane = [&](const char* name, Vec3 point, Vec3 normal) {
-    PlaneWall w;
-    w.name = name;
-    w.point = point;
-    w.normal = normal;
-    w.law_index = 1;
-    s.walls.planes.push_back(w);
-  };
-  plane("bottom", {0, 0, 0}, {0, 0, 1});
-  plane("x0", {0, 0, 0}, {1, 0, 0});
-  plane("x1", {side, 0, 0}, {-1, 0, 0});
-  plane("y0", {0, 0, 0}, {0, 1, 0});
-  plane("y1", {0, side, 0}, {0, -1, 0});
-  s.gravity = {0, 0, -9.81};
-  s.dt = 1e-7;
+  std::ostringstream t;
+  t.precision(17);
+  t << "name = \"bench_settled_bed\"\ndimension = 3\neffects = [\"contact\", \"friction\", \"gravity\"]\n"
+    << "[contact]\nrestitution = 0.5\ntime_step = 1.0e-7\nskin = " << 0.1 * d << "\n"
+    << "[particles]\nmaterial = \"glass\"\ncount = " << n << "\ndiameter = " << d << "\n"
+    << "[particles.lattice]\ntype = \"hcp\"\nspacing = " << d << "\nregion_min = [" << 0.5 * d << ", " << 0.5 * d << ", "
+    << 0.5 * d << "]\nregion_max = [" << side - 0.5 * d << ", " << side - 0.5 * d << ", 1000.0]\n";
+  const char* walls[][3] = {{"bottom", "[0.0, 0.0, 0.0]", "[0.0, 0.0, 1.0]"}, {"x0", "[0.0, 0.0, 0.0]", "[1.0, 0.0, 0.0]"},
+                            {"x1", "", "[-1.0, 0.0, 0.0]"},                    {"y0", "[0.0, 0.0, 0.0]", "[0.0, 1.0, 0.0]"},
+                            {"y1", "", "[0.0, -1.0, 0.0]"}};
+  for (const auto& w : walls) {
+    t << "[[walls]]\nname = \"" << w[0] << "\"\npoint = ";
+    if (w[1][0]) t << w[1];
+    else if (w[0][0] == 'x') t << "[" << side << ", 0.0, 0.0]";
+    else t << "[0.0, " << side << ", 0.0]";
+    t << "\nnormal = " << w[2] << "\nmaterial = \"glass\"\n";
+  }
+  t << "[[stages]]\nname = \"run\"\ntype = \"run\"\nduration = 1.0e-5\n";
+  return io::parse_case(t.str(), "<tpd bench: settled glass bed of " + std::to_string(n) + " grains>", {});
+}
+
+MechanicsSystem settled_glass_bed(std::size_t n, std::size_t relax_steps) {
+  MechanicsSystem s = coupling::build_scene(settled_bed_case(n)).mechanics;
   advance(s, relax_steps, StepOptions{0.7});
   return s;
 }

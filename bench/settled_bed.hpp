@@ -4,9 +4,13 @@
 #pragma once
 #include <cstddef>
 
+#include "io/case_file.hpp"
 #include "mechanics/mechanics_system.hpp"
 
 namespace tpd::bench {
+
+// The bed of n grains as a case: effects contact, friction, gravity; dt = 1e-7 s; one short run stage.
+io::Case settled_bed_case(std::size_t n);
 
 // n grains, relaxed for `relax_steps` steps of 1e-7 s with local damping.
 mechanics::MechanicsSystem settled_glass_bed(std::size_t n, std::size_t relax_steps = 500);
