@@ -23,6 +23,7 @@ struct BedSnapshot {
   std::vector<double> contact_force;      // [N] elastic normal force per contact
   std::vector<mechanics::Vec3> wall_point, wall_normal;  // [m], [-] per plane wall
   std::vector<double> temperature;        // [K]; empty without conduction
+  std::vector<mechanics::Vec3> cylinder;  // [m] per cylinder wall: (axis x, axis y, radius)
 };
 
 struct BedMeasures {

@@ -1,6 +1,7 @@
 // `tpd analyze RUN_DIR`: the bed study of analysis/bed_study.hpp over a finished run's frames, per frame
 // into analysis.csv and as a whole into analysis.json (the same measures a run with [output.analysis]
-// writes into series.csv and summary.json).
+// writes into series.csv and summary.json), and the packing's order (analysis/bed_order.hpp: crystalline
+// fraction of all grains and of the core, the contacts' fabric) per frame and at the first and last frame.
 #include "app/analyze_command.hpp"
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "analysis/bed_order.hpp"
 #include "app/bed_study_output.hpp"
 #include "io/case_error.hpp"
 #include "io/frames_reader.hpp"
@@ -53,10 +55,26 @@ int analyze_run(const AnalyzeOptions& o) {
   struct Sample {
     double time;  // [s] since `from`
     BedRow bed;
+    const analysis::BedOrder* order;
   };
   ColumnTable<Sample> table;
   table.add("time", "s", [](const Sample& x) { return x.time; });
   table.append(bed_columns(true), [](const Sample& x) { return x.bed; });
+  // The order of the packing (3D): crystalline grains (ten Wolde) and the contacts' fabric.
+  table.add("crystalline_fraction", "-", [](const Sample& x) { return x.order->crystalline; });
+  table.add("crystalline_fraction_core", "-", [](const Sample& x) { return x.order->crystalline_core; });
+  table.add("core_grains", "-", [](const Sample& x) { return static_cast<double>(x.order->core); });
+  table.add("fabric_zz", "-", [](const Sample& x) { return x.order->fabric.tensor[2][2]; });
+  table.add("fabric_min", "-", [](const Sample& x) { return x.order->fabric.eigenvalues[0]; });
+  table.add("fabric_max", "-", [](const Sample& x) { return x.order->fabric.eigenvalues[2]; });
+  nlohmann::json order = nlohmann::json::object();
+  auto order_json = [](const analysis::BedOrder& b, double t) {
+    auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
+    return nlohmann::json{{"time", t}, {"crystalline_fraction", num(b.crystalline)},
+                          {"crystalline_fraction_core", num(b.crystalline_core)}, {"core_grains", b.core},
+                          {"fabric", {{"tensor", b.fabric.tensor}, {"eigenvalues", b.fabric.eigenvalues},
+                                      {"contacts", b.fabric.contacts}}}};
+  };
   io::SeriesWriter csv((dir / "analysis.csv").string(), table.headers());
   analysis::HeatingStudy study(o.times, o.bins);
   study.set_origin(from);
@@ -65,10 +83,14 @@ int analyze_run(const AnalyzeOptions& o) {
     const analysis::BedSnapshot snap = snapshot_of(io::read_frame(frames.string(), k));
     const analysis::BedMeasures m = measure_bed(snap);
     study.add(snap, m);
-    csv.write(table.row({snap.time - from, {&m, study.initial_mean_force()}}));
+    const analysis::BedOrder bo = analysis::bed_order(snap);
+    csv.write(table.row({snap.time - from, {&m, study.initial_mean_force()}, &bo}));
+    if (!order.contains("first")) order["first"] = order_json(bo, snap.time - from);
+    order["last"] = order_json(bo, snap.time - from);
   }
   nlohmann::json out = study_json(study.result(), from);
   out["run"] = summary.value("case", "");
+  out["order"] = order;
   if (summary.contains("thermal")) out["steady_state_time"] = summary["thermal"]["steady_state_time"];
   std::ofstream(dir / "analysis.json") << out.dump(2) << '\n';
   std::cerr << "analysis of " << out["frames"] << " frames: " << (dir / "analysis.csv").string() << ", "

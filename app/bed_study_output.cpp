@@ -24,6 +24,7 @@ analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
     b.wall_normal.push_back(w.normal);
   }
   if (temperature) b.temperature.assign(temperature, temperature + s.particles.size());
+  for (const auto& w : s.walls.cylinders) b.cylinder.push_back({w.axis_x, w.axis_y, w.radius});
   return b;
 }
 
@@ -39,6 +40,7 @@ analysis::BedSnapshot snapshot_of(io::Frame&& f) {
   b.wall_normal = std::move(f.wall_normal);
   b.wall_point.resize(b.wall_normal.size());  // files keep one placeholder point when there are no planes
   b.temperature = std::move(f.temperature);
+  b.cylinder = std::move(f.cylinder);
   return b;
 }
 

@@ -140,6 +140,16 @@ Frame read_frame(const std::string& path, long frame) {
       if (!flat.empty()) wn.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
       f.wall_normal = as_vectors(flat);
     }
+    if (file.nameExists("cylinder")) {
+      H5::DataSet cd = file.openDataSet("cylinder");
+      hsize_t dims[2] = {0, 0};
+      if (cd.getSpace().getSimpleExtentNdims() != 2) throw CaseError(path + ": /cylinder is not a table of cylinders");
+      cd.getSpace().getSimpleExtentDims(dims);
+      if (dims[1] != 3) throw CaseError(path + ": /cylinder does not hold (axis x, axis y, radius) per cylinder");
+      std::vector<double> flat(dims[0] * dims[1]);
+      if (!flat.empty()) cd.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
+      f.cylinder = as_vectors(flat);
+    }
     file.openGroup("/").openAttribute("dimension").read(H5::PredType::NATIVE_INT, &f.dimension);
     // Contacts of this frame: rows offset[index] .. offset[index + 1] of /contacts/pair and normal_force.
     H5::DataSet offset = file.openDataSet("contacts/offset");

@@ -92,6 +92,13 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
     root.createDataSet("wall_normal", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, wall_dims))
         .write(normals.data(), H5::PredType::NATIVE_DOUBLE);
   }
+  if (!s.walls.cylinders.empty()) {  // cylinders never move: (axis x, axis y, radius) [m] once
+    std::vector<double> cyl;
+    for (const auto& w : s.walls.cylinders) cyl.insert(cyl.end(), {w.axis_x, w.axis_y, w.radius});
+    hsize_t cyl_dims[2] = {s.walls.cylinders.size(), 3};
+    root.createDataSet("cylinder", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, cyl_dims))
+        .write(cyl.data(), H5::PredType::NATIVE_DOUBLE);
+  }
   H5::Attribute dim = root.createAttribute("dimension", H5::PredType::NATIVE_INT, H5::DataSpace(H5S_SCALAR));
   dim.write(H5::PredType::NATIVE_INT, &s.model.dimension);
   impl_->file.flush(H5F_SCOPE_GLOBAL);

@@ -1,0 +1,26 @@
+// The order of a 3D bed (issue 17's measures): the fraction of crystalline grains by the ten Wolde test
+// (analysis/crystalline_order.hpp) over all grains and over the core, and the contacts' fabric. The core
+// is the grains whose centres lie 2 mean diameters inside the walls and below the free surface: in a
+// cylinder bed the measuring cylinder of analysis/cylinder_packing.hpp (radius R - gap, from the bottom
+// plane + gap to the bed height H = 2 <z - z_bottom> - gap), otherwise gap inside every plane wall and
+// below H - gap.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "analysis/bed_study.hpp"
+#include "analysis/crystalline_order.hpp"
+
+namespace tpd::analysis {
+
+std::vector<std::uint8_t> core_grains(const BedSnapshot& s, double gap);
+
+struct BedOrder {
+  double crystalline = 0.0;       // [-] fraction of all grains; NaN in 2D
+  double crystalline_core = 0.0;  // [-] of the core's grains; NaN in 2D or without a core
+  std::size_t core = 0;           // grains in the core
+  Fabric fabric;                  // of the particle-particle contacts
+};
+BedOrder bed_order(const BedSnapshot& s);
+
+}  // namespace tpd::analysis
