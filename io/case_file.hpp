@@ -16,6 +16,7 @@
 #include "thermal/thermal_integrator.hpp"
 #include "mechanics/material.hpp"
 #include "mechanics/packing.hpp"
+#include "mechanics/random_insertion.hpp"
 #include "mechanics/walls.hpp"
 
 namespace tpd::io {
@@ -71,7 +72,11 @@ struct ParticleSpec {
   long frame = -1;          // which frame of it (negative: from the end)
   std::string frame_digest; // io::frame_digest of that frame as read (a resumed run compares it)
   std::size_t count = 0;
+  // Where a generated packing's grains start: the sites of [particles.lattice], or random sequential
+  // insertion in the region of [particles.insert] (a loose random packing to settle).
+  enum class Arrangement { lattice, insertion } arrangement = Arrangement::lattice;
   mechanics::LatticeSpec lattice;
+  mechanics::InsertionSpec insertion;
   mechanics::RadiusSpec radii;
   std::uint64_t seed = 1;
 };

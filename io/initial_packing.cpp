@@ -37,6 +37,22 @@ InitialPacking initial_packing(const Case& c, const Frame* frame) {
     }
     return true;
   };
+  if (ps.arrangement == ParticleSpec::Arrangement::insertion) {
+    // Each grain inside every wall by its own radius.
+    auto inside = [&](const Vec3& x, double r) {
+      for (const WallSpec& w : c.walls) {
+        if (w.type == WallSpec::Type::plane && mechanics::dot(x - w.point, w.normal) < r) return false;
+        if (w.type == WallSpec::Type::cylinder && std::hypot(x.x - w.axis_x, x.y - w.axis_y) + r > w.radius) return false;
+      }
+      return true;
+    };
+    out.positions = mechanics::random_insertion(ps.insertion, out.radii, ps.seed, inside);
+    if (out.positions.size() < ps.count)
+      throw CaseError("random insertion placed " + std::to_string(out.positions.size()) + " of " + std::to_string(ps.count) +
+                      " grains (each drawn up to particles.insert.max_attempts times): enlarge particles.insert.region_max");
+    out.material = assign_materials(ps, out.radii);
+    return out;
+  }
   out.positions = mechanics::lattice_sites(ps.lattice, ps.count, ps.seed, accept);
   if (out.positions.size() < ps.count)
     throw CaseError("only " + std::to_string(out.positions.size()) + " lattice sites fit in the region and walls, " +

@@ -43,7 +43,7 @@ void read_particle_materials(TomlReader* p, const Case& c, ParticleSpec& ps) {
 // The packing of an earlier run: every lattice and size key would be ignored, so none is allowed (a
 // mixture's seed excepted: the materials are drawn again, as the earlier run drew them).
 void read_from_frames(TomlReader* p, const std::string& file, ParticleSpec& ps, std::optional<Frame>& frame) {
-  for (const char* key : {"lattice", "diameter", "distribution", "spread"})
+  for (const char* key : {"lattice", "insert", "diameter", "distribution", "spread"})
     if (p->has(key)) p->fail(key, "not used with particles.from_frames (the packing comes from the file)");
   if (p->has("seed") && ps.materials.size() == 1)
     p->fail("seed", "not used with particles.from_frames and one material (the packing comes from the file)");
@@ -72,7 +72,21 @@ void read_from_frames(TomlReader* p, const std::string& file, ParticleSpec& ps, 
   p->finish();
 }
 
-// A seeded lattice: count, sizes and the lattice table.
+// [particles.insert]: the box the random centres are drawn in, and how often a grain may be drawn again.
+void read_insertion(TomlReader& t, const Case& c, ParticleSpec& ps) {
+  ps.arrangement = ParticleSpec::Arrangement::insertion;
+  ps.insertion.dimension = c.dimension;
+  ps.insertion.region_min = t.vec3("region_min", std::nullopt);
+  ps.insertion.region_max = t.vec3("region_max", std::nullopt);
+  if (c.dimension == 2) ps.insertion.region_min.z = ps.insertion.region_max.z = 0.0;
+  const mechanics::Vec3 span = ps.insertion.region_max - ps.insertion.region_min;
+  if (!(span.x > 0.0) || !(span.y > 0.0) || (c.dimension == 3 && !(span.z > 0.0)))
+    t.fail("region_max", "must lie above region_min along every axis");
+  ps.insertion.max_attempts = static_cast<std::uint64_t>(t.integer("max_attempts", 100000, 1, 100000000));
+  t.finish();
+}
+
+// A seeded lattice or insertion: count, sizes and the lattice (or insertion) table.
 void read_lattice_packing(TomlReader* p, const Case& c, ParticleSpec& ps) {
   using mechanics::Vec3;
   p->string("from_frames", "");
@@ -93,8 +107,15 @@ void read_lattice_packing(TomlReader* p, const Case& c, ParticleSpec& ps) {
                                              : mechanics::RadiusDistribution::monodisperse;
   ps.radii.spread = p->number("spread", 0.0, Range{0.0, dist == "normal" ? 0.45 : 0.9});
   if (dist != "monodisperse" && !p->has("spread")) p->fail("spread", "missing; a " + dist + " distribution needs it");
+  if (p->has("lattice") && p->has("insert"))
+    p->fail("insert", "give [particles.lattice] or [particles.insert], not both");
+  if (auto ins = p->table("insert")) {
+    read_insertion(*ins, c, ps);
+    p->finish();
+    return;
+  }
   auto l = p->table("lattice");
-  if (!l) p->fail_here("missing table [particles.lattice] (or give particles.from_frames)");
+  if (!l) p->fail_here("missing table [particles.lattice] or [particles.insert] (or give particles.from_frames)");
   ps.lattice.dimension = c.dimension;
   const std::string kind = l->choice("type", c.dimension == 2 ? "hexagonal" : "hcp",
                                      c.dimension == 2 ? std::vector<std::string>{"hexagonal"}
