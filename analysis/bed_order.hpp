@@ -1,9 +1,8 @@
 // The order of a 3D bed (issue 17's measures): the fraction of crystalline grains by the ten Wolde test
 // (analysis/crystalline_order.hpp) over all grains and over the core, and the contacts' fabric. The core
-// is the grains whose centres lie 2 mean diameters inside the walls and below the free surface: in a
-// cylinder bed the measuring cylinder of analysis/cylinder_packing.hpp (radius R - gap, from the bottom
-// plane + gap to the bed height H = 2 <z - z_bottom> - gap), otherwise gap inside every plane wall and
-// below H - gap.
+// is the grains whose centres lie 2 mean diameters inside every wall (planes and cylinders) and between
+// the bottom + gap and the bed height H = 2 <z - z_bottom> - gap: in a cylinder bed, the centres inside
+// the measuring cylinder of analysis/cylinder_packing.hpp.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -43,10 +43,16 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> near_pairs(const std::vecto
     hi = {std::max(hi.x, x[i].x), std::max(hi.y, x[i].y), std::max(hi.z, x[i].z)};
     r_max = std::max(r_max, r[i]);
   }
-  const double h = std::max(2.0 * factor * r_max, 1e-300);
-  auto cells = [&](double extent) { return std::max<long>(1, std::min<long>(1024, static_cast<long>(extent / h) + 1)); };
-  const long nx = cells(hi.x - lo.x), ny = cells(hi.y - lo.y), nz = cells(hi.z - lo.z);
-  auto index = [&](double v, double l, long count) { return std::clamp(static_cast<long>((v - l) / h), 0L, count - 1); };
+  double h = std::max(2.0 * factor * r_max, 1e-300);  // [m] cell edge, grown until at most 8 N + 64 cells
+  auto cells = [&](double extent) { return std::max<long>(1, static_cast<long>(std::min(extent / h, 1e6)) + 1); };
+  long nx = cells(hi.x - lo.x), ny = cells(hi.y - lo.y), nz = cells(hi.z - lo.z);
+  while (static_cast<double>(nx) * ny * nz > 8.0 * static_cast<double>(n) + 64.0) {
+    h *= 1.5;
+    nx = cells(hi.x - lo.x), ny = cells(hi.y - lo.y), nz = cells(hi.z - lo.z);
+  }
+  auto index = [&](double v, double l, long count) {
+    return static_cast<long>(std::clamp((v - l) / h, 0.0, static_cast<double>(count - 1)));
+  };
   std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(nx * ny * nz));
   std::vector<long> cx(n), cy(n), cz(n);
   for (std::size_t i = 0; i < n; ++i) {

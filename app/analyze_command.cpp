@@ -63,7 +63,7 @@ int analyze_run(const AnalyzeOptions& o) {
   // The order of the packing (3D): crystalline grains (ten Wolde) and the contacts' fabric.
   table.add("crystalline_fraction", "-", [](const Sample& x) { return x.order->crystalline; });
   table.add("crystalline_fraction_core", "-", [](const Sample& x) { return x.order->crystalline_core; });
-  table.add("core_grains", "-", [](const Sample& x) { return static_cast<double>(x.order->core); });
+  table.add("core_count", "-", [](const Sample& x) { return static_cast<double>(x.order->core); });
   table.add("fabric_zz", "-", [](const Sample& x) { return x.order->fabric.tensor[2][2]; });
   table.add("fabric_min", "-", [](const Sample& x) { return x.order->fabric.eigenvalues[0]; });
   table.add("fabric_max", "-", [](const Sample& x) { return x.order->fabric.eigenvalues[2]; });
@@ -71,7 +71,7 @@ int analyze_run(const AnalyzeOptions& o) {
   auto order_json = [](const analysis::BedOrder& b, double t) {
     auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
     return nlohmann::json{{"time", t}, {"crystalline_fraction", num(b.crystalline)},
-                          {"crystalline_fraction_core", num(b.crystalline_core)}, {"core_grains", b.core},
+                          {"crystalline_fraction_core", num(b.crystalline_core)}, {"core_count", b.core},
                           {"fabric", {{"tensor", b.fabric.tensor}, {"eigenvalues", b.fabric.eigenvalues},
                                       {"contacts", b.fabric.contacts}}}};
   };

@@ -55,11 +55,14 @@ struct Cell {
     return c;
   }
   std::string csv() const {
-    std::string s = plain();
-    if (quoted) {
-      s.insert(s.begin(), '"');
-      s.push_back('"');
+    const std::string text = plain();
+    if (!quoted) return text;
+    std::string s(1, '"');
+    for (char ch : text) {
+      if (ch == '"') s.push_back('"');  // CSV doubles a quote inside a quoted cell
+      s.push_back(ch);
     }
+    s.push_back('"');
     return s;
   }
   std::string plain() const {

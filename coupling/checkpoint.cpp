@@ -24,8 +24,10 @@ namespace {
 void check_lists(const mechanics::MechanicsSystem& s) {
   const std::size_t N = s.particles.size();
   const auto& nb = s.neighbors;
+  // With friction every listed pair carries its spring; without it the list has none.
+  const std::size_t springs = s.model.friction ? nb.partner.size() : 0;
   bool lists_ok = nb.offset.size() == N + 1 && nb.offset.front() == 0 && nb.offset.back() == nb.partner.size() &&
-                  (nb.history.empty() || nb.history.size() == nb.partner.size()) && nb.particles_at_build() == N;
+                  nb.history.size() == springs && nb.particles_at_build() == N;
   for (std::size_t i = 0; lists_ok && i < N; ++i) lists_ok = nb.offset[i] <= nb.offset[i + 1];
   for (std::size_t k = 0; lists_ok && k < nb.partner.size(); ++k) lists_ok = nb.partner[k] < N;
   for (const auto& w : s.walls.planes) {

@@ -45,8 +45,12 @@ void narrow(std::int64_t v, T& x) {
 }
 
 [[noreturn]] inline void wrong_size(const std::string& key, std::size_t have, std::size_t need, const char* what = "") {
+  const std::string w = what;
+  if (w == " at least" || w == " at most")
+    throw CaseError("checkpoint: " + key + " holds " + std::to_string(have) + " values, the scene needs" + w + " " +
+                    std::to_string(need));
   throw CaseError("checkpoint: " + key + " holds " + std::to_string(have) + " values, the scene needs " +
-                  std::to_string(need) + what);
+                  std::to_string(need) + w);
 }
 
 }  // namespace archive_detail
@@ -159,7 +163,8 @@ class LoadArchive {
     if (required == 0 && !has_integers(key)) return;
     const auto& in = integer(key);
     const std::size_t need = required == 0 ? sizeof...(T) : required;
-    if (in.size() < need || in.size() > sizeof...(T)) archive_detail::wrong_size(key, in.size(), sizeof...(T));
+    if (in.size() < need || in.size() > sizeof...(T))
+      archive_detail::wrong_size(key, in.size(), in.size() < need ? need : sizeof...(T), in.size() < need ? " at least" : " at most");
     std::size_t k = 0;  // the first in.size() fields are assigned; the later ones keep their defaults
     ((k < in.size() ? archive_detail::narrow(in[k], x) : void(), ++k), ...);
   }
@@ -189,7 +194,9 @@ class LoadArchive {
     const std::vector<double>& in = real(key);
     const std::size_t w = archive_detail::width(static_cast<const T*>(nullptr));
     if (resize) {
-      if (in.size() % w != 0) archive_detail::wrong_size(key, in.size(), in.size() / w * w, " (3 per item)");
+      if (in.size() % w != 0)
+        throw CaseError("checkpoint: " + key + " holds " + std::to_string(in.size()) + " values, not a multiple of " +
+                        std::to_string(w) + " (" + std::to_string(w) + " per item)");
       v.resize(in.size() / w);
     } else if (in.size() != w * v.size()) {
       archive_detail::wrong_size(key, in.size(), w * v.size(), w == 3 ? " (3 per item)" : "");

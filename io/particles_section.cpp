@@ -82,6 +82,10 @@ void read_insertion(TomlReader& t, const Case& c, ParticleSpec& ps) {
   const mechanics::Vec3 span = ps.insertion.region_max - ps.insertion.region_min;
   if (!(span.x > 0.0) || !(span.y > 0.0) || (c.dimension == 3 && !(span.z > 0.0)))
     t.fail("region_max", "must lie above region_min along every axis");
+  // A region of more than 1e6 mean diameters along an axis is a typo, not a bed.
+  for (double extent : {span.x, span.y, span.z})
+    if (!std::isfinite(extent) || extent > 1e6 * ps.radii.mean_diameter)
+      t.fail("region_max", "the region spans more than 1e6 grain diameters along an axis");
   ps.insertion.max_attempts = static_cast<std::uint64_t>(t.integer("max_attempts", 100000, 1, 100000000));
   t.finish();
 }

@@ -26,7 +26,10 @@ class NeighborList {
 
   double skin() const { return skin_; }
   std::size_t rebuilds() const { return rebuilds_; }
-  std::size_t particles_at_build() const { return radius_at_build_.size(); }
+  // Grains of the reference state (positions and radii at the last build); ~0 when the two differ.
+  std::size_t particles_at_build() const {
+    return position_at_build_.size() == radius_at_build_.size() ? radius_at_build_.size() : ~std::size_t{0};
+  }
   // The checkpointed fields (io/checkpoint_archive.hpp): the rows, their history and the reference state
   // the validity test compares against, so a restored list rebuilds exactly when the original would have.
   // The loader takes any sizes; coupling/checkpoint.cpp then checks the rows against the particles.

@@ -15,14 +15,16 @@ std::vector<Vec3> random_insertion(const InsertionSpec& spec, const std::vector<
   const double r_max = *std::max_element(radii.begin(), radii.end());
   const Vec3 lo = spec.region_min, extent = spec.region_max - spec.region_min;
   double h = 2.0 * r_max;  // [m] cell edge
-  auto cells_along = [&](double e) { return std::max<long>(1, static_cast<long>(std::ceil(e / h))); };
+  auto cells_along = [&](double e) { return std::max<long>(1, static_cast<long>(std::ceil(std::min(e / h, 1e9)))); };
   long nx = cells_along(extent.x), ny = cells_along(extent.y), nz = spec.dimension == 2 ? 1 : cells_along(extent.z);
   while (static_cast<double>(nx) * ny * nz > 8.0 * static_cast<double>(radii.size()) + 64.0) {
     h *= 1.5;
     nx = cells_along(extent.x), ny = cells_along(extent.y), nz = spec.dimension == 2 ? 1 : cells_along(extent.z);
   }
   std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx * ny * nz));
-  auto cell = [&](double v, double l, long count) { return std::clamp(static_cast<long>((v - l) / h), 0L, count - 1); };
+  auto cell = [&](double v, double l, long count) {
+    return static_cast<long>(std::clamp((v - l) / h, 0.0, static_cast<double>(count - 1)));
+  };
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };  // [0, 1)
   std::vector<double> placed_radius;
