@@ -67,13 +67,20 @@ CylinderPacking cylinder_packing(const std::vector<mechanics::Vec3>& positions, 
   p.phi_bed = solid / (pi * radius * radius * p.bed_height);
   const double R = radius - gap, z_lo = bottom_z + gap, z_hi = bottom_z + p.bed_height - gap;
   if (R <= 0.0 || z_hi <= z_lo) return p;
-  double inside = 0.0;
+  const double top = bottom_z + p.bed_height;  // [m]
+  double inside = 0.0, ring = 0.0, layer_top = 0.0, layer_bottom = 0.0;  // [m^3] of grains
   for (std::size_t i = 0; i < positions.size(); ++i) {
-    const double d = std::hypot(positions[i].x - axis_x, positions[i].y - axis_y);
-    inside += sphere_volume_in_cylinder(d, positions[i].z, radii[i], R, z_lo, z_hi);
+    const double d = std::hypot(positions[i].x - axis_x, positions[i].y - axis_y), z = positions[i].z, r = radii[i];
+    inside += sphere_volume_in_cylinder(d, z, r, R, z_lo, z_hi);
+    ring += sphere_volume_in_cylinder(d, z, r, radius, bottom_z, z_hi) - sphere_volume_in_cylinder(d, z, r, R, bottom_z, z_hi);
+    layer_top += sphere_volume_in_cylinder(d, z, r, radius, z_hi, top);
+    layer_bottom += sphere_volume_in_cylinder(d, z, r, R, bottom_z, z_lo);
   }
   p.phi_core = inside / (pi * R * R * (z_hi - z_lo));
   p.core_grains = inside / mean_volume;
+  p.phi_ring = ring / (pi * (radius * radius - R * R) * (z_hi - bottom_z));
+  p.phi_top = layer_top / (pi * radius * radius * (top - z_hi));
+  p.phi_bottom = layer_bottom / (pi * R * R * (z_lo - bottom_z));
   return p;
 }
 

@@ -3,7 +3,10 @@
 // and of a measuring cylinder `gap` away from the side wall, the bottom and the free surface,
 //   phi_core = sum_i |sphere_i inside| / (pi (R - gap)^2 (H - 2 gap)),
 // with each sphere's part inside computed exactly (caps) or by Gauss-Legendre over its slices (discs
-// cut by the measuring circle) when it straddles the measuring cylinder's side.
+// cut by the measuring circle) when it straddles the measuring cylinder's side. The rest of the bed is
+// split the same way into the ring (within `gap` of the side wall, below H - gap), the top layer (the
+// last `gap` below H, wall to wall) and the bottom layer (the first `gap`, inside the ring), so that
+// compaction can be told apart by region (issue 17).
 #pragma once
 #include <vector>
 
@@ -16,6 +19,9 @@ struct CylinderPacking {
   double phi_bed = 0.0;     // [-]
   double phi_core = 0.0;    // [-] 0 when the bed is too small for the measuring cylinder
   double core_grains = 0.0; // [-] grain volume inside the measuring cylinder, in mean grain volumes
+  double phi_ring = 0.0;    // [-] the side wall's ring
+  double phi_top = 0.0;     // [-] the top layer
+  double phi_bottom = 0.0;  // [-] the bottom layer
 };
 
 CylinderPacking cylinder_packing(const std::vector<mechanics::Vec3>& positions, const std::vector<double>& radii,

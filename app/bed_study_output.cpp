@@ -11,8 +11,10 @@ analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
   analysis::BedSnapshot b;
   b.time = s.time;
   b.dimension = s.model.dimension;
-  b.position = s.particles.position;
-  b.radius = s.particles.radius;
+  // The bed is the moving grains (the contact graph lists a glued grain's contacts as its wall's).
+  const auto mobile = static_cast<std::ptrdiff_t>(s.particles.mobile);
+  b.position.assign(s.particles.position.begin(), s.particles.position.begin() + mobile);
+  b.radius.assign(s.particles.radius.begin(), s.particles.radius.begin() + mobile);
   b.contact_pair.reserve(contacts.size());
   b.contact_force.reserve(contacts.size());
   for (std::size_t k = 0; k < contacts.size(); ++k) {
@@ -23,7 +25,7 @@ analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
     b.wall_point.push_back(w.point);
     b.wall_normal.push_back(w.normal);
   }
-  if (temperature) b.temperature.assign(temperature, temperature + s.particles.size());
+  if (temperature) b.temperature.assign(temperature, temperature + mobile);
   for (const auto& w : s.walls.cylinders) b.cylinder.push_back({w.axis_x, w.axis_y, w.radius});
   return b;
 }
@@ -32,6 +34,11 @@ analysis::BedSnapshot snapshot_of(io::Frame&& f) {
   analysis::BedSnapshot b;
   b.time = f.time;
   b.dimension = f.dimension;
+  // The bed is the moving grains: drop the rough walls' glued grains, the last of the frame.
+  const std::size_t mobile = f.position.size() - f.glued_wall.size();
+  f.position.resize(mobile);
+  f.radius.resize(mobile);
+  if (f.temperature.size() > mobile) f.temperature.resize(mobile);
   b.position = std::move(f.position);
   b.radius = std::move(f.radius);
   b.contact_pair = std::move(f.contact_pair);

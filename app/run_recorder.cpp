@@ -30,10 +30,14 @@ analysis::CylinderPacking measure_cylinder_bed(const MechanicsSystem& s, const i
       bottom = w.point.z;
       break;
     }
-  for (double r : s.particles.radius) d_mean += 2.0 * r;
-  d_mean /= std::max<std::size_t>(1, s.particles.size());
-  return analysis::cylinder_packing(s.particles.position, s.particles.radius, cyl.axis_x, cyl.axis_y, cyl.radius, bottom,
-                                    spec.gap * d_mean);
+  // The bed is the moving grains: a rough wall's glued grains are part of the wall.
+  const mechanics::Particles& p = s.particles;
+  const auto mobile = static_cast<std::ptrdiff_t>(p.mobile);
+  const std::vector<mechanics::Vec3> x(p.position.begin(), p.position.begin() + mobile);
+  const std::vector<double> r(p.radius.begin(), p.radius.begin() + mobile);
+  for (double ri : r) d_mean += 2.0 * ri;
+  d_mean /= std::max<std::size_t>(1, r.size());
+  return analysis::cylinder_packing(x, r, cyl.axis_x, cyl.axis_y, cyl.radius, bottom, spec.gap * d_mean);
 }
 
 }  // namespace
@@ -78,6 +82,9 @@ ColumnTable<SeriesSample> series_table(const coupling::Scene& scene, bool analys
     t.add("bed_height", "m", [](const SeriesSample& x) { return x.packing->bed_height; });
     t.add("phi_bed", "-", [](const SeriesSample& x) { return x.packing->phi_bed; });
     t.add("phi_core", "-", [](const SeriesSample& x) { return x.packing->phi_core; });
+    t.add("phi_ring", "-", [](const SeriesSample& x) { return x.packing->phi_ring; });
+    t.add("phi_top", "-", [](const SeriesSample& x) { return x.packing->phi_top; });
+    t.add("phi_bottom", "-", [](const SeriesSample& x) { return x.packing->phi_bottom; });
   }
   return t;
 }
@@ -91,6 +98,10 @@ ColumnTable<CycleSample> cycle_table() {
   t.add("bed_height", "m", [](const CycleSample& x) { return x.packing.bed_height; });
   t.add("core_grains", "-", [](const CycleSample& x) { return x.packing.core_grains; });
   t.add("mean_temperature", "K", [](const CycleSample& x) { return x.mean_temperature; });
+  // The bed outside the measuring cylinder, by region (analysis/cylinder_packing.hpp).
+  t.add("phi_ring", "-", [](const CycleSample& x) { return x.packing.phi_ring; });
+  t.add("phi_top", "-", [](const CycleSample& x) { return x.packing.phi_top; });
+  t.add("phi_bottom", "-", [](const CycleSample& x) { return x.packing.phi_bottom; });
   return t;
 }
 
@@ -185,7 +196,7 @@ coupling::StageObserver RunRecorder::observer() {
 
 void RunRecorder::write_cycle(const coupling::Scene& sc, int cycle) {
   const CycleSample x{cycle, sc.mechanics.time, measure_cylinder_bed(sc.mechanics, *c_.output.packing),
-                      sc.thermal ? sc.thermal->temperature.mean() : NAN};
+                      sc.thermal ? sc.thermal->bed_mean() : NAN};
   cycles_->write(cycle_table_.row(x));
   cycle_rows_.push_back({{"cycle", cycle}, {"time", x.time}, {"phi", x.packing.phi_core}, {"phi_bed", x.packing.phi_bed}});
 }
@@ -263,7 +274,7 @@ void RunRecorder::progress(const coupling::Scene& sc, const io::StageSpec& stage
     const double stage_rate = (m.time - stage_start) / std::max(1e-9, std::chrono::duration<double>(now - stage_clock_).count());
     std::fprintf(stderr, "[%s] t = %.6g s  (%.3g sim-s per s)  stage ETA %s%s  <T> = %.6g K\n", stage.name.c_str(),
                  m.time, stage_rate, format_seconds(stage_rate > 0 ? left / stage_rate : 0.0).c_str(),
-                 open_ended ? " at most" : "", sc.thermal->temperature.mean());
+                 open_ended ? " at most" : "", sc.thermal->bed_mean());
     return;
   }
   std::fprintf(stderr, "[%s] t = %.6g s  (%.3g sim-s per s)  stage ETA %s%s  E_k = %.3g J\n", stage.name.c_str(),

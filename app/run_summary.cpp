@@ -124,7 +124,7 @@ nlohmann::json run_summary(const io::Case& c, coupling::Scene& scene, const std:
   for (std::size_t k = 0; k < static_cast<std::size_t>(model::Effect::count_); ++k)
     if (c.effects.test(k)) effects.emplace_back(model::effect_name(static_cast<model::Effect>(k)));
   j["effects"] = effects;
-  j["counts"] = {{"particles", s.particles.size()}, {"walls", s.walls.count()}, {"stages", c.stages.size()}};
+  j["counts"] = {{"particles", s.particles.size()}, {"glued", s.particles.glued()}, {"walls", s.walls.count()}, {"stages", c.stages.size()}};
   j["time_step"] = s.dt;
   j["threads"] = s.threads;
   j["simulated_time"] = s.time;

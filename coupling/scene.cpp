@@ -8,6 +8,25 @@
 #include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::coupling {
+namespace {
+
+// The rough walls' grains, after the moving ones: each of its wall's material (case checks: every rough
+// wall has one) and contact-table row, so a grain touching it meets that wall's law.
+void add_glued_grains(const io::Case& c, const mechanics::GluedLayer& layer, mechanics::MechanicsSystem& s) {
+  if (layer.position.empty()) return;
+  if (c.coupling && c.coupling->relaxation == mechanics::RelaxMethod::newton)
+    throw io::CaseError(c.file + ": coupling.relaxation = \"newton\" does not handle rough walls (glued grains); use \"fire\"");
+  std::vector<std::size_t> case_wall(s.walls.count());  // run wall -> the case's wall
+  for (std::size_t k = 0; k < c.walls.size(); ++k) case_wall[io::run_wall_index(c, k)] = k;
+  const std::size_t species = c.particles.materials.size();
+  for (std::size_t g = 0; g < layer.position.size(); ++g) {
+    const std::size_t k = case_wall[layer.wall[g]];
+    const mechanics::Material& m = c.materials.at(*c.walls[k].material);
+    s.particles.add_glued(layer.position[g], layer.radius[g], m.density, static_cast<std::uint16_t>(species + k), layer.wall[g]);
+  }
+}
+
+}  // namespace
 
 mechanics::MechanicsSystem build_mechanics(const io::Case& c, const mechanics::ForceModel& model) {
   using namespace mechanics;
@@ -75,6 +94,7 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c, const mechanics::F
   }
   for (std::size_t i = 0; i < packing.positions.size(); ++i)
     s.particles.add(packing.positions[i], packing.radii[i], grains[packing.material[i]]->density, packing.material[i]);
+  add_glued_grains(c, packing.glued, s);
   s.gravity = s.model.gravity ? c.gravity : Vec3{};
   s.dt = io::mechanics_time_step(c, packing);
   return s;

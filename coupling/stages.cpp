@@ -67,7 +67,7 @@ void apply_wall_changes(MechanicsSystem& s, const std::vector<io::WallChange>& c
       w.normal_velocity = 0.0;
       if (ch.touch && s.particles.size()) {
         double gap = std::numeric_limits<double>::max();  // [m] smallest distance from a grain surface to the wall
-        for (std::size_t i = 0; i < s.particles.size(); ++i)
+        for (std::size_t i = 0; i < s.particles.mobile; ++i)
           gap = std::min(gap, dot(s.particles.position[i] - w.point, w.normal) - s.particles.radius[i]);
         w.point += gap * w.normal;
       }

@@ -23,11 +23,16 @@ thermal::ThermalState make_thermal_state(const io::Case& c, const mechanics::Mec
   thermal::ThermalState th;
   const auto n = static_cast<Eigen::Index>(s.particles.size());
   th.temperature = Eigen::VectorXd::Constant(n, cs.initial_temperature);
+  th.bed_nodes = s.particles.mobile;
   th.capacity.resize(n);
-  std::vector<double> heat_capacity;  // [J/(kg K)] per material
+  std::vector<double> heat_capacity;  // [J/(kg K)] per contact-table row: the grain materials, then the walls'
   for (const std::string& name : c.particles.materials) {
     th.conductivity.push_back(c.materials.at(name).conductivity);
     heat_capacity.push_back(c.materials.at(name).heat_capacity);
+  }
+  for (const io::WallSpec& w : c.walls) {  // a glued grain has its wall's row (rigid walls have none)
+    th.conductivity.push_back(w.material ? c.materials.at(*w.material).conductivity : 0.0);
+    heat_capacity.push_back(w.material ? c.materials.at(*w.material).heat_capacity : 0.0);
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);

@@ -50,6 +50,31 @@ void check_walls_enclose_grains(const toml::table& doc, const Case& c, const Ini
   }
 }
 
+void check_rough_walls(const toml::table& doc, const Case& c, const InitialPacking& packing) {
+  for (std::uint32_t w : packing.glued.wall)
+    if (w >= c.walls.size())
+      TomlReader(*doc["particles"].as_table(), "particles")
+          .fail("from_frames", "the frames hold grains glued to wall " + std::to_string(w) + "; the case has " +
+                                   std::to_string(c.walls.size()) + " walls: give it the walls of the run that made them");
+  const toml::array* walls = doc["walls"].as_array();
+  const bool from_frames = !c.particles.from_frames.empty();
+  for (std::size_t k = 0; k < c.walls.size(); ++k) {
+    const TomlReader reader(*walls->at(k).as_table(), "walls." + std::to_string(k));
+    const std::uint32_t w = run_wall_index(c, k);
+    const auto glued = static_cast<std::size_t>(std::count(packing.glued.wall.begin(), packing.glued.wall.end(), w));
+    if (c.walls[k].rough && !from_frames && c.particles.arrangement != ParticleSpec::Arrangement::insertion)
+      reader.fail("rough", "rough walls are made with a poured packing: give [particles.insert] instead of a lattice "
+                           "(lattice sites would overlap the glued grains)");
+    if (c.walls[k].rough && glued == 0)
+      reader.fail("rough", from_frames ? "the frames of particles.from_frames hold no grains glued to wall \"" + c.walls[k].name +
+                                             "\": start from a run made with this wall rough, or set rough = false"
+                                       : "no grain could be glued to wall \"" + c.walls[k].name + "\" inside the other walls and the particles' region");
+    if (!c.walls[k].rough && glued > 0)
+      reader.fail("rough", "the frames of particles.from_frames hold " + std::to_string(glued) + " grains glued to wall \"" +
+                               c.walls[k].name + "\": set rough = true (and keep its material)");
+  }
+}
+
 // A macro-step shorter than the mechanics step [s] (a fraction of the Rayleigh time of the smallest grain)
 // cannot hold a mechanics step: the operator split would be meaningless.
 void check_time_step(const toml::table& doc, const Case& c, const InitialPacking& packing) {

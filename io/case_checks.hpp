@@ -11,6 +11,9 @@ namespace tpd::io {
 
 void check_walls_enclose_grains(const toml::table& doc, const Case& c, const InitialPacking& packing);
 // contact.time_step, when set, is at most half the smallest Rayleigh time (as time_step_fraction <= 0.5).
+// Rough walls: made with a poured packing, or read with an earlier run's frames, which must hold glued
+// grains on exactly the walls the case calls rough.
+void check_rough_walls(const toml::table& doc, const Case& c, const InitialPacking& packing);
 void check_time_step(const toml::table& doc, const Case& c, const InitialPacking& packing);
 void check_macro_step(const toml::table& doc, const Case& c, const InitialPacking& packing);
 

@@ -84,6 +84,7 @@ std::shared_ptr<const InitialPacking> packing_checked(const toml::table& doc, co
     TomlReader(*doc["particles"].as_table(), "particles").fail("count", e.what());
   }
   check_walls_enclose_grains(doc, c, *packing);
+  check_rough_walls(doc, c, *packing);
   check_time_step(doc, c, *packing);
   if (c.coupling) check_macro_step(doc, c, *packing);
   return packing;

@@ -17,6 +17,7 @@
 #include "mechanics/material.hpp"
 #include "mechanics/packing.hpp"
 #include "mechanics/random_insertion.hpp"
+#include "mechanics/rough_wall.hpp"
 #include "mechanics/walls.hpp"
 
 namespace tpd::io {
@@ -32,6 +33,11 @@ struct WallSpec {
   double mass = 1.0;   // [kg]
   std::optional<std::string> material;  // none: rigid
   std::optional<double> friction;       // [-] none: the particle material's
+  // A rough wall (mechanics/rough_wall.hpp): one random layer of grains of the case's size distribution and
+  // of the wall's material glued to it, made with a poured packing ([particles.insert]) or read with
+  // particles.from_frames. Fixed walls of 3D cases only.
+  bool rough = false;
+  double rough_top = 0.0;  // [m] cylinder: the layer's centres reach from particles.insert.region_min z to this z
 };
 
 // A change a stage makes to a wall when it starts.
@@ -193,7 +199,12 @@ struct InitialPacking {
   std::vector<double> radii;               // [m]
   std::vector<mechanics::Vec3> plane_points;  // [m] from frames: where each plane wall was (empty: the case's)
   std::vector<std::uint16_t> material;        // index into particles.materials, per grain
+  // The rough walls' glued grains (besides the grains above), their walls in the run's numbering (planes
+  // first, then cylinders).
+  mechanics::GluedLayer glued;
 };
+// Wall k of the case in the run's wall numbering: planes first, then cylinders, each in the case's order.
+std::uint32_t run_wall_index(const Case& c, std::size_t k);
 // frame: the frame of particles.from_frames when the caller has read it already (otherwise it is read).
 InitialPacking initial_packing(const Case& c, const Frame* frame = nullptr);
 

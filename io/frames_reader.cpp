@@ -87,6 +87,36 @@ std::vector<double> times_of(H5::H5File& file, const std::string& path) {
   return t;
 }
 
+// A static table of 3 values per row (/wall_normal, /cylinder); empty when the file has none.
+std::vector<mechanics::Vec3> table_of_three(H5::H5File& file, const std::string& path, const char* name, const char* row) {
+  if (!file.nameExists(name)) return {};
+  H5::DataSet set = file.openDataSet(name);
+  hsize_t dims[2] = {0, 0};
+  if (set.getSpace().getSimpleExtentNdims() != 2) throw CaseError(path + ": /" + name + " is not a table");
+  set.getSpace().getSimpleExtentDims(dims);
+  if (dims[1] != 3) throw CaseError(path + ": /" + name + " does not hold " + row);
+  std::vector<double> flat(dims[0] * dims[1]);
+  if (!flat.empty()) set.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
+  return as_vectors(flat);
+}
+
+// The walls' static data: the planes' normals, the cylinders and the rough walls' glued grains.
+void read_wall_tables(H5::H5File& file, const std::string& path, Frame& f) {
+  f.wall_normal = table_of_three(file, path, "wall_normal", "3 components per wall");
+  f.cylinder = table_of_three(file, path, "cylinder", "(axis x, axis y, radius) per cylinder");
+  if (!file.nameExists("glued_wall")) return;
+  H5::DataSet gd = file.openDataSet("glued_wall");  // the wall of each of the last grains
+  if (gd.getSpace().getSimpleExtentNdims() != 1) throw CaseError(path + ": /glued_wall is not a list of walls");
+  f.glued_wall.resize(rows_of(gd));
+  if (f.glued_wall.size() > f.position.size())
+    throw CaseError(path + ": /glued_wall lists " + std::to_string(f.glued_wall.size()) + " glued grains of " +
+                    std::to_string(f.position.size()));
+  if (!f.glued_wall.empty()) gd.read(f.glued_wall.data(), H5::PredType::NATIVE_UINT32);
+  const std::size_t walls = f.wall_normal.size() + f.cylinder.size();
+  for (std::uint32_t w : f.glued_wall)
+    if (w >= walls) throw CaseError(path + ": /glued_wall names wall " + std::to_string(w) + "; the file has " + std::to_string(walls));
+}
+
 // HDF5 on a FIFO or a device would block or read garbage: only regular files are opened.
 void require_regular_file(const std::string& path) {
   std::error_code ec;
@@ -130,26 +160,7 @@ Frame read_frame(const std::string& path, long frame) {
       f.wall_point = as_vectors(row);
     }
     if (file.nameExists("temperature")) read_row(file.openDataSet("temperature"), static_cast<hsize_t>(index), f.temperature);
-    if (file.nameExists("wall_normal")) {
-      H5::DataSet wn = file.openDataSet("wall_normal");
-      hsize_t dims[2] = {0, 0};
-      if (wn.getSpace().getSimpleExtentNdims() != 2) throw CaseError(path + ": /wall_normal is not a table of normals");
-      wn.getSpace().getSimpleExtentDims(dims);
-      if (dims[1] != 3) throw CaseError(path + ": /wall_normal does not hold 3 components per wall");
-      std::vector<double> flat(dims[0] * dims[1]);
-      if (!flat.empty()) wn.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
-      f.wall_normal = as_vectors(flat);
-    }
-    if (file.nameExists("cylinder")) {
-      H5::DataSet cd = file.openDataSet("cylinder");
-      hsize_t dims[2] = {0, 0};
-      if (cd.getSpace().getSimpleExtentNdims() != 2) throw CaseError(path + ": /cylinder is not a table of cylinders");
-      cd.getSpace().getSimpleExtentDims(dims);
-      if (dims[1] != 3) throw CaseError(path + ": /cylinder does not hold (axis x, axis y, radius) per cylinder");
-      std::vector<double> flat(dims[0] * dims[1]);
-      if (!flat.empty()) cd.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
-      f.cylinder = as_vectors(flat);
-    }
+    read_wall_tables(file, path, f);
     file.openGroup("/").openAttribute("dimension").read(H5::PredType::NATIVE_INT, &f.dimension);
     // Contacts of this frame: rows offset[index] .. offset[index + 1] of /contacts/pair and normal_force.
     H5::DataSet offset = file.openDataSet("contacts/offset");
@@ -200,6 +211,7 @@ std::string frame_digest(const Frame& f) {
   mix(f.radius.data(), f.radius.size() * sizeof(double));
   mix(f.wall_point.data(), f.wall_point.size() * sizeof(mechanics::Vec3));
   mix(f.temperature.data(), f.temperature.size() * sizeof(double));
+  if (!f.glued_wall.empty()) mix(f.glued_wall.data(), f.glued_wall.size() * sizeof(std::uint32_t));
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -99,6 +99,11 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
     root.createDataSet("cylinder", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, cyl_dims))
         .write(cyl.data(), H5::PredType::NATIVE_DOUBLE);
   }
+  if (s.particles.glued() > 0) {  // rough walls: the last grains are glued, to these walls, for ever
+    hsize_t glued_dims[1] = {s.particles.glued()};
+    root.createDataSet("glued_wall", H5::PredType::NATIVE_UINT32, H5::DataSpace(1, glued_dims))
+        .write(s.particles.glued_wall.data(), H5::PredType::NATIVE_UINT32);
+  }
   H5::Attribute dim = root.createAttribute("dimension", H5::PredType::NATIVE_INT, H5::DataSpace(H5S_SCALAR));
   dim.write(H5::PredType::NATIVE_INT, &s.model.dimension);
   impl_->file.flush(H5F_SCOPE_GLOBAL);

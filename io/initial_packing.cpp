@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 #include "io/case_error.hpp"
@@ -15,13 +16,75 @@ namespace tpd::io {
 
 using mechanics::Vec3;
 
+std::uint32_t run_wall_index(const Case& c, std::size_t k) {
+  const bool plane = c.walls[k].type == WallSpec::Type::plane;
+  std::uint32_t index = 0;
+  for (std::size_t q = 0; q < c.walls.size(); ++q) {
+    const bool q_plane = c.walls[q].type == WallSpec::Type::plane;
+    if (plane ? (q_plane && q < k) : (q_plane || q < k)) ++index;
+  }
+  return index;
+}
+
+namespace {
+
+// Whether a grain of radius r at x lies inside every wall of the case (but `skip`) by its radius.
+bool inside_walls(const Case& c, const Vec3& x, double r, std::size_t skip = ~std::size_t{0}) {
+  for (std::size_t k = 0; k < c.walls.size(); ++k) {
+    if (k == skip) continue;
+    const WallSpec& w = c.walls[k];
+    if (w.type == WallSpec::Type::plane && mechanics::dot(x - w.point, w.normal) < r) return false;
+    if (w.type == WallSpec::Type::cylinder && std::hypot(x.x - w.axis_x, x.y - w.axis_y) + r > w.radius) return false;
+  }
+  return true;
+}
+
+// The glued layers of the case's rough walls, one after the other, for a poured packing: on a plane the
+// insertion region's projection, on a cylinder the band from the region's bottom to rough_top.
+mechanics::GluedLayer rough_wall_layers(const Case& c) {
+  const ParticleSpec& ps = c.particles;
+  mechanics::GluedLayer layer;
+  const double r_mean = 0.5 * ps.radii.mean_diameter;  // [m]
+  for (std::size_t k = 0; k < c.walls.size(); ++k) {
+    const WallSpec& w = c.walls[k];
+    if (!w.rough) continue;
+    mechanics::GluePatch patch;
+    if (w.type == WallSpec::Type::plane) {
+      patch.kind = mechanics::GluePatch::Kind::plane;
+      patch.point = w.point, patch.normal = w.normal;
+      patch.lo = ps.insertion.region_min, patch.hi = ps.insertion.region_max;
+    } else {
+      patch.kind = mechanics::GluePatch::Kind::cylinder;
+      patch.axis_x = w.axis_x, patch.axis_y = w.axis_y, patch.radius = w.radius;
+      patch.z_min = ps.insertion.region_min.z, patch.z_max = w.rough_top;
+    }
+    // Twice the grains that would tile the patch: RSA covers about 0.55 of it. Beyond them, cycle.
+    const double tiles = patch.area() / (std::numbers::pi * r_mean * r_mean);
+    const auto count = static_cast<std::size_t>(std::min(2.0 * tiles, 1e8)) + 64;
+    const std::uint64_t seed = ps.seed + 7919 * (k + 1);
+    const std::vector<double> radii = mechanics::draw_radii(ps.radii, count, seed);
+    const double r_max = *std::max_element(radii.begin(), radii.end());
+    mechanics::glue_layer(
+        patch, run_wall_index(c, k), [&](std::size_t i) { return radii[i % radii.size()]; }, r_max, seed,
+        [&](const Vec3& x, double r) { return inside_walls(c, x, r, k); }, layer);
+  }
+  return layer;
+}
+
+}  // namespace
+
 InitialPacking initial_packing(const Case& c, const Frame* frame) {
   const ParticleSpec& ps = c.particles;
   InitialPacking out;
   if (!ps.from_frames.empty()) {
     const Frame f = frame ? *frame : read_frame(ps.from_frames, ps.frame);
-    out.positions = f.position;
-    out.radii = f.radius;
+    // The frame's last glued_wall.size() grains are glued (read_frame checked the count).
+    const auto mobile = static_cast<std::ptrdiff_t>(f.position.size() - f.glued_wall.size());
+    out.positions.assign(f.position.begin(), f.position.begin() + mobile);
+    out.radii.assign(f.radius.begin(), f.radius.begin() + mobile);
+    out.glued.position.assign(f.position.begin() + mobile, f.position.end());
+    out.glued.radius.assign(f.radius.begin() + mobile, f.radius.end());
+    out.glued.wall = f.glued_wall;
     out.plane_points = f.wall_point;
     out.material = assign_materials(ps, out.radii);
     return out;
@@ -38,14 +101,12 @@ InitialPacking initial_packing(const Case& c, const Frame* frame) {
     return true;
   };
   if (ps.arrangement == ParticleSpec::Arrangement::insertion) {
-    // Each grain inside every wall by its own radius.
-    auto inside = [&](const Vec3& x, double r) {
-      for (const WallSpec& w : c.walls) {
-        if (w.type == WallSpec::Type::plane && mechanics::dot(x - w.point, w.normal) < r) return false;
-        if (w.type == WallSpec::Type::cylinder && std::hypot(x.x - w.axis_x, x.y - w.axis_y) + r > w.radius) return false;
-      }
-      return true;
-    };
+    // The rough walls' glued grains first; then each grain inside every wall by its own radius, clear of them.
+    out.glued = rough_wall_layers(c);
+    double reach = r_max;  // [m]
+    for (double r : out.glued.radius) reach = std::max(reach, r);
+    const mechanics::LayerIndex glued(out.glued, reach);
+    auto inside = [&](const Vec3& x, double r) { return inside_walls(c, x, r) && !glued.overlaps(x, r); };
     out.positions = mechanics::random_insertion(ps.insertion, out.radii, ps.seed, inside);
     if (out.positions.size() < ps.count)
       throw CaseError("random insertion placed " + std::to_string(out.positions.size()) + " of " + std::to_string(ps.count) +

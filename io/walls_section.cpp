@@ -4,6 +4,25 @@
 #include "io/case_reading.hpp"
 
 namespace tpd::io::detail {
+namespace {
+
+// `rough` and, for a cylinder, `rough_top`: a layer of glued grains (mechanics/rough_wall.hpp).
+void read_roughness(TomlReader& w, const Case& c, WallSpec& ws) {
+  ws.rough = w.boolean("rough", false);
+  if (!ws.rough) {
+    if (w.has("rough_top")) w.fail("rough_top", "belongs to a rough wall: set rough = true or remove it");
+    return;
+  }
+  if (c.dimension != 3) w.fail("rough", "rough walls (glued grains) are built for dimension = 3 only");
+  if (ws.motion != mechanics::WallMotion::fixed)
+    w.fail("rough", "a rough wall's glued grains do not move: only a fixed wall can be rough (motion = \"fixed\")");
+  if (!ws.material)
+    w.fail("rough", "the glued grains take the wall's material: give this wall a material (e.g. material = \"glass\")");
+  if (ws.type == WallSpec::Type::cylinder) ws.rough_top = w.number("rough_top", std::nullopt);
+  else if (w.has("rough_top")) w.fail("rough_top", "belongs to a rough cylinder; a plane's layer covers the particles' region");
+}
+
+}  // namespace
 
 std::vector<WallSpec> read_walls(TomlReader& root, const Case& c) {
   using mechanics::Vec3;
@@ -45,6 +64,7 @@ std::vector<WallSpec> read_walls(TomlReader& root, const Case& c) {
       if (!model::has(c.effects, model::Effect::friction)) w.fail("friction", "wall friction belongs to effect 'friction', which the scene does not enable");
       ws.friction = w.number("friction", std::nullopt, non_negative);
     }
+    read_roughness(w, c, ws);
     w.finish();
     walls.push_back(ws);
   }

@@ -56,6 +56,7 @@ void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force
   const double* r = p.radius.data();
   const double* m = p.mass.data();
   const std::uint16_t* mat = p.material.data();
+  const std::size_t mobile = p.mobile;  // partners j >= mobile are glued: part of a wall, of infinite mass
   const std::uint32_t* partner = nl.partner.data();
   Vec3* history = Friction ? nl.history.data() : nullptr;
   for (std::size_t i = i0; i < i1; ++i) {
@@ -85,7 +86,7 @@ void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force
       }
       const double mj = m[j];
       const double r_star = ri * rj / sum;
-      const double m_star = mi * mj / (mi + mj);
+      const double m_star = j < mobile ? mi * mj / (mi + mj) : mi;
       Vec3 spring{};
       if constexpr (Friction && AtRest) spring = history[k];
       const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, mat[j]), overlap, r_star, m_star, nrm, v_rel, dt,
@@ -218,8 +219,8 @@ void particle_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks, Vec3*
     }
   }
   wall_forces<Friction>(s, i0, i1, on_wall, p.force.data(), p.torque.data());
-  if (s.model.gravity) {
-    for (std::size_t i = i0; i < i1; ++i) p.force[i] += p.mass[i] * s.gravity;
+  if (s.model.gravity) {  // a glued grain's weight is its wall's business
+    for (std::size_t i = i0; i < std::min(i1, p.mobile); ++i) p.force[i] += p.mass[i] * s.gravity;
   }
   if (s.model.dimension == 2) {
     for (std::size_t i = i0; i < i1; ++i) {
@@ -268,6 +269,8 @@ void all_forces(MechanicsSystem& s) {
     for (std::size_t b = 0; b < blocks; ++b) sum += s.wall_partials[b * walls + w];
     s.walls.force(w) = sum;
   }
+  // A glued grain is part of its wall: the contact forces on it are forces on that wall.
+  for (std::size_t g = 0; g < p.glued(); ++g) s.walls.force(p.glued_wall[g]) += p.force[p.mobile + g];
 }
 
 }  // namespace
@@ -347,7 +350,8 @@ void rest_forces(MechanicsSystem& s, RestForces& out) {
   pair_forces<Friction, true>(s, 0, n, out.force.data(), out.torque.data(), &tally);
   wall_forces<Friction, true>(s, 0, n, out.wall_force.data(), out.force.data(), out.torque.data(), &tally);
   if (s.model.gravity)
-    for (std::size_t i = 0; i < n; ++i) out.force[i] += p.mass[i] * s.gravity;
+    for (std::size_t i = 0; i < p.mobile; ++i) out.force[i] += p.mass[i] * s.gravity;
+  for (std::size_t g = 0; g < p.glued(); ++g) out.wall_force[p.glued_wall[g]] += out.force[p.mobile + g];
   if (s.model.dimension == 2) {
     for (std::size_t i = 0; i < n; ++i) {
       out.force[i].z = 0.0;

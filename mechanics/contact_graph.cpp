@@ -46,13 +46,16 @@ void build_contact_graph(const MechanicsSystem& s, ContactGraph& g) {
   g.r_star.clear();
   g.normal_force.clear();
   g.particles = p.size();
+  g.mobile = p.mobile;
   g.walls = s.walls.count();
   g.pairs = 0;
   if (!s.model.contact) return;  // nothing touches anything
-  if (nl.offset.size() == p.size() + 1) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
+  const bool listed = nl.offset.size() == p.size() + 1;
+  if (listed) {
+    for (std::size_t i = 0; i < p.mobile; ++i) {
       for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
         const std::uint32_t j = nl.partner[k];
+        if (j >= p.mobile) break;  // rows are sorted: the glued partners come last (listed below)
         const double sum = p.radius[i] + p.radius[j];
         const double overlap = sum - norm(p.position[j] - p.position[i]);
         if (overlap <= 0.0) continue;
@@ -69,7 +72,20 @@ void build_contact_graph(const MechanicsSystem& s, ContactGraph& g) {
     if (candidates) {
       for (std::uint32_t k = near.offset[w]; k < near.offset[w + 1]; ++k) wall_contact(s, w, near.candidate[k], g);
     } else {
-      for (std::size_t i = 0; i < p.size(); ++i) wall_contact(s, w, i, g);
+      for (std::size_t i = 0; i < p.mobile; ++i) wall_contact(s, w, i, g);  // glued grains are the walls'
+    }
+  }
+  if (!listed || p.glued() == 0) return;
+  for (std::size_t i = 0; i < p.mobile; ++i) {
+    for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const std::uint32_t j = nl.partner[k];
+      if (j < p.mobile) continue;
+      const double sum = p.radius[i] + p.radius[j];
+      const double overlap = sum - norm(p.position[j] - p.position[i]);
+      if (overlap <= 0.0) continue;
+      const double r_star = p.radius[i] * p.radius[j] / sum;
+      push(g, static_cast<std::uint32_t>(i), wall_partner(p.glued_wall[j - p.mobile]), overlap, r_star,
+           hertz_force(s.laws(p.material[i], p.material[j]), r_star, overlap));
     }
   }
 }

@@ -14,7 +14,7 @@ DensityScaling::DensityScaling(MechanicsSystem& s)
   const double g = norm(s.gravity);
   weight_stiffness_.assign(p.size(), 0.0);
   double h = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < p.mobile; ++i) {  // glued grains never move: nothing to scale
     if (g == 0.0) continue;
     const PairLaw& law = s.laws(p.material[i], p.material[i]);
     const double W = p.mass[i] * g, r_star = 0.5 * p.radius[i];  // [N], [m] against a grain of its own kind
@@ -34,7 +34,7 @@ DensityScaling::~DensityScaling() {
 void DensityScaling::rescale(const RestForces& rest) {
   Particles& p = s_.particles;
   const double h2 = step_ * step_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < p.mobile; ++i) {
     const double k = 2.0 * rest.contact_stiffness[i] + weight_stiffness_[i];  // [N/m]
     const double m = std::max(1.0 / inv_mass_[i], k * h2);
     const double inertia = std::max(1.0 / inv_inertia_[i], p.radius[i] * p.radius[i] * k * h2);

@@ -22,7 +22,7 @@ double wall_ratio(const MechanicsSystem& s, const RestForces& rest, std::size_t 
 
 Balance unbalanced_forces(MechanicsSystem& s, ForceCriterion criterion, double tolerance, RestForces& rest) {
   compute_rest_forces(s, rest);
-  const std::size_t n = s.particles.size();
+  const std::size_t n = s.particles.mobile;  // a glued grain is held by its wall
   Balance b;
   if (criterion == ForceCriterion::mean) {
     double net = 0.0;  // [N]

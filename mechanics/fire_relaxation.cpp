@@ -35,7 +35,7 @@ double wall_net_force(const PlaneWall& w) { return w.load + dot(w.force, w.norma
 double power(const MechanicsSystem& s) {  // [W]
   const Particles& p = s.particles;
   double P = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) P += dot(p.force[i], p.velocity[i]) + dot(p.torque[i], p.angular_velocity[i]);
+  for (std::size_t i = 0; i < p.mobile; ++i) P += dot(p.force[i], p.velocity[i]) + dot(p.torque[i], p.angular_velocity[i]);
   for (const PlaneWall& w : s.walls.planes)
     if (w.motion == WallMotion::load) P += wall_net_force(w) * w.normal_velocity;
   return P;
@@ -44,7 +44,7 @@ double power(const MechanicsSystem& s) {  // [W]
 // Positions (and load-driven walls) move by h v.
 void move(MechanicsSystem& s, double h) {
   Particles& p = s.particles;
-  for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += h * p.velocity[i];
+  for (std::size_t i = 0; i < p.mobile; ++i) p.position[i] += h * p.velocity[i];
   for (PlaneWall& w : s.walls.planes)
     if (w.motion == WallMotion::load) w.point += (h * w.normal_velocity) * w.normal;
 }
@@ -52,7 +52,7 @@ void move(MechanicsSystem& s, double h) {
 // Semi-implicit Euler velocity update, then FIRE's mixing when the last power was positive.
 void kick_and_mix(MechanicsSystem& s, double dt, double alpha, bool mix) {
   Particles& p = s.particles;
-  const std::size_t n = p.size();
+  const std::size_t n = p.mobile;  // glued grains never move (and have no finite inertia)
   for (std::size_t i = 0; i < n; ++i) {
     p.velocity[i] += (dt * p.inv_mass[i]) * p.force[i];
     p.angular_velocity[i] += (dt * p.inv_inertia[i]) * p.torque[i];

@@ -112,6 +112,10 @@ void NeighborList::find_partners(const Particles& p, const CellGrid& g) {
   new_offset_.assign(n + 1, 0);
   new_partner_.clear();
   for (std::size_t i = 0; i < n; ++i) {
+    if (i >= p.mobile) {  // rows of glued grains: their partners j > i are glued too, and never touch them
+      new_offset_[i + 1] = static_cast<std::uint32_t>(new_partner_.size());
+      continue;
+    }
     const std::uint32_t c = particle_cell_[i];
     const long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
     const std::size_t row_begin = new_partner_.size();

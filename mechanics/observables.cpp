@@ -6,7 +6,7 @@ namespace tpd::mechanics {
 double kinetic_energy(const MechanicsSystem& s) {
   const Particles& p = s.particles;
   double e = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < p.mobile; ++i) {  // glued grains are at rest (and have no finite inertia)
     e += 0.5 * p.mass[i] * dot(p.velocity[i], p.velocity[i]) +
          0.5 / p.inv_inertia[i] * dot(p.angular_velocity[i], p.angular_velocity[i]);
   }

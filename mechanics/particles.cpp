@@ -2,27 +2,46 @@
 #include "mechanics/particles.hpp"
 
 #include <numbers>
+#include <stdexcept>
 
 namespace tpd::mechanics {
 
-void Particles::add(const Vec3& x, double r, double density, std::uint16_t material_index) {
+namespace {
+
+// Appends grain fields: a sphere of radius r [m] and density [kg/m^3] at rest at x [m].
+void append(Particles& p, const Vec3& x, double r, double density, std::uint16_t row) {
   const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  position.push_back(x);
-  velocity.push_back({});
-  angular_velocity.push_back({});
-  force.push_back({});
-  torque.push_back({});
-  radius.push_back(r);
-  reference_radius.push_back(r);
-  mass.push_back(m);
-  inv_mass.push_back(1.0 / m);
-  inv_inertia.push_back(1.0 / (0.4 * m * r * r));
-  material.push_back(material_index);
+  p.position.push_back(x);
+  p.velocity.push_back({});
+  p.angular_velocity.push_back({});
+  p.force.push_back({});
+  p.torque.push_back({});
+  p.radius.push_back(r);
+  p.reference_radius.push_back(r);
+  p.mass.push_back(m);
+  p.inv_mass.push_back(1.0 / m);
+  p.inv_inertia.push_back(1.0 / (0.4 * m * r * r));
+  p.material.push_back(row);
+}
+
+}  // namespace
+
+void Particles::add(const Vec3& x, double r, double density, std::uint16_t material_index) {
+  if (glued() != 0) throw std::logic_error("Particles::add: a moving grain after a glued one");
+  append(*this, x, r, density, material_index);
+  ++mobile;
+}
+
+void Particles::add_glued(const Vec3& x, double r, double density, std::uint16_t law_row, std::uint32_t wall) {
+  append(*this, x, r, density, law_row);
+  inv_mass.back() = 0.0;  // never moved by any integrator
+  inv_inertia.back() = 0.0;
+  glued_wall.push_back(wall);
 }
 
 void Particles::set_radius(std::size_t i, double r) {
   radius[i] = r;
-  inv_inertia[i] = 1.0 / (0.4 * mass[i] * r * r);
+  if (i < mobile) inv_inertia[i] = 1.0 / (0.4 * mass[i] * r * r);
 }
 
 std::size_t Particles::bytes() const {
@@ -30,7 +49,7 @@ std::size_t Particles::bytes() const {
           torque.capacity()) * sizeof(Vec3) +
          (radius.capacity() + reference_radius.capacity() + mass.capacity() + inv_mass.capacity() +
           inv_inertia.capacity()) * sizeof(double) +
-         material.capacity() * sizeof(std::uint16_t);
+         material.capacity() * sizeof(std::uint16_t) + glued_wall.capacity() * sizeof(std::uint32_t);
 }
 
 }  // namespace tpd::mechanics

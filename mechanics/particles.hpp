@@ -1,5 +1,7 @@
 // Particle state in field-wise structure-of-arrays form: one contiguous array per field, indexed by
 // particle. Spheres: m = rho 4/3 pi r0^3 is fixed for ever; I = 2/5 m r^2 follows the current radius.
+// Grains 0..mobile-1 move; the grains after them are glued to a wall (a rough wall's grains): they touch
+// and conduct like grains but are part of their wall, so they never move, turn or expand.
 #pragma once
 #include <type_traits>
 #include <cstddef>
@@ -19,13 +21,21 @@ struct Particles {
   std::vector<double> radius;          // [m] current radius r
   std::vector<double> reference_radius;  // [m] r0, the radius at the reference temperature
   std::vector<double> mass;            // [kg]
-  std::vector<double> inv_mass;        // [1/kg]
-  std::vector<double> inv_inertia;     // [1/(kg m^2)] 1 / (2/5 m r^2)
-  std::vector<std::uint16_t> material;  // index into the run's material table
+  std::vector<double> inv_mass;        // [1/kg]; 0 for a glued grain
+  std::vector<double> inv_inertia;     // [1/(kg m^2)] 1 / (2/5 m r^2); 0 for a glued grain
+  // Row of the run's contact table: the grain's material, or for a glued grain its wall's row, so that
+  // a grain touching it meets the wall's material and friction.
+  std::vector<std::uint16_t> material;
+  std::size_t mobile = 0;                 // grains 0..mobile-1 move; the rest are glued
+  std::vector<std::uint32_t> glued_wall;  // per glued grain (i - mobile): its wall, in the run's wall numbering
 
   std::size_t size() const { return radius.size(); }
+  std::size_t glued() const { return size() - mobile; }
 
+  // A moving grain; all of them come before the first glued one.
   void add(const Vec3& x, double r, double density, std::uint16_t material_index);
+  // A grain glued to wall `wall`, with the contact-table row `law_row` (the wall's).
+  void add_glued(const Vec3& x, double r, double density, std::uint16_t law_row, std::uint32_t wall);
   // Sets the current radius and recomputes the moment of inertia; the mass does not change.
   void set_radius(std::size_t i, double r);
   std::size_t bytes() const;
@@ -46,6 +56,8 @@ void checkpoint_fields(Archive& a, Self& p) {
   a.reals("particles/inv_mass", p.inv_mass);
   a.reals("particles/inv_inertia", p.inv_inertia);
   a.integers_fixed("particles/material", p.material);  // never changes in a run: compared, not restored
+  // The scene made the glued grains (from the case or its frames); files without them hold none.
+  if (!p.glued_wall.empty()) a.integers_fixed("particles/glued_wall", p.glued_wall);
 }
 
 }  // namespace tpd::mechanics

@@ -37,7 +37,7 @@ double relaxation_time_step(const MechanicsSystem& s) {
     else if (wall_of_partner(g.j[c]) < wall_stiffness.size()) wall_stiffness[wall_of_partner(g.j[c])] += k;
   }
   double limit = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t i = 0; i < p.mobile; ++i)  // glued grains never move
     if (stiffness[i] > 0.0) limit = std::min(limit, std::sqrt(p.mass[i] / 3.5 / (2.0 * stiffness[i])));
   for (std::size_t w = 0; w < s.walls.planes.size(); ++w)
     if (s.walls.planes[w].motion == WallMotion::load && wall_stiffness[w] > 0.0)

@@ -20,7 +20,7 @@ inline void damp(Vec3& f, const Vec3& v, double alpha) {
 // alpha: local damping of the load-driven walls' net force (the particles' forces are damped beforehand).
 void kick(MechanicsSystem& s, double h, double alpha) {
   Particles& p = s.particles;
-  const std::size_t n = p.size();
+  const std::size_t n = p.mobile;  // glued grains never move
   for (std::size_t i = 0; i < n; ++i) {
     p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
     p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
@@ -34,7 +34,7 @@ void kick(MechanicsSystem& s, double h, double alpha) {
 
 void drift(MechanicsSystem& s) {
   Particles& p = s.particles;
-  const std::size_t n = p.size();
+  const std::size_t n = p.mobile;
   const double dt = s.dt;
   for (std::size_t i = 0; i < n; ++i) p.position[i] += dt * p.velocity[i];
   for (PlaneWall& w : s.walls.planes) {
@@ -46,7 +46,7 @@ void drift(MechanicsSystem& s) {
 
 void apply_local_damping(MechanicsSystem& s, double alpha) {
   Particles& p = s.particles;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < p.mobile; ++i) {
     damp(p.force[i], p.velocity[i], alpha);
     damp(p.torque[i], p.angular_velocity[i], alpha);
   }

@@ -7,7 +7,7 @@
 namespace tpd::mechanics {
 
 void WallNeighbors::build(const Particles& p, const Walls& walls, double skin, std::uint64_t list_stamp) {
-  const std::size_t n = p.size();
+  const std::size_t n = p.mobile;  // a glued grain is part of its wall: it touches none
   offset.assign(1, 0);
   candidate.clear();
   plane_point_at_build_.clear();
@@ -24,7 +24,7 @@ void WallNeighbors::build(const Particles& p, const Walls& walls, double skin, s
     }
     offset.push_back(static_cast<std::uint32_t>(candidate.size()));
   }
-  particles_ = n;
+  particles_ = p.size();
   list_stamp_ = list_stamp;
   cylinders_ = walls.cylinders.size();
 }

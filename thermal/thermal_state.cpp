@@ -36,9 +36,10 @@ ThermalSample sample_thermal(const ThermalState& th) {
   const HeatOperator& op = th.op;
   ThermalSample out;
   const Eigen::VectorXd& T = th.temperature;
-  out.mean = T.size() ? T.mean() : 0.0;
-  out.min = T.size() ? T.minCoeff() : 0.0;
-  out.max = T.size() ? T.maxCoeff() : 0.0;
+  const auto bed = T.head(static_cast<Eigen::Index>(th.bed_nodes));
+  out.mean = th.bed_mean();
+  out.min = bed.size() ? bed.minCoeff() : 0.0;
+  out.max = bed.size() ? bed.maxCoeff() : 0.0;
   out.wall_heat.assign(op.walls(), 0.0);
   op.wall_heat(T.data(), out.wall_heat.data());
   double in = 0.0;

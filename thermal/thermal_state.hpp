@@ -21,8 +21,12 @@ namespace tpd::thermal {
 
 struct ThermalState {
   Eigen::VectorXd temperature;       // [K] per particle
+  // Nodes 0..bed_nodes-1 are the bed's grains; the rest are rough walls' glued grains (no links: the
+  // network lists their contacts as their walls'), which keep their temperature and stay out of the means.
+  std::size_t bed_nodes = 0;
+  double bed_mean() const { return bed_nodes ? temperature.head(static_cast<Eigen::Index>(bed_nodes)).mean() : 0.0; }  // [K]
   Eigen::VectorXd capacity;          // [J/K] per particle
-  std::vector<double> conductivity;  // [W/(m K)] per particle material index
+  std::vector<double> conductivity;  // [W/(m K)] per contact-table row (Particles::material): grain materials, then walls
   std::vector<WallConduction> wall_conduction;     // per wall, planes first then cylinders
   std::vector<std::optional<TemperatureProgram>> program;  // per wall; none: insulated
   std::unique_ptr<ThermalIntegrator> integrator;

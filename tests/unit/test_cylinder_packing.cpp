@@ -1,7 +1,10 @@
 // Packing fractions in a cylinder (analysis/cylinder_packing.hpp): the part of a sphere inside a measuring
 // cylinder, exact where it is a slab of the sphere and against Monte Carlo (2e6 seeded points, within
 // 4 sigma) where the cylinder's side cuts it; a simple cubic lattice in a wide cylinder has phi_core = pi/6
-// (within 1 %), and phi_bed follows from the bed's height H = 2 <z>.
+// (within 1 %), and phi_bed follows from the bed's height H = 2 <z>. The regions (core, ring, top and
+// bottom layers) split the cylinder below H: their volumes times their fractions add up to the grains'
+// volume below H (1e-12); the bottom layer (whole lattice layers) reads pi/6 within 3 % and the ring, at
+// the ragged edge, less than the core.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,6 +65,17 @@ TEST(CylinderPacking, SimpleCubicLatticeHasPiOverSix) {
   EXPECT_NEAR(p.phi_core, pi / 6.0, 0.01 * pi / 6.0);
   EXPECT_LT(p.phi_bed, pi / 6.0);  // the ragged edge at the side wall is empty space
   EXPECT_GT(p.phi_bed, 0.9 * pi / 6.0);
+  // The four regions partition the cylinder from the bottom to H.
+  const double gap = 3.0 * a, H = p.bed_height, Rc = R - gap;
+  double below_h = 0.0;  // [m^3] of grains between the bottom and H
+  for (std::size_t i = 0; i < x.size(); ++i)
+    below_h += sphere_volume_in_cylinder(std::hypot(x[i].x, x[i].y), x[i].z, radii[i], R, 0.0, H);
+  const double sum = p.phi_core * pi * Rc * Rc * (H - 2 * gap) + p.phi_ring * pi * (R * R - Rc * Rc) * (H - gap) +
+                     p.phi_top * pi * R * R * gap + p.phi_bottom * pi * Rc * Rc * gap;
+  EXPECT_NEAR(sum, below_h, 1e-12 * below_h);
+  EXPECT_NEAR(p.phi_bottom, pi / 6.0, 0.03 * pi / 6.0);
+  EXPECT_LT(p.phi_ring, p.phi_core);  // the ragged edge again
+  EXPECT_GT(p.phi_top, 0.0);
 }
 
 }  // namespace
