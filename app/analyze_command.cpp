@@ -18,6 +18,38 @@
 
 namespace tpd::app {
 
+namespace {
+
+// One row of analysis.csv: a frame's time, bed study and order.
+struct AnalysisSample {
+  double time;  // [s] since `from`
+  BedRow bed;
+  const analysis::BedOrder* order;
+};
+
+// analysis.csv: the time since `from`, then the bed study's columns, then the packing's order and regions.
+ColumnTable<AnalysisSample> analysis_table() {
+  ColumnTable<AnalysisSample> table;
+  table.add("time", "s", [](const AnalysisSample& x) { return x.time; });
+  table.append(bed_columns(true), [](const AnalysisSample& x) { return x.bed; });
+  // The order of the packing (3D): crystalline grains (ten Wolde) and the contacts' fabric.
+  table.add("crystalline_fraction", "-", [](const AnalysisSample& x) { return x.order->crystalline; });
+  table.add("crystalline_fraction_core", "-", [](const AnalysisSample& x) { return x.order->crystalline_core; });
+  table.add("core_count", "-", [](const AnalysisSample& x) { return static_cast<double>(x.order->core); });
+  table.add("fabric_zz", "-", [](const AnalysisSample& x) { return x.order->fabric.tensor[2][2]; });
+  table.add("fabric_min", "-", [](const AnalysisSample& x) { return x.order->fabric.eigenvalues[0]; });
+  table.add("fabric_max", "-", [](const AnalysisSample& x) { return x.order->fabric.eigenvalues[2]; });
+  // The solid fraction by region of a bed in a cylinder (analysis/cylinder_packing.hpp, gap 2 d).
+  table.add("phi_bed", "-", [](const AnalysisSample& x) { return x.order->packing.phi_bed; });
+  table.add("phi_core", "-", [](const AnalysisSample& x) { return x.order->packing.phi_core; });
+  table.add("phi_ring", "-", [](const AnalysisSample& x) { return x.order->packing.phi_ring; });
+  table.add("phi_top", "-", [](const AnalysisSample& x) { return x.order->packing.phi_top; });
+  table.add("phi_bottom", "-", [](const AnalysisSample& x) { return x.order->packing.phi_bottom; });
+  return table;
+}
+
+}  // namespace
+
 int analyze_run(const AnalyzeOptions& o) {
   namespace fs = std::filesystem;
   const fs::path dir(o.run_dir);
@@ -51,22 +83,7 @@ int analyze_run(const AnalyzeOptions& o) {
         break;
       }
   }
-  // analysis.csv: the time since `from`, then the bed study's columns.
-  struct Sample {
-    double time;  // [s] since `from`
-    BedRow bed;
-    const analysis::BedOrder* order;
-  };
-  ColumnTable<Sample> table;
-  table.add("time", "s", [](const Sample& x) { return x.time; });
-  table.append(bed_columns(true), [](const Sample& x) { return x.bed; });
-  // The order of the packing (3D): crystalline grains (ten Wolde) and the contacts' fabric.
-  table.add("crystalline_fraction", "-", [](const Sample& x) { return x.order->crystalline; });
-  table.add("crystalline_fraction_core", "-", [](const Sample& x) { return x.order->crystalline_core; });
-  table.add("core_count", "-", [](const Sample& x) { return static_cast<double>(x.order->core); });
-  table.add("fabric_zz", "-", [](const Sample& x) { return x.order->fabric.tensor[2][2]; });
-  table.add("fabric_min", "-", [](const Sample& x) { return x.order->fabric.eigenvalues[0]; });
-  table.add("fabric_max", "-", [](const Sample& x) { return x.order->fabric.eigenvalues[2]; });
+  const ColumnTable<AnalysisSample> table = analysis_table();
   nlohmann::json order = nlohmann::json::object();
   auto order_json = [](const analysis::BedOrder& b, double t) {
     auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
@@ -84,7 +101,7 @@ int analyze_run(const AnalyzeOptions& o) {
     const analysis::BedMeasures m = measure_bed(snap);
     study.add(snap, m);
     const analysis::BedOrder bo = analysis::bed_order(snap);
-    csv.write(table.row({snap.time - from, {&m, study.initial_mean_force()}, &bo}));
+    csv.write(table.row(AnalysisSample{snap.time - from, {&m, study.initial_mean_force()}, &bo}));
     if (!order.contains("first")) order["first"] = order_json(bo, snap.time - from);
     order["last"] = order_json(bo, snap.time - from);
   }
