@@ -18,6 +18,10 @@ BedMeasures measure_bed(const BedSnapshot& s) {
   BedMeasures m;
   m.mean_force = mean(pair_forces(s));
   m.coordination = coordination(s.position.size(), s.contact_pair, s.dimension);
+  std::size_t loaded = 0;
+  for (std::size_t c = 0; c < s.contact_pair.size(); ++c)
+    if (s.contact_pair[c].second >= 0 && s.contact_force[c] > 1e-2 * m.mean_force && s.contact_force[c] > s.grain_weight) ++loaded;
+  m.coordination_loaded = s.position.empty() ? 0.0 : 2.0 * static_cast<double>(loaded) / static_cast<double>(s.position.size());
   const Box box = box_from_walls(s.wall_point, s.wall_normal, s.position, s.radius, s.dimension);
   m.solid_fraction = solid_fraction(box, s.radius, s.dimension);
   m.mean_temperature = s.temperature.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(s.temperature);

@@ -24,6 +24,7 @@ struct BedSnapshot {
   std::vector<mechanics::Vec3> wall_point, wall_normal;  // [m], [-] per plane wall
   std::vector<double> temperature;        // [K]; empty without conduction
   std::vector<mechanics::Vec3> cylinder;  // [m] per cylinder wall: (axis x, axis y, radius)
+  double grain_weight = 0.0;  // [N] the mean grain's weight m g; 0 when unknown (older frames, no gravity)
 };
 
 struct BedMeasures {
@@ -33,6 +34,9 @@ struct BedMeasures {
   double mean_temperature = 0.0;  // [K]; NaN without conduction
   double top_height = 0.0;      // [d_p] box height (y in 2D, z in 3D) over the mean diameter
   double mean_r_3_2 = 0.0;      // [m^1.5] mean of r^(3/2)
+  // [-] 2 C / N over the contacts that carry load: f = F / <F> > 1e-2 and F above the mean grain's weight
+  // (the second test only when the weight is known)
+  double coordination_loaded = 0.0;
 };
 
 // The normal forces of the particle-particle contacts [N].

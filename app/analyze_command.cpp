@@ -93,7 +93,18 @@ int analyze_run(const AnalyzeOptions& o) {
                                       {"contacts", b.fabric.contacts}}}};
   };
   io::SeriesWriter csv((dir / "analysis.csv").string(), table.headers());
-  analysis::HeatingStudy study(o.times, o.bins);
+  std::vector<double> times = o.times;  // [s] after `from`
+  if (!o.fractions.empty()) {
+    const nlohmann::json* steady = summary.contains("thermal") ? &summary["thermal"]["steady_state_time"] : nullptr;
+    if (!steady || !steady->is_number() || steady->get<double>() <= from) {
+      std::cerr << "error: " << (dir / "summary.json").string()
+                << ": the run did not reach steady state after --from, so --fractions has no time scale; give --times [s]\n";
+      return 2;
+    }
+    times.clear();
+    for (double f : o.fractions) times.push_back(f * (steady->get<double>() - from));
+  }
+  analysis::HeatingStudy study(times, o.bins);
   study.set_origin(from);
   for (long k = 0; k < static_cast<long>(frame_times.size()); ++k) {
     if (frame_times[static_cast<std::size_t>(k)] < from - 1e-12) continue;

@@ -10,6 +10,9 @@ namespace tpd::app {
 struct AnalyzeOptions {
   std::string run_dir;
   std::vector<double> times = {0.0, 30.0, 120.0, 240.0};  // [s] after `from`, for P(f)
+  // [-] instead of times: fractions of the time from `from` to the run's steady state (the paper's 0, 30,
+  // 120 and 240 s read as 0, 1/8, 1/2 and 1 of its time to steady state)
+  std::vector<double> fractions;
   double from = -1.0;  // [s] run time where t = 0 of the analysis is; < 0: the first heat stage's start
   int bins = 20;
 };

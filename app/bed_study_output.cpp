@@ -27,6 +27,8 @@ analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
   }
   if (temperature) b.temperature.assign(temperature, temperature + mobile);
   for (const auto& w : s.walls.cylinders) b.cylinder.push_back({w.axis_x, w.axis_y, w.radius});
+  for (std::ptrdiff_t i = 0; i < mobile; ++i) b.grain_weight += s.particles.mass[static_cast<std::size_t>(i)];
+  if (mobile > 0) b.grain_weight *= norm(s.gravity) / static_cast<double>(mobile);
   return b;
 }
 
@@ -36,6 +38,9 @@ analysis::BedSnapshot snapshot_of(io::Frame&& f) {
   b.dimension = f.dimension;
   // The bed is the moving grains: drop the rough walls' glued grains, the last of the frame.
   const std::size_t mobile = f.position.size() - f.glued_wall.size();
+  for (std::size_t i = 0; i < mobile && i < f.mass.size(); ++i) b.grain_weight += f.mass[i];
+  if (mobile > 0 && f.mass.size() >= mobile) b.grain_weight *= norm(f.gravity) / static_cast<double>(mobile);
+  else b.grain_weight = 0.0;
   f.position.resize(mobile);
   f.radius.resize(mobile);
   if (f.temperature.size() > mobile) f.temperature.resize(mobile);
@@ -65,6 +70,7 @@ ColumnTable<BedRow> bed_columns(bool with_temperature) {
   if (with_temperature) t.add("mean_temperature", "K", [](const BedRow& r) { return r.measures->mean_temperature; });
   t.add("top_height", "d_p", [](const BedRow& r) { return r.measures->top_height; });
   t.add("mean_r_3_2", "m^1.5", [](const BedRow& r) { return r.measures->mean_r_3_2; });
+  t.add("coordination_loaded", "-", [](const BedRow& r) { return r.measures->coordination_loaded; });
   return t;
 }
 

@@ -53,7 +53,12 @@ void add_run_commands(CLI::App& app, Commands& c) {
 void add_analysis_commands(CLI::App& app, Commands& c) {
   c.analyze = app.add_subcommand("analyze", "force statistics, coordination, packing of a finished run");
   c.analyze->add_option("run_dir", c.analyze_options.run_dir, "the run's output folder")->required();
-  c.analyze->add_option("--times", c.analyze_options.times, "times [s] after --from for P(f)")->delimiter(',');
+  CLI::Option* times = c.analyze->add_option("--times", c.analyze_options.times, "times [s] after --from for P(f)")->delimiter(',');
+  c.analyze->add_option("--fractions", c.analyze_options.fractions,
+                        "instead of --times: fractions of the time from --from to steady state, e.g. 0,0.125,0.5,1")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 10.0))
+      ->excludes(times);
   c.analyze->add_option("--from", c.analyze_options.from, "run time [s] taken as t = 0 (default: the first heat stage)");
   c.analyze->add_option("--bins", c.analyze_options.bins, "histogram bins");
 

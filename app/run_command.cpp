@@ -75,7 +75,9 @@ int check_case(const RunOptions& options) {
     for (std::size_t k = 0; k < static_cast<std::size_t>(model::Effect::count_); ++k)
       if (c.effects.test(k)) effects += (effects.empty() ? "" : ", ") + std::string(model::effect_name(static_cast<model::Effect>(k)));
     std::cout << options.case_file << ": ok\n  case " << c.name << ", " << c.dimension << "D, effects: " << effects
-              << "\n  " << s.particles.size() << " particles, " << s.walls.count() << " walls, " << c.stages.size()
+              << "\n  " << s.particles.size() << " particles"
+              << (s.particles.glued() ? " (" + std::to_string(s.particles.glued()) + " glued to rough walls)" : std::string())
+              << ", " << s.walls.count() << " walls, " << c.stages.size()
               << " stages, dt = " << s.dt << " s\n";
     if (c.particles.materials.size() > 1) {
       std::cout << "  materials:";

@@ -25,6 +25,23 @@ bool on_grid(double t, double interval) {
   return interval > 0.0 && std::abs(t - std::round(t / interval) * interval) <= 1e-9 * std::max(1.0, t);
 }
 
+// Log-spaced frames of a heat stage started at t0: t0 + first 10^(k / per_decade), k = 0, 1, ...
+struct LogFrames {
+  double t0 = 0.0, first = 1.0;  // [s]
+  int per_decade = 0;            // 0: none
+  double index(double t) const { return per_decade * std::log10((t - t0) / first); }  // k at time t
+  double at(double k) const { return t0 + first * std::pow(10.0, k / per_decade); }    // [s]
+  double next(double t) const {  // [s] the first frame after t
+    if (per_decade <= 0) return std::numeric_limits<double>::infinity();
+    if (t - t0 < first * (1.0 - 1e-12)) return t0 + first;
+    return at(std::floor(index(t) + 1e-9) + 1.0);
+  }
+  bool on(double t) const {
+    if (per_decade <= 0 || t - t0 < first * (1.0 - 1e-9)) return false;
+    return std::abs(t - at(std::round(index(t)))) <= 1e-9 * std::max(1.0, t);
+  }
+};
+
 void expand(Scene& scene, const Eigen::VectorXd& T) {
   CouplingState& e = *scene.coupling;
   apply_expansion(scene.mechanics.particles, T, e.beta, e.spec.reference_temperature);
@@ -109,11 +126,13 @@ double check_interval(const io::StageSpec& stage, const io::Case& c) {
                                           : stage.duration / 1000.0;
 }
 
-// [s] the next time after t where something happens: the stage's end, a sample, a frame, a check, or a
-// step of a wall's temperature program (step_time: the next of these, infinite when none).
-double next_event(const thermal::ThermalState& th, const io::Case& c, double t, double end, double check, double& step_time) {
+// [s] the next time after t where something happens: the stage's end, a sample, a frame (on the grid or
+// log-spaced), a check, or a step of a wall's temperature program (step_time: the next of these, infinite
+// when none).
+double next_event(const thermal::ThermalState& th, const io::Case& c, const LogFrames& log, double t, double end,
+                  double check, double& step_time) {
   const double event = std::min({end, next_multiple(t, c.output.series_interval), next_multiple(t, c.output.frame_interval),
-                                 next_multiple(t, check)});
+                                 log.next(t), next_multiple(t, check)});
   step_time = std::numeric_limits<double>::infinity();
   for (const auto& p : th.program)
     if (p)
@@ -162,6 +181,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   th.integrator->changed(thermal::Change::state);
   const double end = r.start_time + stage.duration;
   const double check = check_interval(stage, c);
+  const LogFrames log_frames{r.start_time, c.output.first_frame, c.output.frames_per_decade};
   r.ended_by = stage.until_steady ? StageEnd::time_limit : StageEnd::duration;
   // Without expansion the packing is frozen: one integration from event to event, no macro-steps.
   if (!cursor.mid_stage) {
@@ -188,7 +208,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   while (s.time < end * (1.0 - 1e-15)) {
     const double t = s.time;
     double step_time = 0.0;
-    const double event = next_event(th, c, t, end, check, step_time);
+    const double event = next_event(th, c, log_frames, t, end, check, step_time);
     const double h = std::min(dt_macro, event - t);
     before = th.temperature;
     macro_step(scene, t, h, predicted, scratch);
@@ -203,7 +223,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     if (s.time == step_time) th.follow(s, s.time);
     if (split && cp.adaptive) adapt_macro_step(cp, (th.temperature - before).cwiseAbs().maxCoeff(), h, dt_macro);
     if (on_grid(s.time, c.output.series_interval) && observer.sample) observer.sample(scene);
-    if (on_grid(s.time, c.output.frame_interval) && observer.frame) observer.frame(scene);
+    if ((on_grid(s.time, c.output.frame_interval) || log_frames.on(s.time)) && observer.frame) observer.frame(scene);
     if (on_grid(s.time, check) || s.time >= end) {
       if (observer.progress) observer.progress(scene, stage, r.start_time);
       if (stage.until_steady && s.time - r.start_time >= stage.min_duration &&

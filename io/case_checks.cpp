@@ -62,9 +62,6 @@ void check_rough_walls(const toml::table& doc, const Case& c, const InitialPacki
     const TomlReader reader(*walls->at(k).as_table(), "walls." + std::to_string(k));
     const std::uint32_t w = run_wall_index(c, k);
     const auto glued = static_cast<std::size_t>(std::count(packing.glued.wall.begin(), packing.glued.wall.end(), w));
-    if (c.walls[k].rough && !from_frames && c.particles.arrangement != ParticleSpec::Arrangement::insertion)
-      reader.fail("rough", "rough walls are made with a poured packing: give [particles.insert] instead of a lattice "
-                           "(lattice sites would overlap the glued grains)");
     if (c.walls[k].rough && glued == 0)
       reader.fail("rough", from_frames ? "the frames of particles.from_frames hold no grains glued to wall \"" + c.walls[k].name +
                                              "\": start from a run made with this wall rough, or set rough = false"

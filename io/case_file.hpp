@@ -156,6 +156,10 @@ struct PackingSpec {
 
 struct OutputSpec {
   double frame_interval = 0.0;   // [s] 0: first and last frame only
+  // Heat stages: log-spaced frames instead, at t0 + first_frame 10^(k / frames_per_decade) (t0: the
+  // stage's start), so that late macro-steps are not capped by a frame grid. 0: off.
+  int frames_per_decade = 0;
+  double first_frame = 1.0;      // [s]
   double series_interval = 0.0;  // [s]
   std::optional<AnalysisSpec> analysis;  // absent: no analysis columns, no cost
   std::optional<PackingSpec> packing;    // absent: no packing columns, no cycles.csv

@@ -162,6 +162,12 @@ Frame read_frame(const std::string& path, long frame) {
     if (file.nameExists("temperature")) read_row(file.openDataSet("temperature"), static_cast<hsize_t>(index), f.temperature);
     read_wall_tables(file, path, f);
     file.openGroup("/").openAttribute("dimension").read(H5::PredType::NATIVE_INT, &f.dimension);
+    if (file.openGroup("/").attrExists("gravity"))
+      file.openGroup("/").openAttribute("gravity").read(H5::PredType::NATIVE_DOUBLE, &f.gravity.x);
+    if (file.nameExists("mass") && rows_of(file.openDataSet("mass")) == f.position.size()) {
+      f.mass.resize(f.position.size());
+      if (!f.mass.empty()) file.openDataSet("mass").read(f.mass.data(), H5::PredType::NATIVE_DOUBLE);
+    }
     // Contacts of this frame: rows offset[index] .. offset[index + 1] of /contacts/pair and normal_force.
     H5::DataSet offset = file.openDataSet("contacts/offset");
     if (rows_of(offset) != frames + 1 || offset.getSpace().getSimpleExtentNdims() != 1)

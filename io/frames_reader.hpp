@@ -19,6 +19,8 @@ struct Frame {
   std::vector<mechanics::Vec3> cylinder;    // [m] per cylinder wall: (axis x, axis y, radius); empty in older files
   // The last glued_wall.size() grains are glued to these walls (rough walls; empty without them).
   std::vector<std::uint32_t> glued_wall;
+  std::vector<double> mass;                 // [kg] per grain (empty in files without it)
+  mechanics::Vec3 gravity;                  // [m/s^2] (zero in older files)
   std::vector<std::pair<std::int64_t, std::int64_t>> contact_pair;  // (i, j), j < 0: wall -(1 + j)
   std::vector<double> contact_force;        // [N] elastic normal force per contact
   int dimension = 3;

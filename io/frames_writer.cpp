@@ -104,6 +104,9 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
     root.createDataSet("glued_wall", H5::PredType::NATIVE_UINT32, H5::DataSpace(1, glued_dims))
         .write(s.particles.glued_wall.data(), H5::PredType::NATIVE_UINT32);
   }
+  hsize_t three[1] = {3};  // the body force, for measures against a grain's weight
+  root.createAttribute("gravity", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, three))
+      .write(H5::PredType::NATIVE_DOUBLE, &s.gravity.x);
   H5::Attribute dim = root.createAttribute("dimension", H5::PredType::NATIVE_INT, H5::DataSpace(H5S_SCALAR));
   dim.write(H5::PredType::NATIVE_INT, &s.model.dimension);
   impl_->file.flush(H5F_SCOPE_GLOBAL);

@@ -3,7 +3,8 @@
 // frames.xmf beside it (XDMF 3, rewritten each frame) that ParaView opens as points with a radius.
 // Layout: /time (F), /position (F,N,3) [m], /velocity (F,N,3) [m/s], /radius (F,N) [m],
 // /wall_point (F,P,3) [m] and /wall_normal (P,3) (plane walls), /temperature (F,N) [K] (only with conduction),
-// /glued_wall (G) (rough walls: the last G grains are glued to these walls),
+// /glued_wall (G) (rough walls: the last G grains are glued to these walls), /mass (N) [kg], attribute
+// gravity (3) [m/s^2],
 // /contacts/offset (F+1), /contacts/pair (M,2) (j < 0: wall -(1+w)), /contacts/normal_force (M) [N].
 #pragma once
 #include <memory>

@@ -60,6 +60,11 @@ mechanics::GluedLayer rough_wall_layers(const Case& c) {
     }
     // Twice the grains that would tile the patch: RSA covers about 0.55 of it. Beyond them, cycle.
     const double tiles = patch.area() / (std::numbers::pi * r_mean * r_mean);
+    constexpr double max_glued = 2e6;  // a run holds about 0.5 KiB per grain; more is a typo, not a wall
+    if (!(0.55 * tiles <= max_glued))
+      throw CaseError("wall \"" + w.name + "\" would be rough with about " + std::to_string(std::llround(std::min(0.55 * tiles, 1e18))) +
+                      " glued grains (at most 2e6): shrink particles.insert's region" +
+                      (w.type == WallSpec::Type::cylinder ? " or walls.rough_top" : ""));
     const auto count = static_cast<std::size_t>(std::min(2.0 * tiles, 1e8)) + 64;
     const std::uint64_t seed = ps.seed + 7919 * (k + 1);
     const std::vector<double> radii = mechanics::draw_radii(ps.radii, count, seed);

@@ -79,6 +79,11 @@ OutputSpec read_output(TomlReader& root, const Case& c) {
   auto o = root.table("output");
   if (!o) return output;
   output.frame_interval = o->number("frame_interval", 0.0, non_negative);
+  output.frames_per_decade = static_cast<int>(o->integer("frames_per_decade", 0, 0, 1000));
+  output.first_frame = o->number("first_frame", 1.0, positive);
+  if (output.frames_per_decade > 0 && output.frame_interval > 0.0)
+    o->fail("frames_per_decade", "give frame_interval or frames_per_decade, not both");
+  if (output.frames_per_decade == 0 && o->has("first_frame")) o->fail("first_frame", "belongs to frames_per_decade: set it or remove first_frame");
   output.series_interval = o->number("series_interval", 0.0, non_negative);
   if (auto a = o->table("analysis")) {
     AnalysisSpec spec;

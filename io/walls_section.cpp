@@ -18,8 +18,19 @@ void read_roughness(TomlReader& w, const Case& c, WallSpec& ws) {
     w.fail("rough", "a rough wall's glued grains do not move: only a fixed wall can be rough (motion = \"fixed\")");
   if (!ws.material)
     w.fail("rough", "the glued grains take the wall's material: give this wall a material (e.g. material = \"glass\")");
-  if (ws.type == WallSpec::Type::cylinder) ws.rough_top = w.number("rough_top", std::nullopt);
-  else if (w.has("rough_top")) w.fail("rough_top", "belongs to a rough cylinder; a plane's layer covers the particles' region");
+  if (!c.particles.from_frames.empty()) {  // the frames bring the glued grains
+    if (w.has("rough_top")) w.fail("rough_top", "the glued grains come from particles.from_frames; remove rough_top");
+    return;
+  }
+  if (c.particles.arrangement != ParticleSpec::Arrangement::insertion)
+    w.fail("rough", "rough walls are made with a poured packing: give [particles.insert] instead of a lattice "
+                    "(lattice sites would overlap the glued grains)");
+  if (ws.type == WallSpec::Type::cylinder) {
+    const mechanics::InsertionSpec& ins = c.particles.insertion;
+    ws.rough_top = w.number("rough_top", std::nullopt, Range{ins.region_min.z, ins.region_max.z, true, false});
+  } else if (w.has("rough_top")) {
+    w.fail("rough_top", "belongs to a rough cylinder; a plane's layer covers the particles' region");
+  }
 }
 
 }  // namespace

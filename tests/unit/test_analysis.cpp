@@ -1,6 +1,7 @@
 // The analysis measures: P(f) normalised on linear and log bins and close to e^-f for exponential
-// forces, the KS distance, coordination with rattlers, the solid fraction of a known box, the line fit;
-// and `tpd analyze` on a real (small) run.
+// forces, the KS distance, coordination with rattlers and over loaded contacts (f > 1e-2, F > m g), the
+// solid fraction of a known box, the line fit; `tpd analyze` on a real (small) run; log-spaced frames
+// (to 1e-9) and P(f) at fractions of the time to steady state.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,12 +11,17 @@
 #include <random>
 #include <sstream>
 
+#include "analysis/bed_study.hpp"
 #include "analysis/observed_order.hpp"
 #include "analysis/force_statistics.hpp"
 #include "analysis/packing_measures.hpp"
 #include "app/analyze_command.hpp"
 #include "app/run_command.hpp"
 #include "coupling/stop_request.hpp"
+#include "io/case_error.hpp"
+#include "io/case_file.hpp"
+#include "io/frames_reader.hpp"
+#include "run_support.hpp"
 
 namespace tpd::test {
 namespace {
@@ -115,6 +121,52 @@ TEST(Analysis, AnalyzesARun) {
   missing.run_dir = (dir / "nothing").string();
   EXPECT_EQ(app::analyze_run(missing), 2);
   fs::remove_all(dir);
+}
+
+// <Z> over the loaded contacts: f = F/<F> above 1e-2 and F above the mean grain's weight.
+TEST(Analysis, LoadedCoordinationLeavesWeakContactsOut) {
+  analysis::BedSnapshot s;
+  s.dimension = 2;
+  s.position = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  s.radius = {0.5, 0.5, 0.5};
+  s.contact_pair = {{0, 1}, {1, 2}, {0, 2}, {0, -1}};
+  s.contact_force = {1.0, 0.005, 0.5, 9.0};  // [N]; <F> over the pairs = 0.5017, so 0.005 is below 1e-2 <F>
+  s.grain_weight = 0.6;                       // [N]: the 0.5 N contact carries less than a grain's weight
+  EXPECT_DOUBLE_EQ(analysis::measure_bed(s).coordination_loaded, 2.0 / 3.0);
+  s.grain_weight = 0.0;  // weight unknown: the force-ratio test alone
+  EXPECT_DOUBLE_EQ(analysis::measure_bed(s).coordination_loaded, 4.0 / 3.0);
+}
+
+// Log-spaced frames of a heat stage (output.frames_per_decade) at t0 + first 10^(k / N), and P(f) at
+// fractions of the time to steady state (tpd analyze --fractions).
+TEST(Analysis, LogFramesAndFractionsOfTheTimeToSteadyState) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "tpd_analysis_log_frames";
+  ASSERT_EQ(run_test_case("column_heat", dir, {"output.frames_per_decade=4", "output.first_frame=1"}), 0);
+  const std::vector<double> t = io::read_frame_times((dir / "frames.h5").string());
+  ASSERT_GT(t.size(), 12u);  // the start, the heat stage's start, then 4 a decade from 1 s to about 1e4 s
+  const double t0 = t[1];
+  for (std::size_t k = 2; k + 1 < t.size(); ++k)
+    EXPECT_NEAR(t[k] - t0, std::pow(10.0, static_cast<double>(k - 2) / 4.0), 1e-9 * t[k]) << "frame " << k;
+  std::ifstream sj(dir / "summary.json");
+  const double steady = nlohmann::json::parse(sj)["thermal"]["steady_state_time"].get<double>();
+  EXPECT_EQ(t.back(), steady);
+  app::AnalyzeOptions a;
+  a.run_dir = dir.string();
+  a.fractions = {0.0, 0.5, 1.0};
+  ASSERT_EQ(app::analyze_run(a), 0);
+  std::ifstream js(dir / "analysis.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  ASSERT_EQ(j["force_distributions"].size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(j["force_distributions"][k]["requested_time"].get<double>(), a.fractions[k] * (steady - t0), 1e-9 * steady);
+  fs::remove_all(dir);
+  try {  // a frame grid and log-spaced frames together are refused by key
+    io::load_case(TPD_SOURCE_DIR "/tests/cases/column_heat.toml", {"output.frames_per_decade=4", "output.frame_interval=10"});
+    ADD_FAILURE() << "frame_interval and frames_per_decade accepted together";
+  } catch (const io::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("output.frames_per_decade"), std::string::npos) << e.what();
+  }
 }
 
 // Observed orders: e = 3 h^2 gives p = 2 between every pair of neighbours; an unknown or zero error

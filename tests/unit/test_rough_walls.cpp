@@ -14,12 +14,11 @@
 #include <filesystem>
 #include <numbers>
 
-#include "app/run_command.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
-#include "coupling/stop_request.hpp"
 #include "io/frames_reader.hpp"
 #include "io/series_reader.hpp"
+#include "run_support.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
 #include "mechanics/contact_forces.hpp"
@@ -217,7 +216,7 @@ name = "side"
 type = "cylinder"
 radius = 0.0105
 material = "glass"
-rough = )" + std::string(side_rough ? "true\nrough_top = 0.03" : "false") + R"(
+rough = )" + std::string(side_rough ? "true" : "false") + R"(
 [[stages]]
 name = "rest"
 type = "run"
@@ -228,14 +227,7 @@ duration = 1e-4
 TEST(RoughWalls, HeatPassesThroughTheGluedGrainsAndFramesCarryThem) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / "tpd_test_rough_walls";
-  fs::remove_all(out);
-  coupling::clear_stop_request();
-  app::RunOptions o;
-  o.case_file = TPD_SOURCE_DIR "/tests/cases/cycling_3d_glass_rough_small.toml";
-  o.out_dir = out.string();
-  o.quiet = true;
-  o.overrides = {"particles.count=60", "stages.0.max_time=0.15", "stages.1.max_time=3000"};
-  ASSERT_EQ(app::run_case(o), 0);
+  ASSERT_EQ(run_test_case("cycling_3d_glass_rough_small", out, {"particles.count=60", "stages.0.max_time=0.15", "stages.1.max_time=3000"}), 0);
   const io::SeriesTable series = io::read_series((out / "series.csv").string());
   const std::vector<double>& t_max = series.column("max_temperature");
   EXPECT_GT(*std::max_element(t_max.begin(), t_max.end()), 330.0);  // the bed heated through the rough walls
