@@ -58,15 +58,18 @@ std::uint64_t LayerIndex::key(long a, long b, long c) {
   return (u(a) << 42) | (u(b) << 21) | u(c);
 }
 
+long LayerIndex::cell(double v) const {
+  const double c = std::floor(v / cell_);  // clamped: a huge or non-finite coordinate must not overflow
+  return std::isfinite(c) ? static_cast<long>(std::clamp(c, -1e15, 1e15)) : 0;
+}
+
 void LayerIndex::add(std::uint32_t k) {
   const Vec3& x = layer_.position[k];
-  cells_[key(std::lround(std::floor(x.x / cell_)), std::lround(std::floor(x.y / cell_)), std::lround(std::floor(x.z / cell_)))]
-      .push_back(k);
+  cells_[key(cell(x.x), cell(x.y), cell(x.z))].push_back(k);
 }
 
 bool LayerIndex::overlaps(const Vec3& x, double r) const {
-  const long cx = std::lround(std::floor(x.x / cell_)), cy = std::lround(std::floor(x.y / cell_)),
-             cz = std::lround(std::floor(x.z / cell_));
+  const long cx = cell(x.x), cy = cell(x.y), cz = cell(x.z);
   for (long dz = -1; dz <= 1; ++dz)
     for (long dy = -1; dy <= 1; ++dy)
       for (long dx = -1; dx <= 1; ++dx) {

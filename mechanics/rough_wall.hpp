@@ -51,6 +51,7 @@ class LayerIndex {
   double cell_;  // [m]
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;  // cell key -> grains in it
   static std::uint64_t key(long a, long b, long c);
+  long cell(double v) const;  // the cell index along one axis
 };
 
 }  // namespace tpd::mechanics
