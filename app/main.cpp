@@ -5,6 +5,7 @@
 
 #include <iostream>
 #include <new>
+#include <regex>
 
 #include "app/analyze_command.hpp"
 #include "app/fit_command.hpp"
@@ -36,7 +37,9 @@ void add_run_commands(CLI::App& app, Commands& c) {
   c.run = app.add_subcommand("run", "run a case: tpd run CASE.toml [--out DIR] [--set key.path=value ...]");
   CLI::Option* run_case_option = c.run->add_option("case", c.options.case_file, "case file (TOML)");
   CLI::Option* resume_option = c.run->add_option(
-      "--resume", c.options.resume_dir, "go on with the interrupted run in this folder from its checkpoint.h5");
+      "--resume", c.options.resume_dir,
+      "go on with the interrupted run in this folder from its checkpoint.h5; with --set stages.N.count=M also a "
+      "finished one, repeating block N up to M times");
   run_case_option->excludes(resume_option);
   c.run->add_flag("--force", c.options.force, "replace the outputs of an earlier run in the output folder");
   c.run->add_option("--out", c.options.out_dir, "output folder (default: runs/<case name>)");
@@ -109,9 +112,20 @@ int dispatch(Commands& c) {
       std::cerr << "tpd run: give a case file, or --resume DIR\n";
       return 2;
     }
-    if (!c.options.resume_dir.empty() && (!c.options.overrides.empty() || !c.options.out_dir.empty())) {
-      std::cerr << "tpd run --resume: the run goes on with its own case, overrides and folder; drop --set and --out\n";
-      return 2;
+    if (!c.options.resume_dir.empty()) {
+      // A resumed run keeps its case, overrides and folder; it may only repeat a block more often.
+      static const std::regex more_repeats(R"(stages\.[0-9]+\.count=[0-9]+)");
+      for (const std::string& o : c.options.overrides)
+        if (!std::regex_match(o, more_repeats)) {
+          std::cerr << "tpd run --resume: --set " << o << " is not allowed: the run goes on with its own case, "
+                    << "overrides and folder; the only change allowed is more repetitions of a repeated block "
+                    << "(--set stages.N.count=M)\n";
+          return 2;
+        }
+      if (!c.options.out_dir.empty()) {
+        std::cerr << "tpd run --resume: the run goes on in its own folder; drop --out\n";
+        return 2;
+      }
     }
     return tpd::app::run_case(c.options);
   }

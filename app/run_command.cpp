@@ -112,6 +112,18 @@ struct LoadedRun {
   std::vector<coupling::StageResult> results;
 };
 
+// A resumed run whose --set repeats a block more often must find the stages it has done where they
+// were: a block that other stages follow cannot grow once the run is past it (names differ).
+void check_stages_done(const io::Case& c, const std::vector<coupling::StageResult>& done,
+                       const std::vector<std::string>& more) {
+  for (std::size_t k = 0; k < done.size(); ++k)
+    if (k >= c.stages.size() || c.stages[k].name != done[k].name)
+      throw io::CaseError("the run's stage " + std::to_string(k) + " was " + done[k].name + ", the resumed case has " +
+                          (k < c.stages.size() ? c.stages[k].name : std::string("no such stage")) +
+                          (more.empty() ? std::string() : " (after --set " + more.front() + ")") +
+                          ": only the last block of stages can be repeated more often once the run is past it");
+}
+
 // Reads and checks everything before the output folder is touched. Returns an exit code when the run ends
 // here (2: bad input or a damaged checkpoint; 0: a finished run asked to resume), nothing otherwise.
 std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
@@ -126,6 +138,7 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
   case_file = options.case_file;
   std::optional<coupling::StageCursor>& resumed_cursor = run.cursor;
   std::vector<coupling::StageResult>& resumed_results = run.results;
+  bool finished = false;  // summary.json says the run ended
   try {
     if (resuming) {
       // The case as the run read it (its text, file name and --set overrides), whatever the file says now.
@@ -140,8 +153,11 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
         std::ifstream js(std::filesystem::path(options.resume_dir) / "summary.json");
         const nlohmann::json j = nlohmann::json::parse(js, nullptr, false);
         if (j.is_object() && j.contains("interrupted") && !j["interrupted"].get<bool>()) {
-          std::fprintf(stderr, "%s: the run has finished; nothing to resume\n", options.resume_dir.c_str());
-          return 0;  // nothing to do
+          finished = true;
+          if (options.overrides.empty()) {
+            std::fprintf(stderr, "%s: the run has finished; nothing to resume\n", options.resume_dir.c_str());
+            return 0;  // nothing to do
+          }
         }
       }
       case_file = resumed.text("case_file");
@@ -149,6 +165,9 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
       overrides.clear();
       std::stringstream lines(resumed.text("overrides"));
       for (std::string line; std::getline(lines, line);) overrides.push_back(line);
+      // More repetitions of a repeated block (stages.N.count=M, the only --set main.cpp lets through with
+      // --resume): applied after the run's own overrides, so they win.
+      for (const std::string& more : options.overrides) overrides.push_back(more);
     } else {
       case_text = io::read_case_text(case_file);
     }
@@ -165,7 +184,17 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
       resumed_cursor = coupling::restore_cursor(resumed);
       resumed_results = coupling::restore_results(resumed);
       if (resumed_cursor->stage > c.stages.size())
-        throw io::CaseError("the run's progress (its stage cursor) does not fit its case");
+        throw io::CaseError(options.overrides.empty()
+                                ? "the run's progress (its stage cursor) does not fit its case"
+                                : "the run has done " + std::to_string(resumed_cursor->stage) + " stages, more than the " +
+                                      std::to_string(c.stages.size()) + " that --set " + options.overrides.front() +
+                                      " leaves: a resumed run can repeat a block more often, not less");
+      check_stages_done(c, resumed_results, options.overrides);
+      if (finished && resumed_cursor->stage == c.stages.size()) {
+        std::fprintf(stderr, "%s: the run has finished all %zu stages; nothing to resume\n", options.resume_dir.c_str(),
+                     c.stages.size());
+        return 0;
+      }
       RecorderState& st = run.recorder_state.emplace();
       st.wall_start.resize(system->mechanics.walls.planes.size());
       io::LoadArchive archive(resumed);

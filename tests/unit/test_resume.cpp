@@ -1,7 +1,8 @@
 // Checkpoints and `tpd run --resume`: a small 3D cycling run (settle, then hot and cold phases with
 // expansion, friction and gravity) is stopped at a checkpoint drawn at random, in the settle or in a
 // heat stage, then resumed; its series.csv, cycles.csv and every frame of frames.h5 equal those of the
-// run that was never stopped, bit for bit. Also: a folder without a checkpoint is an exit-2 error.
+// run that was never stopped, bit for bit. A finished run resumed with more repetitions of its cycle equals
+// the longer run. Also: a folder without a checkpoint, or fewer repetitions, is an exit-2 error.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -130,6 +131,38 @@ TEST(Resume, FromTheMiddleOfAHeatStage) {
   const long n = std::uniform_int_distribution<long>(2, 7)(rng);
   SCOPED_TRACE("stopped at checkpoint " + std::to_string(n));
   stop_and_resume(n, 1e9, "heat");
+}
+
+TEST(Resume, AFinishedRunRepeatsItsBlockMoreOften) {
+  // One cycle, finished; resumed with `--set stages.1.count=2` it runs the second cycle and equals the
+  // two-cycle run that was never stopped, bit for bit.
+  const fs::path out = fs::temp_directory_path() / "tpd_resume_more";
+  app::RunOptions o = small_cycling(out);
+  o.overrides.push_back("stages.1.count=1");
+  o.checkpoint_seconds = 1e9;
+  coupling::clear_stop_request();
+  ASSERT_EQ(app::run_case(o), 0);
+  app::RunOptions again;
+  again.resume_dir = out.string();
+  again.quiet = true;
+  again.checkpoint_seconds = 1e9;
+  // Without more repetitions a finished run is left as it is.
+  const auto written = fs::last_write_time(out / "summary.json");
+  EXPECT_EQ(app::run_case(again), 0);
+  EXPECT_EQ(fs::last_write_time(out / "summary.json"), written);
+  again.overrides = {"stages.1.count=2"};
+  ASSERT_EQ(app::run_case(again), 0);
+  expect_same_run(reference(1e9), out);
+  // Fewer repetitions than the run has done: an exit-2 error that names the key, and nothing is touched.
+  const auto finished = fs::last_write_time(out / "summary.json");
+  again.overrides = {"stages.1.count=1"};
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(app::run_case(again), 2);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("stages.1.count=1"), std::string::npos) << err;
+  EXPECT_NE(err.find("not less"), std::string::npos) << err;
+  EXPECT_EQ(fs::last_write_time(out / "summary.json"), finished);
+  fs::remove_all(out);
 }
 
 TEST(Resume, AFolderWithoutACheckpointIsAnError) {
