@@ -42,10 +42,37 @@ struct LogFrames {
   }
 };
 
+// The radii of temperatures T. With quasi-static mechanics they are set at once (the relaxation that
+// follows finds the new balance). With dynamic mechanics they are only the targets: the grains grow to
+// them over the macro-step's substeps (respond), as they do in real time. Set at once, beta dT r of
+// growth would press into every contact within one step and the stored elastic energy would throw the
+// grains (a 5 K step of a 3 mm glass grain: 7e-8 m, about 8 times a contact's overlap under gravity).
 void expand(Scene& scene, const Eigen::VectorXd& T) {
   CouplingState& e = *scene.coupling;
-  apply_expansion(scene.mechanics.particles, T, e.beta, e.spec.reference_temperature);
+  mechanics::Particles& p = scene.mechanics.particles;
+  if (scene.schedule.response == model::MechanicsMode::dynamic) {
+    e.radius_from.assign(p.radius.begin(), p.radius.begin() + static_cast<std::ptrdiff_t>(p.mobile));
+    apply_expansion(p, T, e.beta, e.spec.reference_temperature);
+    e.radius_to.assign(p.radius.begin(), p.radius.begin() + static_cast<std::ptrdiff_t>(p.mobile));
+    for (std::size_t i = 0; i < p.mobile; ++i) p.set_radius(i, e.radius_from[i]);
+    return;
+  }
+  apply_expansion(p, T, e.beta, e.spec.reference_temperature);
   scene.mechanics.forces_valid = false;
+}
+
+// Dynamics over n steps while the radii go linearly from radius_from to radius_to, reaching each
+// step's value before its forces are computed (step k of n at k / n; the last exactly at radius_to).
+void advance_growing(mechanics::MechanicsSystem& s, CouplingState& e, std::uint64_t n) {
+  mechanics::Particles& p = s.particles;
+  for (std::uint64_t k = 1; k <= n; ++k) {
+    const double f = static_cast<double>(k) / static_cast<double>(n);
+    for (std::size_t i = 0; i < p.mobile; ++i)
+      p.set_radius(i, k == n ? e.radius_to[i] : e.radius_from[i] + f * (e.radius_to[i] - e.radius_from[i]));
+    mechanics::advance(s, 1);
+  }
+  e.radius_from.clear();
+  e.radius_to.clear();
 }
 
 // The mechanics' answer to the new radii over a macro-step of h [s]; returns the substeps.
@@ -80,7 +107,8 @@ long respond(Scene& scene, double h) {
     const auto n = static_cast<std::uint64_t>(std::max(1.0, std::ceil(h / s.dt * (1.0 - 1e-12))));
     const double dt = s.dt;
     s.dt = h / static_cast<double>(n);
-    mechanics::advance(s, n);
+    if (!e.radius_to.empty()) advance_growing(s, e, n);  // the macro-step's expansion
+    else mechanics::advance(s, n);
     s.dt = dt;
     s.time = time;  // the stage loop owns the clock
     substeps = static_cast<long>(n);

@@ -158,6 +158,41 @@ TEST(Coupling, FreeGrainGrowsKeepsItsMassAndUpdatesItsInertia) {
   EXPECT_EQ(p.reference_radius[0], r0);
 }
 
+// Dynamic mechanics: a grain heated on the floor grows during each macro-step, not at its start, so it
+// rises with its radius and stays on the floor. Its overlap stays the one its weight makes (a jump of a
+// macro-step's growth, 2-3e-8 m early on, would be 15 times that overlap and throw it), its kinetic
+// energy stays near (1/2) m (dr/dt)^2 (about 5e-15 J), and at the end its centre is at r(T) - overlap.
+TEST(Coupling, GrowingGrainStaysOnTheFloorWithDynamicMechanics) {
+  const io::Case c = io::load_case(TPD_SOURCE_DIR "/tests/cases/grain_heated_dynamic.toml");
+  coupling::Scene scene = coupling::build_scene(c);
+  const Particles& p = scene.mechanics.particles;
+  double rest_overlap = -1.0;  // [m] r - z at the end of the settle
+  double worst_overlap_change = 0.0, max_kinetic = 0.0, max_temperature = 0.0;
+  coupling::StageObserver o;
+  o.stage_end = [&](const coupling::Scene&, const io::StageSpec& stage) {
+    if (stage.name == "rest") rest_overlap = p.radius[0] - p.position[0].z;
+  };
+  o.sample = [&](const coupling::Scene& sc) {
+    if (rest_overlap < 0.0) return;
+    worst_overlap_change = std::max(worst_overlap_change, std::abs(p.radius[0] - p.position[0].z - rest_overlap));
+    max_kinetic = std::max(max_kinetic, mechanics::kinetic_energy(sc.mechanics));
+    max_temperature = std::max(max_temperature, sc.thermal->temperature[0]);
+  };
+  coupling::run_stages(scene, c, o);
+  const double m = p.mass[0], g = 9.81, r = 1e-3;
+  const double e_star = glass().youngs_modulus / (2.0 * (1.0 - glass().poisson_ratio * glass().poisson_ratio));
+  const double weight_overlap = std::pow(3.0 * m * g / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  std::printf("rest overlap %.4e m (Hertz under its weight %.4e m), worst change %.3e m, max E_k %.3e J, T %.2f K\n",
+              rest_overlap, weight_overlap, worst_overlap_change, max_kinetic, max_temperature);
+  EXPECT_NEAR(rest_overlap / weight_overlap, 1.0, 0.02);
+  EXPECT_GT(max_temperature, 390.0);  // it really grew: by beta (T - 300 K) r > 0.8 um
+  EXPECT_LT(worst_overlap_change, 0.2 * weight_overlap);
+  EXPECT_LT(max_kinetic, 1e-13);
+  const double grown = p.reference_radius[0] * (1.0 + 9e-6 * (scene.thermal->temperature[0] - 300.0));
+  EXPECT_NEAR(p.radius[0], grown, 1e-15);
+  EXPECT_NEAR(p.position[0].z, grown - rest_overlap, 0.2 * weight_overlap);
+}
+
 // The coupled column case of tests/cases with macro-step Dt and splitting; returns the temperatures.
 Eigen::VectorXd coupled_column(const std::string& splitting, double dt) {
   const io::Case c = io::load_case(TPD_SOURCE_DIR "/tests/cases/column_expansion.toml",
