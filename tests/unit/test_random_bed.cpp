@@ -16,6 +16,7 @@
 #include "coupling/stages.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
+#include "case_error_support.hpp"
 
 namespace tpd::test {
 namespace {
@@ -52,14 +53,9 @@ TEST(RandomBed, InsertionPlacesGrainsApartInsideTheWalls) {
 }
 
 TEST(RandomBed, TooSmallARegionIsRefusedByKey) {
-  try {
-    io::load_case(pour_case, {"particles.insert.region_max=[0.012, 0.012, 0.004]", "particles.insert.max_attempts=200"});
-    FAIL() << "300 grains fitted in a 4 mm layer";
-  } catch (const io::CaseError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("particles.count"), std::string::npos) << m;
-    EXPECT_NE(m.find("region_max"), std::string::npos) << m;
-  }
+  expect_case_error(
+      [] { io::load_case(pour_case, {"particles.insert.region_max=[0.012, 0.012, 0.004]", "particles.insert.max_attempts=200"}); },
+      {"particles.count", "region_max"}, "300 grains in a 4 mm layer");
 }
 
 TEST(RandomBed, SettledItIsARandomPackingAtRest) {

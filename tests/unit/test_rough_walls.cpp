@@ -18,6 +18,7 @@
 #include "coupling/stages.hpp"
 #include "io/frames_reader.hpp"
 #include "io/series_reader.hpp"
+#include "case_error_support.hpp"
 #include "run_support.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
@@ -253,26 +254,13 @@ TEST(RoughWalls, HeatPassesThroughTheGluedGrainsAndFramesCarryThem) {
   coupling::Scene scene = coupling::build_scene(next);
   EXPECT_EQ(scene.mechanics.particles.mobile, mobile);
   EXPECT_EQ(scene.mechanics.particles.glued_wall, first.glued_wall);
-  try {
-    io::parse_case(from_frames_case(frames, false), "flat.toml");
-    ADD_FAILURE() << "a flat side wall accepted frames with grains glued to it";
-  } catch (const io::CaseError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("walls.1.rough"), std::string::npos) << m;
-    EXPECT_NE(m.find("set rough = true"), std::string::npos) << m;
-  }
+  expect_case_error([&] { io::parse_case(from_frames_case(frames, false), "flat.toml"); },
+                    {"walls.1.rough", "set rough = true"}, "a flat side wall with frames whose grains are glued to it");
 }
 
 TEST(RoughWalls, MismatchedCasesAreRefusedByKey) {
   auto refused = [](const char* file, const std::vector<std::string>& overrides, const std::string& key, const std::string& part) {
-    try {
-      io::load_case(file, overrides);
-      ADD_FAILURE() << "accepted: " << overrides.back();
-    } catch (const io::CaseError& e) {
-      const std::string m = e.what();
-      EXPECT_NE(m.find(key), std::string::npos) << m;
-      EXPECT_NE(m.find(part), std::string::npos) << m;
-    }
+    expect_case_error([&] { io::load_case(file, overrides); }, {key, part}, overrides.back());
   };
   refused(pour_case, {"walls.1.rough=true"}, "walls.1.rough_top", "missing");
   refused(pour_case, {"walls.0.rough_top=0.02"}, "walls.0.rough_top", "rough = true");
@@ -280,13 +268,8 @@ TEST(RoughWalls, MismatchedCasesAreRefusedByKey) {
   refused(lattice_case, {"walls.0.rough=true"}, "walls.0.rough", "[particles.insert]");
   std::string text = tilted_floor_text(true);
   text.replace(text.find("material = \"glass\"\nrough"), 18, "");
-  try {
-    io::parse_case(text, "no_material.toml");
-    ADD_FAILURE() << "a rough wall without material accepted";
-  } catch (const io::CaseError& e) {
-    EXPECT_NE(std::string(e.what()).find("walls.0.rough"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("material"), std::string::npos) << e.what();
-  }
+  expect_case_error([&] { io::parse_case(text, "no_material.toml"); }, {"walls.0.rough", "material"},
+                    "a rough wall without material");
   const io::Case newton = io::load_case(TPD_SOURCE_DIR "/tests/cases/cycling_3d_glass_rough_small.toml",
                                         {"coupling.relaxation=\"newton\""});
   EXPECT_THROW(coupling::build_scene(newton), io::CaseError);
