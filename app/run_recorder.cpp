@@ -159,8 +159,7 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
   } else {
     series_.emplace((out_ / "series.csv").string(), series_table_.headers());
     if (packing_ && has_cycles) cycles_.emplace((out_ / "cycles.csv").string(), cycle_table_.headers());
-    frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, s.walls.names(),
-                    scene.thermal.has_value());
+    frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, scene.thermal.has_value());
   }
   start_ = last_print_ = stage_clock_ = last_checkpoint_ = Clock::now();
 }

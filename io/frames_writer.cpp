@@ -52,8 +52,7 @@ void append(H5::DataSet& set, const void* data, const H5::PredType& type, hsize_
 }  // namespace
 
 FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_path,
-                           const mechanics::MechanicsSystem& s, const std::vector<std::string>& wall_names,
-                           bool with_temperature)
+                           const mechanics::MechanicsSystem& s, bool with_temperature)
     : impl_(std::make_unique<Impl>()),
       xmf_path_(xmf_path),
       h5_name_(std::filesystem::path(h5_path).filename().string()),
@@ -81,7 +80,7 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
   H5::DataSet mass = root.createDataSet("mass", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims));
   if (n_) mass.write(s.particles.mass.data(), H5::PredType::NATIVE_DOUBLE);
   std::string names;
-  for (const std::string& w : wall_names) names += (names.empty() ? "" : ",") + w;
+  for (const std::string& w : s.walls.names()) names += (names.empty() ? "" : ",") + w;
   H5::StrType str(H5::PredType::C_S1, std::max<std::size_t>(1, names.size()));
   H5::Attribute attr = root.createAttribute("walls", str, H5::DataSpace(H5S_SCALAR));
   attr.write(str, names.empty() ? std::string(" ") : names);

@@ -19,7 +19,7 @@ namespace tpd::io {
 class FramesWriter {
  public:
   FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
-               const std::vector<std::string>& wall_names, bool with_temperature);
+               bool with_temperature);
   // Goes on with an existing frames.h5 (a resumed run): keeps its first keep_frames frames and drops
   // any written after the checkpoint.
   FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
