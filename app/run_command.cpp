@@ -154,6 +154,10 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
         const nlohmann::json j = nlohmann::json::parse(js, nullptr, false);
         if (j.is_object() && j.contains("interrupted") && !j["interrupted"].get<bool>()) {
           finished = true;
+          if (!options.overrides.empty() && j.value("status", std::string()) == "diverged")
+            throw io::CaseError(options.resume_dir + " holds a run that diverged (summary.json): going on from its last "
+                                "checkpoint would repeat the divergence. Change the case and start it again (tpd run "
+                                "CASE.toml --out " + options.resume_dir + " --force)");
           if (options.overrides.empty()) {
             std::fprintf(stderr, "%s: the run has finished; nothing to resume\n", options.resume_dir.c_str());
             return 0;  // nothing to do

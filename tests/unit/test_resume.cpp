@@ -162,6 +162,18 @@ TEST(Resume, AFinishedRunRepeatsItsBlockMoreOften) {
   EXPECT_NE(err.find("stages.1.count=1"), std::string::npos) << err;
   EXPECT_NE(err.find("not less"), std::string::npos) << err;
   EXPECT_EQ(fs::last_write_time(out / "summary.json"), finished);
+  // A run that diverged is not taken further: it would repeat the divergence from its last checkpoint.
+  {
+    std::ifstream js(out / "summary.json");
+    nlohmann::json j = nlohmann::json::parse(js);
+    j["status"] = "diverged";
+    std::ofstream(out / "summary.json") << j.dump();
+  }
+  again.overrides = {"stages.1.count=3"};
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(app::run_case(again), 2);
+  const std::string diverged = testing::internal::GetCapturedStderr();
+  EXPECT_NE(diverged.find("diverged"), std::string::npos) << diverged;
   fs::remove_all(out);
 }
 
