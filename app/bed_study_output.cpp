@@ -5,6 +5,17 @@
 #include <limits>
 
 namespace tpd::app {
+namespace {
+
+// [N] the mean weight m g of the first `mobile` grains (the moving ones); 0 without their masses.
+double mean_weight(const std::vector<double>& mass, std::size_t mobile, const mechanics::Vec3& gravity) {
+  if (mobile == 0 || mass.size() < mobile) return 0.0;
+  double sum = 0.0;  // [kg]
+  for (std::size_t i = 0; i < mobile; ++i) sum += mass[i];
+  return sum * norm(gravity) / static_cast<double>(mobile);
+}
+
+}  // namespace
 
 analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
                                   const mechanics::ContactGraph& contacts, const double* temperature) {
@@ -27,8 +38,7 @@ analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
   }
   if (temperature) b.temperature.assign(temperature, temperature + mobile);
   for (const auto& w : s.walls.cylinders) b.cylinder.push_back({w.axis_x, w.axis_y, w.radius});
-  for (std::ptrdiff_t i = 0; i < mobile; ++i) b.grain_weight += s.particles.mass[static_cast<std::size_t>(i)];
-  if (mobile > 0) b.grain_weight *= norm(s.gravity) / static_cast<double>(mobile);
+  b.grain_weight = mean_weight(s.particles.mass, static_cast<std::size_t>(mobile), s.gravity);
   return b;
 }
 
@@ -38,9 +48,7 @@ analysis::BedSnapshot snapshot_of(io::Frame&& f) {
   b.dimension = f.dimension;
   // The bed is the moving grains: drop the rough walls' glued grains, the last of the frame.
   const std::size_t mobile = f.position.size() - f.glued_wall.size();
-  for (std::size_t i = 0; i < mobile && i < f.mass.size(); ++i) b.grain_weight += f.mass[i];
-  if (mobile > 0 && f.mass.size() >= mobile) b.grain_weight *= norm(f.gravity) / static_cast<double>(mobile);
-  else b.grain_weight = 0.0;
+  b.grain_weight = mean_weight(f.mass, mobile, f.gravity);
   f.position.resize(mobile);
   f.radius.resize(mobile);
   if (f.temperature.size() > mobile) f.temperature.resize(mobile);

@@ -7,7 +7,7 @@ namespace tpd::coupling {
 void apply_expansion(mechanics::Particles& p, const Eigen::VectorXd& T, const std::vector<double>& beta,
                      double reference_temperature) {
   for (std::size_t i = 0; i < p.mobile; ++i)  // a glued grain is part of its wall, and walls do not expand
-    p.set_radius(i, p.reference_radius[i] * (1.0 + beta[p.material[i]] * (T[static_cast<Eigen::Index>(i)] - reference_temperature)));
+    p.set_radius(i, expanded_radius(p, i, T[static_cast<Eigen::Index>(i)], beta, reference_temperature));
 }
 
 }  // namespace tpd::coupling

@@ -52,9 +52,9 @@ void expand(Scene& scene, const Eigen::VectorXd& T) {
   mechanics::Particles& p = scene.mechanics.particles;
   if (scene.schedule.response == model::MechanicsMode::dynamic) {
     e.radius_from.assign(p.radius.begin(), p.radius.begin() + static_cast<std::ptrdiff_t>(p.mobile));
-    apply_expansion(p, T, e.beta, e.spec.reference_temperature);
-    e.radius_to.assign(p.radius.begin(), p.radius.begin() + static_cast<std::ptrdiff_t>(p.mobile));
-    for (std::size_t i = 0; i < p.mobile; ++i) p.set_radius(i, e.radius_from[i]);
+    e.radius_to.resize(p.mobile);
+    for (std::size_t i = 0; i < p.mobile; ++i)
+      e.radius_to[i] = expanded_radius(p, i, T[static_cast<Eigen::Index>(i)], e.beta, e.spec.reference_temperature);
     return;
   }
   apply_expansion(p, T, e.beta, e.spec.reference_temperature);
