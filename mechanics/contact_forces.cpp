@@ -1,7 +1,9 @@
 // Pair and wall contact forces (physics.md section 2). Each contact: overlap d = r_i + r_j - |x_j - x_i|,
 // normal n = (x_j - x_i)/|x_j - x_i|, contact-point velocity of j relative to i
 // v_rel = v_j - v_i + w_j x (-r_j' n) - w_i x (r_i' n) with r' = r - d/2; torque on i: (r_i' n) x F_t.
-// The model variant (friction, gravity, dimension) is resolved once outside the loops. With T threads the
+// The model variant (friction, gravity, dimension) is resolved once outside the loops. The dynamic pair
+// forces run in batches of touching pairs (mechanics/contact_batch.hpp) with the per-pair constants of
+// mechanics/pair_constants.hpp; the walls and the at-rest pass use hertz_mindlin. With T threads the
 // rows of the half list are cut into T blocks of equal pair counts; block t adds its pair forces into its
 // own buffer (block 0 into the particles' arrays) and the buffers are summed in block order, so a run with
 // a given T gives the same bits every time. The at-rest pass (compute_rest_forces) runs the same loops with
@@ -11,6 +13,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <utility>
+
+#include "mechanics/contact_batch.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -41,25 +45,21 @@ struct RestTally {
   }
 };
 
-// Pair forces of the rows i0 <= i < i1 of the half list, added into force[] and torque[] (all N entries).
-// AtRest: the forces with every velocity zero (elastic normal force, the springs as they stand, capped),
-// the springs left as they are, and each contact's elastic normal force added into load[] of both grains.
-template <bool Friction, bool AtRest = false>
-void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force, Vec3* torque,
-                 RestTally* tally = nullptr) {
+// The at-rest pair forces of every row of the half list, added into force[] and torque[] (all N entries):
+// every velocity zero (elastic normal force, the springs as they stand, capped), the springs left as they
+// are, and each contact's elastic normal force added into the tally of both grains.
+template <bool Friction>
+void rest_pair_forces(MechanicsSystem& s, Vec3* force, Vec3* torque, RestTally* tally) {
   Particles& p = s.particles;
   NeighborList& nl = s.neighbors;
-  const double dt = s.dt;
   const Vec3* x = p.position.data();
-  const Vec3* v = p.velocity.data();
-  const Vec3* w = p.angular_velocity.data();
   const double* r = p.radius.data();
   const double* m = p.mass.data();
   const std::uint16_t* mat = p.material.data();
   const std::size_t mobile = p.mobile;  // partners j >= mobile are glued: part of a wall, of infinite mass
   const std::uint32_t* partner = nl.partner.data();
-  Vec3* history = Friction ? nl.history.data() : nullptr;
-  for (std::size_t i = i0; i < i1; ++i) {
+  const Vec3* history = Friction ? nl.history.data() : nullptr;
+  for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3 xi = x[i];
     const double ri = r[i];
     const double mi = m[i];
@@ -70,28 +70,20 @@ void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force
       const Vec3 d = x[j] - xi;
       const double sum = ri + r[j];
       const double dist2 = dot(d, d);
-      if (dist2 >= sum * sum) {
-        if constexpr (Friction && !AtRest) history[k] = Vec3{};
-        continue;
-      }
+      if (dist2 >= sum * sum) continue;
       const double dist = std::sqrt(dist2);
       const Vec3 nrm = (1.0 / dist) * d;
       const double overlap = sum - dist;
       const double rj = r[j];
       const double ri_c = ri - 0.5 * overlap, rj_c = rj - 0.5 * overlap;  // [m] centre to contact point
-      Vec3 v_rel{};
-      if constexpr (!AtRest) {
-        v_rel = v[j] - v[i];
-        if constexpr (Friction) v_rel += cross(w[j], -rj_c * nrm) - cross(w[i], ri_c * nrm);
-      }
       const double mj = m[j];
       const double r_star = ri * rj / sum;
       const double m_star = j < mobile ? mi * mj / (mi + mj) : mi;
       Vec3 spring{};
-      if constexpr (Friction && AtRest) spring = history[k];
-      const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, mat[j]), overlap, r_star, m_star, nrm, v_rel, dt,
-                                                     !Friction ? nullptr : AtRest ? &spring : history + k);
-      if constexpr (AtRest) tally->add(i, j, c.normal_elastic, 1.5 * c.normal_elastic / overlap);
+      if constexpr (Friction) spring = history[k];
+      const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, mat[j]), overlap, r_star, m_star, nrm, Vec3{}, s.dt,
+                                                     Friction ? &spring : nullptr);
+      tally->add(i, j, c.normal_elastic, 1.5 * c.normal_elastic / overlap);
       fi += c.on_i;
       force[j] -= c.on_i;
       if constexpr (Friction) {
@@ -102,6 +94,82 @@ void pair_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force
     force[i] += fi;
     torque[i] += ti;
   }
+}
+
+// Scatters the evaluated lanes: force and torque on both grains, the springs back to their pairs.
+template <bool Friction>
+void scatter(const ContactBatch& b, Vec3* force, Vec3* torque, Vec3* history) {
+  for (std::size_t l = 0; l < b.size; ++l) {
+    const std::uint32_t i = b.i[l], j = b.j[l];
+    const Vec3 f{b.fx[l], b.fy[l], b.fz[l]};
+    force[i] += f;
+    force[j] -= f;
+    if constexpr (Friction) {
+      const Vec3 c{b.cx[l], b.cy[l], b.cz[l]};  // n x F_t
+      torque[i] += b.arm_i[l] * c;
+      torque[j] += b.arm_j[l] * c;
+      history[b.k[l]] = Vec3{b.hx[l], b.hy[l], b.hz[l]};
+    }
+  }
+}
+
+// The dynamic pair forces of the rows i0 <= i < i1: the touching pairs are gathered into contiguous
+// batches (mechanics/contact_batch.hpp), evaluated lane by lane and scattered back in list order, so the
+// sums are the same bits for the same rows. A listed pair that does not touch has its spring zeroed.
+template <bool Friction>
+void pair_forces_batched(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force, Vec3* torque) {
+  Particles& p = s.particles;
+  NeighborList& nl = s.neighbors;
+  const PairConstants& pc = s.pair_constants;
+  const Vec3* x = p.position.data();
+  const Vec3* v = p.velocity.data();
+  const Vec3* w = p.angular_velocity.data();
+  const double* r = p.radius.data();
+  const std::uint32_t* partner = nl.partner.data();
+  const std::uint32_t* offset = nl.offset.data();
+  const double* damping = pc.damping.data();
+  const std::uint32_t* law = pc.law.data();
+  const LawLane* lanes = pc.lanes.data();
+  Vec3* history = Friction ? nl.history.data() : nullptr;
+  ContactBatch b;
+  b.size = 0;
+  for (std::size_t i = i0; i < i1; ++i) {
+    const Vec3 xi = x[i], vi = v[i], wi = w[i];
+    const double ri = r[i];
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const Vec3 d = x[j] - xi;
+      const double sum = ri + r[j];
+      const double dist2 = dot(d, d);
+      if (dist2 >= sum * sum) {
+        if constexpr (Friction) history[k] = Vec3{};
+        continue;
+      }
+      const std::size_t l = b.size++;
+      b.i[l] = static_cast<std::uint32_t>(i), b.j[l] = j, b.k[l] = k;
+      b.dx[l] = d.x, b.dy[l] = d.y, b.dz[l] = d.z;
+      b.dist2[l] = dist2;
+      b.r_i[l] = ri, b.r_j[l] = r[j];
+      b.damping[l] = damping[k];
+      const LawLane& lane = lanes[law[k]];
+      b.e_star[l] = lane.e_star;
+      const Vec3 dv = v[j] - vi;
+      b.dvx[l] = dv.x, b.dvy[l] = dv.y, b.dvz[l] = dv.z;
+      if constexpr (Friction) {
+        b.g_star[l] = lane.g_star, b.friction[l] = lane.friction, b.tangential_ratio[l] = lane.tangential_ratio;
+        b.wix[l] = wi.x, b.wiy[l] = wi.y, b.wiz[l] = wi.z;
+        b.wjx[l] = w[j].x, b.wjy[l] = w[j].y, b.wjz[l] = w[j].z;
+        b.hx[l] = history[k].x, b.hy[l] = history[k].y, b.hz[l] = history[k].z;
+      }
+      if (b.size == ContactBatch::capacity) {
+        evaluate<Friction>(b, s.dt);
+        scatter<Friction>(b, force, torque, history);
+        b.size = 0;
+      }
+    }
+  }
+  evaluate<Friction>(b, s.dt);
+  scatter<Friction>(b, force, torque, history);
 }
 
 // Contact of particle i with a wall whose contact normal (particle -> wall) is nrm.
@@ -201,8 +269,8 @@ void pair_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks) {
     std::fill(force, force + n, Vec3{});
     std::fill(torque, torque + n, Vec3{});
   }
-  pair_forces<Friction>(s, block_begin(s.neighbors, n, t, blocks), block_begin(s.neighbors, n, t + 1, blocks), force,
-                        torque);
+  pair_forces_batched<Friction>(s, block_begin(s.neighbors, n, t, blocks), block_begin(s.neighbors, n, t + 1, blocks),
+                                force, torque);
 }
 
 template <bool Friction>
@@ -288,6 +356,7 @@ void refresh_contact_lists(MechanicsSystem& s) {
     s.neighbors.rebuild(p);
     rebuilt = true;
   }
+  if (!s.pair_constants.valid(s.neighbors, s.laws)) s.pair_constants.build(p, s.neighbors, s.laws);
   if (rebuilt) {
     s.wall_neighbors.build(p, s.walls, s.neighbors.skin(), s.neighbors.stamp());
     if (s.model.friction) {
@@ -347,7 +416,7 @@ void rest_forces(MechanicsSystem& s, RestForces& out) {
   out.wall_force.assign(s.walls.count(), Vec3{});
   out.wall_stiffness.assign(s.walls.count(), 0.0);
   RestTally tally{out.contact_load.data(), out.contact_stiffness.data(), out.wall_stiffness.data()};
-  pair_forces<Friction, true>(s, 0, n, out.force.data(), out.torque.data(), &tally);
+  rest_pair_forces<Friction>(s, out.force.data(), out.torque.data(), &tally);
   wall_forces<Friction, true>(s, 0, n, out.wall_force.data(), out.force.data(), out.torque.data(), &tally);
   if (s.model.gravity)
     for (std::size_t i = 0; i < p.mobile; ++i) out.force[i] += p.mass[i] * s.gravity;

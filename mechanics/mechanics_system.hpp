@@ -8,6 +8,7 @@
 #include "mechanics/contact_graph.hpp"
 #include "mechanics/contact_law.hpp"
 #include "mechanics/neighbor_list.hpp"
+#include "mechanics/pair_constants.hpp"
 #include "mechanics/particles.hpp"
 #include "mechanics/wall_neighbors.hpp"
 #include "mechanics/walls.hpp"
@@ -33,6 +34,7 @@ struct MechanicsSystem {
   ContactTable laws;    // rows 0..M-1 particle materials, then one row per wall (see Walls::law_index)
   NeighborList neighbors;
   WallNeighbors wall_neighbors;  // rebuilt with `neighbors`
+  PairConstants pair_constants;  // rebuilt with `neighbors` (or when the laws change)
   std::vector<Vec3> wall_history;  // [m] tangential history, wall w and particle i at w N + i; friction only
   Vec3 gravity;         // [m/s^2]
   double dt = 1e-7;     // [s] mechanics time step

@@ -244,8 +244,15 @@ class HardCases : public ::testing::TestWithParam<HardCase> {
       crossed = std::max(crossed, sum);
     }
     ASSERT_GT(crossed, 0.0);
-    // The wall heat is CVODE's quadrature, inside its error test: the balance holds to about rtol.
-    const double allowed = 10.0 * c.conduction->rtol * crossed;
+    // The wall heat is CVODE's quadrature, inside its error test: the balance holds to about rtol of the heat
+    // plus atol of every temperature, atol sum C_i <= atol max(c) sum m_i (with rtol = 1e-9 the second
+    // dominates: 1e-12 J against 8e-14 J on the churn bed).
+    double c_max = 0.0;  // [J/(kg K)]
+    for (const auto& [name, m] : c.materials) c_max = std::max(c_max, m.heat_capacity);
+    double mass = 0.0;  // [kg]
+    for (double m : frame_of(dir(which), 0).mass) mass += m;
+    ASSERT_GT(mass, 0.0);
+    const double allowed = 10.0 * (c.conduction->rtol * crossed + c.conduction->atol * c_max * mass);
     for (double r : series.column("energy_balance_residual")) ASSERT_LE(std::abs(r), allowed);
     const nlohmann::json s = summary_of(dir(which));
     EXPECT_FALSE(s["interrupted"].get<bool>());
