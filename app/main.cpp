@@ -28,6 +28,8 @@ struct Commands {
   std::vector<std::size_t> sizes = {1000, 10000, 100000};  // bench mechanics
   double target = 2e7;
   int bench_threads = 1;
+  std::string bench_bed;  // bench mechanics --bed: the block to tile; empty: the hcp stacks
+  std::string bench_order = "built";  // bench mechanics --order
   std::size_t scene_particles = 4000, scene_steps = 5000;  // bench scene
   CLI::App *run = nullptr, *check = nullptr, *analyze = nullptr, *fit = nullptr, *study = nullptr;
   CLI::App *bench_mechanics = nullptr, *bench_scene = nullptr, *bench_thermal = nullptr;
@@ -92,6 +94,11 @@ void add_bench_commands(CLI::App& app, Commands& c) {
   c.bench_mechanics->add_option("--sizes", c.sizes, "particle counts")->delimiter(',');
   c.bench_mechanics->add_option("--particle-steps", c.target, "particle-steps to time per size (at least 200 steps)");
   c.bench_mechanics->add_option("--threads", c.bench_threads, "threads of the contact forces")->check(CLI::Range(1, 256));
+  c.bench_mechanics->add_option("--bed", c.bench_bed,
+                                "frames.h5 of a settled block (cases/bench/scaling_bed_settle_3d.toml) to mirror into each size")
+      ->check(CLI::ExistingFile);
+  c.bench_mechanics->add_option("--order", c.bench_order, "grains in memory: built (as made), shuffled, sorted (shuffled, then Morton-sorted)")
+      ->check(CLI::IsMember({"built", "shuffled", "sorted"}));
   c.bench_scene = bench->add_subcommand("scene", "a scene without thermal effects against the stepper alone");
   c.bench_scene->add_option("--particles", c.scene_particles, "grains");
   c.bench_scene->add_option("--steps", c.scene_steps, "steps per timing");
@@ -133,7 +140,7 @@ int dispatch(Commands& c) {
   if (*c.check) return tpd::app::check_case(c.options);
   if (*c.analyze) return tpd::app::analyze_run(c.analyze_options);
   if (*c.fit) return tpd::app::fit_series(c.fit_options);
-  if (*c.bench_mechanics) return tpd::bench::run_mechanics_bench(c.sizes, c.target, c.bench_threads);
+  if (*c.bench_mechanics) return tpd::bench::run_mechanics_bench(c.sizes, c.target, c.bench_threads, c.bench_bed, c.bench_order);
   if (*c.bench_thermal) return tpd::bench::run_thermal_bench(c.thermal_options);
   if (*c.bench_scene) return tpd::bench::run_scene_bench(c.scene_particles, c.scene_steps);
   return 2;

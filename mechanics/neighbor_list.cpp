@@ -166,6 +166,49 @@ void NeighborList::carry_history() {
   history.swap(new_history_);
 }
 
+void NeighborList::renumber(const std::vector<std::uint32_t>& order) {
+  stamp_ = next_stamp();
+  const std::size_t n = order.size();
+  if (offset.size() != n + 1) return;  // no list yet: the next update builds one
+  std::vector<std::uint32_t> slot(n);  // slot[old] = new
+  for (std::size_t k = 0; k < n; ++k) slot[order[k]] = static_cast<std::uint32_t>(k);
+  // Each pair under its new numbers, lower one first, collected by row.
+  new_offset_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) ++new_offset_[std::min(slot[i], slot[partner[k]]) + 1];
+  for (std::size_t i = 0; i < n; ++i) new_offset_[i + 1] += new_offset_[i];
+  new_partner_.resize(partner.size());
+  new_history_.resize(history.size());
+  std::vector<std::uint32_t> fill(new_offset_.begin(), new_offset_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const std::uint32_t a = slot[i], b = slot[partner[k]];
+      const std::uint32_t at = fill[std::min(a, b)]++;
+      new_partner_[at] = std::max(a, b);
+      // The spring is the partner's tangential displacement relative to the row's grain: a pair whose
+      // two grains swap roles has its spring reversed.
+      if (!history.empty()) new_history_[at] = a < b ? history[k] : -history[k];
+    }
+  // Rows sorted by partner, the springs with them (rows are short: insertion sort).
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = new_offset_[i] + 1; k < new_offset_[i + 1]; ++k)
+      for (std::uint32_t m = k; m > new_offset_[i] && new_partner_[m - 1] > new_partner_[m]; --m) {
+        std::swap(new_partner_[m - 1], new_partner_[m]);
+        if (!history.empty()) std::swap(new_history_[m - 1], new_history_[m]);
+      }
+  offset.swap(new_offset_);
+  partner.swap(new_partner_);
+  history.swap(new_history_);
+  auto permute = [&](auto& v) {
+    if (v.size() != n) return;
+    auto out = v;
+    for (std::size_t k = 0; k < n; ++k) out[k] = v[order[k]];
+    v.swap(out);
+  };
+  permute(position_at_build_);
+  permute(radius_at_build_);
+}
+
 std::size_t NeighborList::bytes() const {
   return (offset.capacity() + partner.capacity() + cell_start_.capacity() + cell_particles_.capacity() +
           particle_cell_.capacity() + new_offset_.capacity() + new_partner_.capacity()) *

@@ -18,6 +18,9 @@ class NeighborList {
   // Rebuilds if any particle moved or grew enough to break the list; returns true if it rebuilt.
   bool update(const Particles& p);
   void rebuild(const Particles& p);
+  // The same pairs with their springs after the grains were permuted (grain order[k] is now grain k):
+  // rows, partners and the reference state renumbered, rows sorted again; a new stamp.
+  void renumber(const std::vector<std::uint32_t>& order);
 
   // CSR rows: for particle i the partners are partner[offset[i] .. offset[i+1]), all > i, sorted.
   std::vector<std::uint32_t> offset;

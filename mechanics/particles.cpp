@@ -22,6 +22,7 @@ void append(Particles& p, const Vec3& x, double r, double density, std::uint16_t
   p.inv_mass.push_back(1.0 / m);
   p.inv_inertia.push_back(1.0 / (0.4 * m * r * r));
   p.material.push_back(row);
+  p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
 }
 
 }  // namespace
@@ -49,7 +50,7 @@ std::size_t Particles::bytes() const {
           torque.capacity()) * sizeof(Vec3) +
          (radius.capacity() + reference_radius.capacity() + mass.capacity() + inv_mass.capacity() +
           inv_inertia.capacity()) * sizeof(double) +
-         material.capacity() * sizeof(std::uint16_t) + glued_wall.capacity() * sizeof(std::uint32_t);
+         material.capacity() * sizeof(std::uint16_t) + (glued_wall.capacity() + id.capacity()) * sizeof(std::uint32_t);
 }
 
 }  // namespace tpd::mechanics

@@ -28,6 +28,8 @@ struct Particles {
   std::vector<std::uint16_t> material;
   std::size_t mobile = 0;                 // grains 0..mobile-1 move; the rest are glued
   std::vector<std::uint32_t> glued_wall;  // per glued grain (i - mobile): its wall, in the run's wall numbering
+  // Each grain's identity: its index when it was added. mechanics/spatial_sort.hpp moves it with the grain.
+  std::vector<std::uint32_t> id;
 
   std::size_t size() const { return radius.size(); }
   std::size_t glued() const { return size() - mobile; }
