@@ -83,7 +83,9 @@ void sort_spatially(MechanicsSystem& s) {
   double r_max = 0.0;  // [m]
   for (double r : p.radius)
     if (std::isfinite(r)) r_max = std::max(r_max, r);
-  apply_order(s, spatial_order(p, 2.0 * r_max + s.neighbors.skin()));
+  // Bins of half the neighbour cell, as LAMMPS's default (half the neighbour cutoff): on the 1e4-grain bench
+  // bed 60 against 67-74 ns per particle-step with whole cells, interleaved (quarter cells: 58-63).
+  apply_order(s, spatial_order(p, 0.5 * (2.0 * r_max + s.neighbors.skin())));
 }
 
 }  // namespace tpd::mechanics

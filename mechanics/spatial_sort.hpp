@@ -1,6 +1,6 @@
 // Grains kept in spatial order, as LAMMPS's atom sorting keeps atoms: every per-grain array is permuted
-// so that the grains follow the cells of the neighbour grid (edge 2 r_max + skin) in row-major order
-// (z, then y, then x), as LAMMPS's bins do, and grains that touch sit close in memory. The permutation moves each grain's whole
+// so that the grains follow bins of half the neighbour grid's cell (edge r_max + skin/2) in row-major
+// order (z, then y, then x), as LAMMPS's bins do, and grains that touch sit close in memory. The permutation moves each grain's whole
 // state (Particles, with its id, the walls' tangential springs, the listed pairs' springs), so that the
 // physics is the same up to the order of the sums. Moving grains stay before glued ones.
 #pragma once
@@ -18,7 +18,7 @@ std::vector<std::uint32_t> spatial_order(const Particles& p, double cell_edge);
 // over; the forces are recomputed. Caches derived from the old order go stale (state_revision).
 void apply_order(MechanicsSystem& s, const std::vector<std::uint32_t>& order);
 
-// spatial_order with the neighbour grid's cell edge, then apply_order.
+// spatial_order with bins of half the neighbour grid's cell edge, then apply_order.
 void sort_spatially(MechanicsSystem& s);
 
 }  // namespace tpd::mechanics

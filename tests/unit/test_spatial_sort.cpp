@@ -80,7 +80,7 @@ TEST(SpatialSort, SortedGrainsFollowTheCellsRowByRow) {
   MechanicsSystem s = pour();
   sort_spatially(s);
   const Particles& p = s.particles;
-  const double edge = 2.0 * *std::max_element(p.radius.begin(), p.radius.end()) + s.neighbors.skin();  // [m]
+  const double edge = 0.5 * (2.0 * *std::max_element(p.radius.begin(), p.radius.end()) + s.neighbors.skin());  // [m] the bins
   double lo_z = p.position[0].z;
   for (const Vec3& x : p.position) lo_z = std::min(lo_z, x.z);
   // Among the moving grains (and among the glued ones) the cell layer z never decreases.
