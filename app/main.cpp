@@ -30,6 +30,7 @@ struct Commands {
   int bench_threads = 1;
   std::string bench_bed;  // bench mechanics --bed: the block to tile; empty: the hcp stacks
   std::string bench_order = "built";  // bench mechanics --order
+  std::size_t bench_tiled_steps = 200;  // bench mechanics --steps (with --bed)
   std::size_t scene_particles = 4000, scene_steps = 5000;  // bench scene
   CLI::App *run = nullptr, *check = nullptr, *analyze = nullptr, *fit = nullptr, *study = nullptr;
   CLI::App *bench_mechanics = nullptr, *bench_scene = nullptr, *bench_thermal = nullptr;
@@ -99,6 +100,8 @@ void add_bench_commands(CLI::App& app, Commands& c) {
       ->check(CLI::ExistingFile);
   c.bench_mechanics->add_option("--order", c.bench_order, "grains in memory: built (as made), shuffled, sorted (shuffled, then Morton-sorted)")
       ->check(CLI::IsMember({"built", "shuffled", "sorted"}));
+  c.bench_mechanics->add_option("--steps", c.bench_tiled_steps, "with --bed: steps per timed run, each from the tiled state")
+      ->check(CLI::Range(1, 100000000));
   c.bench_scene = bench->add_subcommand("scene", "a scene without thermal effects against the stepper alone");
   c.bench_scene->add_option("--particles", c.scene_particles, "grains");
   c.bench_scene->add_option("--steps", c.scene_steps, "steps per timing");
@@ -140,7 +143,7 @@ int dispatch(Commands& c) {
   if (*c.check) return tpd::app::check_case(c.options);
   if (*c.analyze) return tpd::app::analyze_run(c.analyze_options);
   if (*c.fit) return tpd::app::fit_series(c.fit_options);
-  if (*c.bench_mechanics) return tpd::bench::run_mechanics_bench(c.sizes, c.target, c.bench_threads, c.bench_bed, c.bench_order);
+  if (*c.bench_mechanics) return tpd::bench::run_mechanics_bench(c.sizes, c.target, c.bench_threads, c.bench_bed, c.bench_order, c.bench_tiled_steps);
   if (*c.bench_thermal) return tpd::bench::run_thermal_bench(c.thermal_options);
   if (*c.bench_scene) return tpd::bench::run_scene_bench(c.scene_particles, c.scene_steps);
   return 2;

@@ -61,6 +61,10 @@ MechanicsBenchRow bench_bed(const MechanicsSystem& start, double target_particle
     row.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row.rebuilds = s.neighbors.rebuilds() - rebuilds_before;
     row.bytes_per_particle = static_cast<double>(s.bytes()) / row.particles;
+    if (run + 1 == row.runs) {
+      const ContactGraph& end = build_contact_graph(s);
+      row.coordination_end = static_cast<double>(2 * end.pairs + (end.i.size() - end.pairs)) / row.particles;
+    }
   }
   row.particle_steps_per_second = per_run * static_cast<double>(row.runs) / row.seconds;
   row.resident_bytes_per_particle = resident_bytes() / static_cast<double>(row.particles);
@@ -72,11 +76,6 @@ MechanicsBenchRow bench_settled_bed(std::size_t n, double target_particle_steps,
   return bench_bed(s, target_particle_steps, threads,
                    std::max<std::size_t>(200, static_cast<std::size_t>(target_particle_steps / static_cast<double>(n))));
 }
-
-// The tiled beds are timed over this many steps from the tiled state, as often as the target asks: the
-// mirror planes hold their grains without friction (a mirrored pair has no tangential slip), so the bed
-// starts to rearrange there (Z falls by 8 % in 2000 steps), and every N must be timed over the same part of that.
-constexpr std::size_t kTiledSteps = 200;
 
 namespace {
 // The bed in the memory order asked for: as built, shuffled (no relation to space, as a bed poured from
@@ -94,7 +93,7 @@ MechanicsSystem in_order(MechanicsSystem s, const std::string& order) {
 }  // namespace
 
 int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_particle_steps, int threads,
-                        const std::string& bed_frames, const std::string& order) {
+                        const std::string& bed_frames, const std::string& order, std::size_t tiled_steps) {
   std::size_t block = 0;
   if (!bed_frames.empty()) {
     block = io::read_frame(bed_frames, -1).position.size();
@@ -112,17 +111,17 @@ int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_par
                 "grains in %s order\n",
                 threads, threads == 1 ? "" : "s", order.c_str());
   }
-  std::printf("%10s %6s %8s %10s %16s %14s %12s %10s %8s %12s %12s %9s\n", "N", "runs", "steps", "seconds", "particle-steps/s",
-              "ns/part-step", "pairs/N", "walls/N", "Z", "bytes/part", "RSS B/part", "rebuilds");
+  std::printf("%10s %6s %8s %10s %16s %14s %12s %10s %8s %8s %12s %12s %9s\n", "N", "runs", "steps", "seconds",
+              "particle-steps/s", "ns/part-step", "pairs/N", "walls/N", "Z", "Z end", "bytes/part", "RSS B/part", "rebuilds");
   for (std::size_t n : sizes) {
     const MechanicsBenchRow r =
-        block ? bench_bed(in_order(tiled_bed(bed_frames, n / block), order), target_particle_steps, threads, kTiledSteps)
+        block ? bench_bed(in_order(tiled_bed(bed_frames, n / block), order), target_particle_steps, threads, tiled_steps)
               : bench_bed(in_order(settled_glass_bed(n), order), target_particle_steps, threads,
                           std::max<std::size_t>(200, static_cast<std::size_t>(target_particle_steps / static_cast<double>(n))));
-    std::printf("%10zu %6zu %8zu %10.3f %16.4g %14.1f %12.3f %10.3f %8.3f %12.0f %12.0f %9zu\n", r.particles, r.runs, r.steps,
-                r.seconds, r.particle_steps_per_second, 1e9 / r.particle_steps_per_second, r.contacts_per_particle,
+    std::printf("%10zu %6zu %8zu %10.3f %16.4g %14.1f %12.3f %10.3f %8.3f %8.3f %12.0f %12.0f %9zu\n", r.particles, r.runs,
+                r.steps, r.seconds, r.particle_steps_per_second, 1e9 / r.particle_steps_per_second, r.contacts_per_particle,
                 r.wall_contacts_per_particle, 2.0 * r.contacts_per_particle + r.wall_contacts_per_particle,
-                r.bytes_per_particle, r.resident_bytes_per_particle, r.rebuilds);
+                r.coordination_end, r.bytes_per_particle, r.resident_bytes_per_particle, r.rebuilds);
     std::fflush(stdout);
   }
   return 0;

@@ -18,6 +18,7 @@ struct MechanicsBenchRow {
   double particle_steps_per_second = 0.0;
   double contacts_per_particle = 0.0;  // particle-particle contacts (each counted once) / N, at the start
   double wall_contacts_per_particle = 0.0;  // grain-wall contacts / N, at the start
+  double coordination_end = 0.0;  // contacts per grain (pairs twice) at the end of the last run
   double bytes_per_particle = 0.0;
   std::size_t rebuilds = 0;
   double resident_bytes_per_particle = 0.0;  // the process's resident memory now / N (every size built so far included)
@@ -29,9 +30,13 @@ MechanicsBenchRow bench_bed(const mechanics::MechanicsSystem& start, double targ
                             std::size_t steps);
 // bed_frames empty: the hcp stacks of settled_bed.hpp; else the mirror-tiled block of its last frame
 // (bench/tiled_bed.hpp), each size a multiple of the block's grains. order: "built", "shuffled" or "sorted"
-// (shuffled, then mechanics/spatial_sort.hpp).
+// (shuffled, then mechanics/spatial_sort.hpp). The tiled beds are timed in runs of tiled_steps steps, each
+// from the tiled state, as often as the target asks: the mirror planes are frictionless for the mirrored
+// pairs (they cannot slip against each other), so the bed may rearrange there over time, and every N is
+// timed over the same stretch of that.
 int run_mechanics_bench(const std::vector<std::size_t>& sizes, double target_particle_steps, int threads = 1,
-                        const std::string& bed_frames = "", const std::string& order = "built");
+                        const std::string& bed_frames = "", const std::string& order = "built",
+                        std::size_t tiled_steps = 200);
 
 }  // namespace tpd::bench
 

@@ -38,7 +38,7 @@ MechanicsSystem tiled_bed(const std::string& frames, std::size_t blocks) {
   const char* walls[][2] = {{"bottom", "[0.0, 0.0, 1.0]"}, {"x0", "[1.0, 0.0, 0.0]"}, {"x1", "[-1.0, 0.0, 0.0]"},
                             {"y0", "[0.0, 1.0, 0.0]"},     {"y1", "[0.0, -1.0, 0.0]"}};
   for (const auto& w : walls)
-    t << "[[walls]]\nname = \"" << w[0] << "\"\npoint = [0.0, 0.0, 0.0]\nnormal = " << w[1] << "\nmaterial = \"glass\"\n";
+    t << "[[walls]]\nname = \"" << w[0] << "\"\npoint = [0.0, 0.0, 0.0]\nnormal = " << w[1] << "\n";  // rigid
   t << "[[stages]]\nname = \"run\"\ntype = \"run\"\nduration = 1.0e-5\n";
   MechanicsSystem s = coupling::build_scene(io::parse_case(t.str(), "<tpd bench: tiled bed of " + frames + ">", {})).mechanics;
   const Particles block = s.particles;

@@ -1,4 +1,5 @@
-// Velocity Verlet (kick-drift-kick) with the contact forces of mechanics/contact_forces.hpp.
+// Velocity Verlet (kick-drift-kick) with the contact forces of mechanics/contact_forces.hpp; between two
+// force evaluations the closing kick, the next opening kick and the drift share one pass over the grains.
 #include "mechanics/verlet_stepper.hpp"
 
 #include <cmath>
@@ -17,14 +18,9 @@ inline void damp(Vec3& f, const Vec3& v, double alpha) {
   f.z -= alpha * std::abs(f.z) * sign(v.z);
 }
 
-// alpha: local damping of the load-driven walls' net force (the particles' forces are damped beforehand).
-void kick(MechanicsSystem& s, double h, double alpha) {
-  Particles& p = s.particles;
-  const std::size_t n = p.mobile;  // glued grains never move
-  for (std::size_t i = 0; i < n; ++i) {
-    p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
-    p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
-  }
+// The load-driven walls' half-kick; alpha: local damping of their net force (the particles' forces are
+// damped beforehand).
+void kick_walls(MechanicsSystem& s, double h, double alpha) {
   for (PlaneWall& w : s.walls.planes) {
     if (w.motion != WallMotion::load) continue;
     const double net = w.load + dot(w.force, w.normal);  // [N] along the normal
@@ -32,16 +28,55 @@ void kick(MechanicsSystem& s, double h, double alpha) {
   }
 }
 
+void drift_walls(MechanicsSystem& s) {
+  for (PlaneWall& w : s.walls.planes) {
+    if (w.motion == WallMotion::velocity) w.normal_velocity = w.speed;
+    if (w.motion == WallMotion::fixed) w.normal_velocity = 0.0;
+    w.point += (s.dt * w.normal_velocity) * w.normal;
+  }
+}
+
+void kick(MechanicsSystem& s, double h, double alpha) {
+  Particles& p = s.particles;
+  const std::size_t n = p.mobile;  // glued grains never move
+  for (std::size_t i = 0; i < n; ++i) {
+    p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
+    p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
+  }
+  kick_walls(s, h, alpha);
+}
+
 void drift(MechanicsSystem& s) {
   Particles& p = s.particles;
   const std::size_t n = p.mobile;
   const double dt = s.dt;
   for (std::size_t i = 0; i < n; ++i) p.position[i] += dt * p.velocity[i];
-  for (PlaneWall& w : s.walls.planes) {
-    if (w.motion == WallMotion::velocity) w.normal_velocity = w.speed;
-    if (w.motion == WallMotion::fixed) w.normal_velocity = 0.0;
-    w.point += (dt * w.normal_velocity) * w.normal;
+  drift_walls(s);
+}
+
+// The closing half-kick of one step, the opening half-kick of the next and its drift, in one pass over the
+// grains: the same operations in the same order as kick, kick, drift (so the same bits), with the grains'
+// arrays read once instead of three times (what limits the step on beds larger than the cache).
+void kick_kick_drift(MechanicsSystem& s, double h, double alpha) {
+  Particles& p = s.particles;
+  const std::size_t n = p.mobile;
+  const double dt = s.dt;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 dv = (h * p.inv_mass[i]) * p.force[i];
+    Vec3 v = p.velocity[i];
+    v += dv;
+    v += dv;
+    p.velocity[i] = v;
+    const Vec3 dw = (h * p.inv_inertia[i]) * p.torque[i];
+    Vec3 w = p.angular_velocity[i];
+    w += dw;
+    w += dw;
+    p.angular_velocity[i] = w;
+    p.position[i] += dt * v;
   }
+  kick_walls(s, h, alpha);
+  kick_walls(s, h, alpha);
+  drift_walls(s);
 }
 
 void apply_local_damping(MechanicsSystem& s, double alpha) {
@@ -59,15 +94,17 @@ void advance(MechanicsSystem& s, std::uint64_t count, const StepOptions& options
     compute_forces(s);
     if (options.local_damping > 0.0) apply_local_damping(s, options.local_damping);
   }
+  if (count == 0) return;
   const double half = 0.5 * s.dt;
+  kick(s, half, options.local_damping);
+  drift(s);
   for (std::uint64_t k = 0; k < count; ++k) {
-    kick(s, half, options.local_damping);
-    drift(s);
     compute_forces(s);
     if (options.local_damping > 0.0) apply_local_damping(s, options.local_damping);
-    kick(s, half, options.local_damping);
     s.time += s.dt;
     ++s.steps;
+    if (k + 1 < count) kick_kick_drift(s, half, options.local_damping);
+    else kick(s, half, options.local_damping);
   }
 }
 
