@@ -98,7 +98,7 @@ void add_bench_commands(CLI::App& app, Commands& c) {
   c.bench_mechanics->add_option("--bed", c.bench_bed,
                                 "frames.h5 of a settled block (cases/bench/scaling_bed_settle_3d.toml) to mirror into each size")
       ->check(CLI::ExistingFile);
-  c.bench_mechanics->add_option("--order", c.bench_order, "grains in memory: built (as made), shuffled, sorted (shuffled, then Morton-sorted)")
+  c.bench_mechanics->add_option("--order", c.bench_order, "grains in memory: built (as made), shuffled, sorted (shuffled, then sorted by mechanics/spatial_sort.hpp)")
       ->check(CLI::IsMember({"built", "shuffled", "sorted"}));
   c.bench_mechanics->add_option("--steps", c.bench_tiled_steps, "with --bed: steps per timed run, each from the tiled state")
       ->check(CLI::Range(1, 100000000));

@@ -59,7 +59,7 @@ MechanicsBenchRow bench_bed(const MechanicsSystem& start, double target_particle
     const auto t0 = std::chrono::steady_clock::now();
     advance(s, steps);
     row.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    row.rebuilds = s.neighbors.rebuilds() - rebuilds_before;
+    row.rebuilds += s.neighbors.rebuilds() - rebuilds_before;
     row.bytes_per_particle = static_cast<double>(s.bytes()) / row.particles;
     if (run + 1 == row.runs) {
       const ContactGraph& end = build_contact_graph(s);

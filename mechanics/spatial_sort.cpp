@@ -10,6 +10,8 @@
 #include <limits>
 #include <numeric>
 
+#include "mechanics/contact_forces.hpp"
+
 namespace tpd::mechanics {
 namespace {
 
@@ -76,6 +78,9 @@ void apply_order(MechanicsSystem& s, const std::vector<std::uint32_t>& order) {
   s.neighbors.renumber(order);  // a new stamp: the walls' lists and the pair constants rebuild from it
   s.contacts_at = ~std::uint64_t{0};
   ++s.state_revision;
+  // The walls' candidate lists hold grain numbers too: rebuild them (and the list, the pair constants) now,
+  // so that nothing reads them stale while the (permuted) forces stay valid.
+  if (s.model.contact) refresh_contact_lists(s);
 }
 
 void sort_spatially(MechanicsSystem& s) {

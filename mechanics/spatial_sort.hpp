@@ -14,8 +14,9 @@ namespace tpd::mechanics {
 // The new order: order[k] = the slot whose grain goes to slot k (moving grains, then glued ones).
 std::vector<std::uint32_t> spatial_order(const Particles& p, double cell_edge);
 
-// Permutes every per-grain field of s by `order` and rebuilds the neighbour list with its springs carried
-// over; the forces are recomputed. Caches derived from the old order go stale (state_revision).
+// Permutes every per-grain field of s by `order` (the forces and torques too: they stay valid) and rebuilds
+// the neighbour list with its springs carried over, the walls' candidate lists and the pair constants.
+// Caches derived from the old order go stale (state_revision).
 void apply_order(MechanicsSystem& s, const std::vector<std::uint32_t>& order);
 
 // spatial_order with bins of half the neighbour grid's cell edge, then apply_order.

@@ -97,23 +97,32 @@ TEST(ContactBatch, FrictionlessLanesHaveNoTangentialForce) {
   steel.density = 7800.0;
   const PairLaw law = combine(&steel, &steel, 0.7, 0.0);
   const LawLane lane = law_lane(law);
+  const double ri = 1e-3, m = 7800.0 * 4.0 / 3.0 * M_PI * 1e-9;  // [m], [kg]
+  const Vec3 n = (1.0 / std::sqrt(3.0)) * Vec3{1.0, -1.0, 1.0};     // a normal off every axis
   ContactBatch b;
   b.size = 3;
+  Vec3 expected[3];
   for (std::size_t l = 0; l < b.size; ++l) {
-    const double ri = 1e-3, overlap = 1e-6 * static_cast<double>(l + 1), m = 7800.0 * 4.0 / 3.0 * M_PI * 1e-9;
-    b.dx[l] = 0.0, b.dy[l] = 0.0, b.dz[l] = 2.0 * ri - overlap;
-    b.dist2[l] = b.dz[l] * b.dz[l];
+    const double overlap = 1e-6 * static_cast<double>(l + 1);  // [m]
+    const double dist = 2.0 * ri - overlap;
+    b.dx[l] = dist * n.x, b.dy[l] = dist * n.y, b.dz[l] = dist * n.z;
+    b.dist2[l] = b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l];
     b.r_i[l] = b.r_j[l] = ri;
     b.damping[l] = law.damping_factor * std::sqrt(2.0 * law.e_star * 0.5 * m);
     b.e_star[l] = lane.e_star;
-    b.dvx[l] = 0.1, b.dvy[l] = 0.0, b.dvz[l] = -0.01 * static_cast<double>(l);  // sliding sideways, approaching
-    const ContactForce c = hertz_mindlin<false>(law, overlap, 0.5 * ri, 0.5 * m, Vec3{0, 0, 1},
-                                                Vec3{b.dvx[l], b.dvy[l], b.dvz[l]}, 1e-7, nullptr);
-    evaluate<false>(b, 1e-7);
-    EXPECT_EQ(b.fx[l], 0.0);
-    EXPECT_EQ(b.fy[l], 0.0);
-    EXPECT_NEAR(b.fz[l], c.on_i.z, 1e-12 * std::abs(c.on_i.z));
-    EXPECT_LT(b.fz[l], 0.0);  // pushes i away from j
+    // Sliding sideways (along a tangent) and approaching along n.
+    const Vec3 v = 0.1 * Vec3{1.0, 1.0, 0.0} - 0.01 * static_cast<double>(l) * n;  // [m/s]
+    b.dvx[l] = v.x, b.dvy[l] = v.y, b.dvz[l] = v.z;
+    const Vec3 d{b.dx[l], b.dy[l], b.dz[l]};
+    const double exact = std::sqrt(b.dist2[l]);
+    expected[l] = hertz_mindlin<false>(law, 2.0 * ri - exact, 0.5 * ri, 0.5 * m, (1.0 / exact) * d, v, 1e-7, nullptr).on_i;
+  }
+  evaluate<false>(b, 1e-7);
+  for (std::size_t l = 0; l < b.size; ++l) {
+    const Vec3 f{b.fx[l], b.fy[l], b.fz[l]};
+    EXPECT_LT(norm(f - expected[l]), 1e-12 * norm(expected[l])) << "lane " << l;
+    EXPECT_LT(norm(cross(f, n)), 1e-12 * norm(f)) << "lane " << l;  // along the normal only
+    EXPECT_LT(dot(f, n), 0.0) << "lane " << l;                        // pushes i away from j
   }
 }
 

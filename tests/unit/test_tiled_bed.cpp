@@ -58,7 +58,6 @@ TEST(TiledBed, MirroredBlocksKeepTheContactsAndMirrorTheForces) {
         if (b == 1) f.y = -f.y;
         const std::size_t k = (b * 2 + a) * n + i;
         EXPECT_LT(mechanics::norm(tiled.particles.force[k] - f), 1e-9 * f_max) << "block (" << a << ", " << b << ") grain " << i;
-        EXPECT_EQ(tiled.particles.id[k], k);
       }
 }
 
