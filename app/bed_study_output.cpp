@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mechanics/grain_ids.hpp"
+
 namespace tpd::app {
 namespace {
 
@@ -22,23 +24,23 @@ analysis::BedSnapshot snapshot_of(const mechanics::MechanicsSystem& s,
   analysis::BedSnapshot b;
   b.time = s.time;
   b.dimension = s.model.dimension;
-  // The bed is the moving grains (the contact graph lists a glued grain's contacts as its wall's).
-  const auto mobile = static_cast<std::ptrdiff_t>(s.particles.mobile);
-  b.position.assign(s.particles.position.begin(), s.particles.position.begin() + mobile);
-  b.radius.assign(s.particles.radius.begin(), s.particles.radius.begin() + mobile);
-  b.contact_pair.reserve(contacts.size());
-  b.contact_force.reserve(contacts.size());
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    b.contact_pair.emplace_back(contacts.i[k], contacts.j[k]);
-    b.contact_force.push_back(contacts.normal_force[k]);
-  }
+  // The bed is the moving grains (the contact graph lists a glued grain's contacts as its wall's), in id
+  // order as frames.h5 holds them (mechanics/grain_ids.hpp), so that a measure of this state and of its
+  // frame read back sum in the same order.
+  const mechanics::Particles& p = s.particles;
+  const std::size_t mobile = p.mobile;
+  mechanics::to_id_order(p, p.position.data(), mobile, b.position);
+  mechanics::to_id_order(p, p.radius.data(), mobile, b.radius);
+  mechanics::contacts_by_id(p, contacts, b.contact_pair, b.contact_force);
   for (const auto& w : s.walls.planes) {
     b.wall_point.push_back(w.point);
     b.wall_normal.push_back(w.normal);
   }
-  if (temperature) b.temperature.assign(temperature, temperature + mobile);
+  if (temperature) mechanics::to_id_order(p, temperature, mobile, b.temperature);
   for (const auto& w : s.walls.cylinders) b.cylinder.push_back({w.axis_x, w.axis_y, w.radius});
-  b.grain_weight = mean_weight(s.particles.mass, static_cast<std::size_t>(mobile), s.gravity);
+  std::vector<double> mass;
+  mechanics::to_id_order(p, p.mass.data(), mobile, mass);
+  b.grain_weight = mean_weight(mass, mobile, s.gravity);
   return b;
 }
 

@@ -132,6 +132,7 @@ nlohmann::json run_summary(const io::Case& c, coupling::Scene& scene, const std:
   j["steps"] = s.steps;
   j["particle_steps_per_second"] = wall_seconds > 0 ? static_cast<double>(s.steps) * s.particles.size() / wall_seconds : 0.0;
   j["neighbor_rebuilds"] = s.neighbors.rebuilds();
+  j["spatial_sort"] = {{"interval", s.sort_interval}, {"sorts", s.sorts}};  // contact.sort_interval [steps]; sorts that moved grains
   j["final_kinetic_energy"] = mechanics::kinetic_energy(s);
   j["contacts"] = {{"particle_pairs", contacts.pairs}, {"wall_contacts", contacts.wall_contacts()}};
   j["mean_coordination"] = contacts.mean_coordination();

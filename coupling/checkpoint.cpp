@@ -7,6 +7,8 @@
 
 #include "io/case_error.hpp"
 #include "io/checkpoint_archive.hpp"
+#include "coupling/scene_order.hpp"
+#include "mechanics/spatial_sort.hpp"
 
 namespace tpd::coupling {
 
@@ -39,9 +41,39 @@ void check_lists(const mechanics::MechanicsSystem& s) {
                         " particles (the file is damaged; start the run again)");
 }
 
+// A run sorts its grains (coupling/scene_order.hpp), so the checkpoint's slot k holds grain ids[k]; the
+// scene built again from the case holds its grains in id order. Put them in the checkpoint's order first,
+// with everything the case gave each grain (material, mass, capacity), so the fields restored next land
+// on the grains they belong to.
+void take_checkpoint_order(Scene& scene, const io::CheckpointData& in) {
+  const auto found = in.integers.find("particles/id");
+  if (found == in.integers.end()) return;  // a file from before sorting: id order
+  const std::vector<std::int64_t>& ids = found->second;
+  const mechanics::Particles& p = scene.mechanics.particles;
+  const std::size_t n = p.size();
+  std::vector<std::uint32_t> slot_of(n, ~std::uint32_t{0});  // the scene's slot of each id
+  for (std::size_t k = 0; k < n; ++k)
+    if (p.id[k] < n) slot_of[p.id[k]] = static_cast<std::uint32_t>(k);
+  std::vector<std::uint32_t> order(n);
+  std::vector<bool> taken(n, false);
+  bool ok = ids.size() == n;
+  for (std::size_t k = 0; ok && k < n; ++k) {
+    ok = ids[k] >= 0 && static_cast<std::size_t>(ids[k]) < n && slot_of[static_cast<std::size_t>(ids[k])] < n;
+    if (!ok) break;
+    order[k] = slot_of[static_cast<std::size_t>(ids[k])];
+    ok = !taken[order[k]] && (k < p.mobile) == (order[k] < p.mobile);  // each grain once, moving before glued
+    taken[order[k]] = true;
+  }
+  if (!ok)
+    throw io::CaseError("checkpoint: particles/id is not an order of this case's " + std::to_string(n) +
+                        " grains (the file is damaged, or it belongs to another case)");
+  if (!mechanics::is_identity(order)) apply_order(scene, order);
+}
+
 }  // namespace
 
 void restore_scene(Scene& scene, const io::CheckpointData& in) {
+  take_checkpoint_order(scene, in);
   io::LoadArchive a(in);
   checkpoint_fields(a, scene.mechanics);
   check_lists(scene.mechanics);

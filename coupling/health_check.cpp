@@ -32,19 +32,20 @@ std::optional<std::string> find_health_problem(const Scene& scene, double max_ov
   const mechanics::MechanicsSystem& s = scene.mechanics;
   const mechanics::Particles& p = s.particles;
   const std::size_t n = p.size();
-  const std::string grain = "grain ";
+  // Grains are named by id, the row frames.h5 gives them (mechanics/grain_ids.hpp), not by their slot.
+  auto grain_named = [&](std::size_t i) { return "grain " + std::to_string(i < p.id.size() ? p.id[i] : i); };
   for (std::size_t i = 0; i < n; ++i) {
-    if (!finite(p.position[i])) return grain + std::to_string(i) + ": position " + vec_text(p.position[i]) + " m is not finite";
-    if (!finite(p.velocity[i])) return grain + std::to_string(i) + ": velocity " + vec_text(p.velocity[i]) + " m/s is not finite";
+    if (!finite(p.position[i])) return grain_named(i) + ": position " + vec_text(p.position[i]) + " m is not finite";
+    if (!finite(p.velocity[i])) return grain_named(i) + ": velocity " + vec_text(p.velocity[i]) + " m/s is not finite";
     if (!finite(p.angular_velocity[i]))
-      return grain + std::to_string(i) + ": angular velocity " + vec_text(p.angular_velocity[i]) + " rad/s is not finite";
+      return grain_named(i) + ": angular velocity " + vec_text(p.angular_velocity[i]) + " rad/s is not finite";
     if (!std::isfinite(p.radius[i]) || p.radius[i] <= 0.0)
-      return grain + std::to_string(i) + ": radius " + number(p.radius[i]) + " m is not a positive number";
+      return grain_named(i) + ": radius " + number(p.radius[i]) + " m is not a positive number";
   }
   if (scene.thermal)
     for (Eigen::Index i = 0; i < scene.thermal->temperature.size(); ++i)
       if (const double T = scene.thermal->temperature[i]; !std::isfinite(T) || T <= 0.0)
-        return grain + std::to_string(i) + ": temperature " + number(T) + " K is not a positive number";
+        return grain_named(static_cast<std::size_t>(i)) + ": temperature " + number(T) + " K is not a positive number";
   for (const auto& w : s.walls.planes)
     if (!finite(w.point) || !finite(w.force) || !std::isfinite(w.normal_velocity))
       return "wall " + w.name + ": its point " + vec_text(w.point) + " m, force " + vec_text(w.force) +
@@ -57,14 +58,14 @@ std::optional<std::string> find_health_problem(const Scene& scene, double max_ov
   for (const auto& w : s.walls.planes)
     for (std::size_t i = 0; i < n; ++i)
       if (const double h = dot(p.position[i] - w.point, w.normal); h < keep * p.radius[i])
-        return grain + std::to_string(i) + " at " + vec_text(p.position[i]) + " m is " +
+        return grain_named(i) + " at " + vec_text(p.position[i]) + " m is " +
                (h < 0.0 ? "behind wall " + w.name : "pressed into wall " + w.name) + " (centre " + number(h) +
                " m from it, radius " + number(p.radius[i]) + " m)";
   for (const auto& w : s.walls.cylinders)
     for (std::size_t i = 0; i < n; ++i) {
       const double rho = std::hypot(p.position[i].x - w.axis_x, p.position[i].y - w.axis_y);
       if (rho + keep * p.radius[i] > w.radius)
-        return grain + std::to_string(i) + " at " + vec_text(p.position[i]) + " m is " +
+        return grain_named(i) + " at " + vec_text(p.position[i]) + " m is " +
                (rho > w.radius ? "outside wall " : "pressed into wall ") + w.name + " (centre " + number(rho) +
                " m from its axis, radius " + number(w.radius) + " m)";
     }
@@ -77,8 +78,8 @@ std::optional<std::string> find_health_problem(const Scene& scene, double max_ov
     const double r = j >= 0 ? std::min(p.radius[i], p.radius[static_cast<std::size_t>(j)]) : p.radius[i];
     if (g.overlap[k] > max_overlap * r) {
       const std::size_t w = mechanics::wall_of_partner(j);
-      const std::string partner = j >= 0 ? grain + std::to_string(j) : "wall " + s.walls.name(w);
-      return grain + std::to_string(i) + " overlaps " + partner + " by " + number(g.overlap[k]) + " m, " +
+      const std::string partner = j >= 0 ? grain_named(static_cast<std::size_t>(j)) : "wall " + s.walls.name(w);
+      return grain_named(i) + " overlaps " + partner + " by " + number(g.overlap[k]) + " m, " +
              number(100.0 * g.overlap[k] / r) + " % of the smaller radius (the limit is contact.max_overlap = " +
              number(max_overlap) + ")";
     }

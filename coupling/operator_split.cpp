@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "coupling/expansion.hpp"
+#include "coupling/scene_order.hpp"
 #include "coupling/stop_request.hpp"
 #include "mechanics/relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
@@ -263,6 +264,8 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       if (s.time >= end * (1.0 - 1e-15)) break;
       // A restart point: the integrator starts afresh from the state here in every run, so that a run
       // resumed from this checkpoint goes on exactly as the original did (CVODE's history cannot be saved).
+      // The grains are put back in spatial order here too, when due (only the relaxations move them).
+      sort_if_due(scene);
       th.integrator->changed(thermal::Change::state);
       account();
       if (observer.checkpoint) observer.checkpoint(scene, cursor, done, stop_requested());

@@ -97,6 +97,7 @@ mechanics::MechanicsSystem build_mechanics(const io::Case& c, const mechanics::F
   add_glued_grains(c, packing.glued, s);
   s.gravity = s.model.gravity ? c.gravity : Vec3{};
   s.dt = io::mechanics_time_step(c, packing);
+  s.sort_interval = s.model.contact ? static_cast<std::uint64_t>(c.sort_interval) : 0;  // no list, nothing to keep local
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include "coupling/health_check.hpp"
 #include "coupling/stop_request.hpp"
 #include "coupling/operator_split.hpp"
+#include "coupling/scene_order.hpp"
 #include "mechanics/observables.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
@@ -119,6 +120,7 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
         break;
       }
       if (done == total) break;
+      sort_if_due(scene);  // a restart point: the grains back in spatial order every sort_interval steps
       if (observer.checkpoint) observer.checkpoint(scene, cursor, finished, stop_requested());
       if (stop_requested()) {
         r.ended_by = StageEnd::interrupted;

@@ -57,6 +57,7 @@ void read_body_and_contact(TomlReader& root, Case& c) {
     if (t->has("time_step")) c.time_step = t->number("time_step", std::nullopt, Range{0.0, 1.0, true, false});
     c.skin = t->number("skin", 0.0, non_negative);  // 0: a tenth of the mean diameter (set below)
     c.max_overlap = t->number("max_overlap", 0.2, Range{0.0, 1.0, true, false});
+    c.sort_interval = t->integer("sort_interval", 1000, 0, 1000000000);
     t->finish();
   }
 }

@@ -181,6 +181,9 @@ struct Case {
   double time_step_fraction = 0.15; // [-] of the Rayleigh time
   std::optional<double> time_step;  // [s] set directly instead (at most half the smallest Rayleigh time)
   double skin = 0.0;                // [m] neighbour-list skin
+  // [steps] the grains are put back in spatial order (mechanics/spatial_sort.hpp) this often, at the run's
+  // next restart point; 0: never. Sorting changes no physics, only the order sums are taken in.
+  long sort_interval = 1000;
   // [-] the health check's limit (coupling/health_check.hpp): a contact overlapping more than this
   // fraction of the smaller radius, or a grain this far into a wall, stops the run as diverged (exit 3).
   double max_overlap = 0.2;

@@ -73,6 +73,8 @@ class SaveArchive {
   // Never changes in a run: the loader compares instead of assigning.
   template <class T>
   void integers_fixed(const std::string& key, const std::vector<T>& v) { widen_all(key, v); }
+  template <class T>
+  void integers_fixed_if_present(const std::string& key, const std::vector<T>& v) { widen_all(key, v); }
 
   // Scalars packed into one entry. `required`: how many the loader needs (older files hold fewer of the
   // later ones); 0: the whole entry may be missing.
@@ -149,6 +151,11 @@ class LoadArchive {
     bool same = in.size() == v.size();
     for (std::size_t i = 0; same && i < v.size(); ++i) same = in[i] == archive_detail::widen(v[i]);
     if (!same) throw CaseError("checkpoint: " + key + " is not this case's (the file is damaged, or it belongs to another case)");
+  }
+  // The same for an entry that older files do not hold.
+  template <class T>
+  void integers_fixed_if_present(const std::string& key, const std::vector<T>& v) {
+    if (has_integers(key)) integers_fixed(key, v);
   }
 
   template <class... T>

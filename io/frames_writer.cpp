@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "io/write_error.hpp"
+#include "mechanics/grain_ids.hpp"
 
 namespace tpd::io {
 
@@ -17,6 +18,11 @@ struct FramesWriter::Impl {
   H5::H5File file;
   H5::DataSet time, position, velocity, radius, offset, pair, normal_force, wall_point, temperature;
   hsize_t contact_total = 0;
+  // A frame in id order (mechanics/grain_ids.hpp), buffers kept from frame to frame.
+  std::vector<mechanics::Vec3> vectors;
+  std::vector<double> scalars;
+  std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
+  std::vector<double> forces;
 };
 
 namespace {
@@ -75,10 +81,12 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
   impl_->normal_force = extendible(contacts, "normal_force", H5::PredType::NATIVE_DOUBLE, {4096});
   const std::uint64_t zero = 0;
   append(impl_->offset, &zero, H5::PredType::NATIVE_UINT64, 1);
-  // Static per-particle data and the wall names, for analysis scripts.
+  // Static per-particle data and the wall names, for analysis scripts; grains in id order, as every frame.
+  const mechanics::Particles& p = s.particles;
   hsize_t dims[1] = {n_};
   H5::DataSet mass = root.createDataSet("mass", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims));
-  if (n_) mass.write(s.particles.mass.data(), H5::PredType::NATIVE_DOUBLE);
+  mechanics::to_id_order(p, p.mass.data(), n_, impl_->scalars);
+  if (n_) mass.write(impl_->scalars.data(), H5::PredType::NATIVE_DOUBLE);
   std::string names;
   for (const std::string& w : s.walls.names()) names += (names.empty() ? "" : ",") + w;
   H5::StrType str(H5::PredType::C_S1, std::max<std::size_t>(1, names.size()));
@@ -98,10 +106,12 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
     root.createDataSet("cylinder", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, cyl_dims))
         .write(cyl.data(), H5::PredType::NATIVE_DOUBLE);
   }
-  if (s.particles.glued() > 0) {  // rough walls: the last grains are glued, to these walls, for ever
-    hsize_t glued_dims[1] = {s.particles.glued()};
+  if (p.glued() > 0) {  // rough walls: the last grains (by id) are glued, to these walls, for ever
+    std::vector<std::uint32_t> glued(p.glued());
+    for (std::size_t g = 0; g < p.glued(); ++g) glued[p.id[p.mobile + g] - p.mobile] = p.glued_wall[g];
+    hsize_t glued_dims[1] = {p.glued()};
     root.createDataSet("glued_wall", H5::PredType::NATIVE_UINT32, H5::DataSpace(1, glued_dims))
-        .write(s.particles.glued_wall.data(), H5::PredType::NATIVE_UINT32);
+        .write(glued.data(), H5::PredType::NATIVE_UINT32);
   }
   hsize_t three[1] = {3};  // the body force, for measures against a grain's weight
   root.createAttribute("gravity", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, three))
@@ -190,22 +200,29 @@ void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const mecha
   const mechanics::Particles& p = s.particles;
   append(impl_->time, &s.time, H5::PredType::NATIVE_DOUBLE, 1);
   static_assert(sizeof(mechanics::Vec3) == 3 * sizeof(double));
-  append(impl_->position, p.position.data(), H5::PredType::NATIVE_DOUBLE, 1);
-  append(impl_->velocity, p.velocity.data(), H5::PredType::NATIVE_DOUBLE, 1);
-  append(impl_->radius, p.radius.data(), H5::PredType::NATIVE_DOUBLE, 1);
+  // Every grain at the row of its id, whatever order the run keeps it in (mechanics/grain_ids.hpp).
+  const bool in_order = mechanics::ids_in_order(p);
+  auto vectors = [&](const std::vector<mechanics::Vec3>& v) {
+    if (in_order) return v.data();
+    mechanics::to_id_order(p, v.data(), n_, impl_->vectors);
+    return static_cast<const mechanics::Vec3*>(impl_->vectors.data());
+  };
+  auto scalars = [&](const double* v) {
+    if (in_order) return v;
+    mechanics::to_id_order(p, v, n_, impl_->scalars);
+    return static_cast<const double*>(impl_->scalars.data());
+  };
+  append(impl_->position, vectors(p.position), H5::PredType::NATIVE_DOUBLE, 1);
+  append(impl_->velocity, vectors(p.velocity), H5::PredType::NATIVE_DOUBLE, 1);
+  append(impl_->radius, scalars(p.radius.data()), H5::PredType::NATIVE_DOUBLE, 1);
   std::vector<mechanics::Vec3> points(std::max<std::size_t>(1, s.walls.planes.size()));
   for (std::size_t w = 0; w < s.walls.planes.size(); ++w) points[w] = s.walls.planes[w].point;
   append(impl_->wall_point, points.data(), H5::PredType::NATIVE_DOUBLE, 1);
-  if (temperature) append(impl_->temperature, temperature, H5::PredType::NATIVE_DOUBLE, 1);
-  std::vector<std::int64_t> pairs(2 * contacts.size());
-  std::vector<double> forces(contacts.size());
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    pairs[2 * k] = contacts.i[k];
-    pairs[2 * k + 1] = contacts.j[k];
-    forces[k] = contacts.normal_force[k];
-  }
-  append(impl_->pair, pairs.data(), H5::PredType::NATIVE_INT64, contacts.size());
-  append(impl_->normal_force, forces.data(), H5::PredType::NATIVE_DOUBLE, contacts.size());
+  if (temperature) append(impl_->temperature, scalars(temperature), H5::PredType::NATIVE_DOUBLE, 1);
+  mechanics::contacts_by_id(p, contacts, impl_->pairs, impl_->forces);
+  static_assert(sizeof(std::pair<std::int64_t, std::int64_t>) == 2 * sizeof(std::int64_t));
+  append(impl_->pair, impl_->pairs.data(), H5::PredType::NATIVE_INT64, contacts.size());
+  append(impl_->normal_force, impl_->forces.data(), H5::PredType::NATIVE_DOUBLE, contacts.size());
   impl_->contact_total += contacts.size();
   const std::uint64_t end = impl_->contact_total;
   append(impl_->offset, &end, H5::PredType::NATIVE_UINT64, 1);

@@ -6,6 +6,8 @@
 // /glued_wall (G) (rough walls: the last G grains are glued to these walls), /mass (N) [kg], attribute
 // gravity (3) [m/s^2],
 // /contacts/offset (F+1), /contacts/pair (M,2) (j < 0: wall -(1+w)), /contacts/normal_force (M) [N].
+// Grains are rows in the order of their ids (the order the run made them), whatever order the run keeps
+// them in (mechanics/grain_ids.hpp): a grain has the same row in every frame, and contacts name grains by id.
 #pragma once
 #include <memory>
 #include <string>

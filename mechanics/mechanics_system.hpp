@@ -41,6 +41,12 @@ struct MechanicsSystem {
   double time = 0.0;    // [s] simulated time
   std::uint64_t steps = 0;
   bool forces_valid = false;  // particles.force/torque hold the forces of the current state
+  // Spatial sorting of the grains (mechanics/spatial_sort.hpp): every sort_interval steps, at the next
+  // restart point of the run (coupling/scene_order.hpp); 0: never. sorted_at: the steps at the last sort
+  // (the relaxations' substeps included); sorts: how many of them moved grains.
+  std::uint64_t sort_interval = 0;  // [steps]
+  std::uint64_t sorted_at = 0;      // [steps]
+  std::uint64_t sorts = 0;
   std::uint64_t state_revision = 0;  // bumped by every force evaluation and checkpoint restore: what caches of derived data compare
   // The contact graph of the current state (mechanics/contact_graph.hpp: current_contacts), kept between
   // its readers; a cache, so it may be refreshed through a const system.
@@ -66,7 +72,7 @@ void checkpoint_fields(Archive& a, Self& s) {
   a.reals_resized("walls/history", s.wall_history);
   NeighborList::checkpoint_fields(a, s.neighbors);
   a.real_pack("clock", s.time, s.dt);
-  a.integer_pack("clock", 2, s.steps, s.forces_valid);
+  a.integer_pack("clock", 2, s.steps, s.forces_valid, s.sorted_at, s.sorts);  // files from before sorting: 2
   if constexpr (Archive::loading) ++s.state_revision;
 }
 

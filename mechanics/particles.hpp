@@ -57,7 +57,12 @@ void checkpoint_fields(Archive& a, Self& p) {
   a.reals("particles/mass", p.mass);
   a.reals("particles/inv_mass", p.inv_mass);
   a.reals("particles/inv_inertia", p.inv_inertia);
-  a.integers_fixed("particles/material", p.material);  // never changes in a run: compared, not restored
+  // Each grain's identity. coupling/checkpoint.cpp first puts the fresh scene's grains in the checkpoint's
+  // order by these ids, so that the fields here are then the same grains' and what never changes in a
+  // run (the ids, the materials, the glued grains' walls) is compared, not restored. Files from before
+  // sorting hold no ids: their grains were in id order.
+  a.integers_fixed_if_present("particles/id", p.id);
+  a.integers_fixed("particles/material", p.material);
   // The scene made the glued grains (from the case or its frames); files without them hold none.
   if (!p.glued_wall.empty()) a.integers_fixed("particles/glued_wall", p.glued_wall);
 }

@@ -83,14 +83,22 @@ void apply_order(MechanicsSystem& s, const std::vector<std::uint32_t>& order) {
   if (s.model.contact) refresh_contact_lists(s);
 }
 
-void sort_spatially(MechanicsSystem& s) {
+std::vector<std::uint32_t> spatial_order(const MechanicsSystem& s) {
   const Particles& p = s.particles;
   double r_max = 0.0;  // [m]
   for (double r : p.radius)
     if (std::isfinite(r)) r_max = std::max(r_max, r);
   // Bins of half the neighbour cell, as LAMMPS's default (half the neighbour cutoff): on the 1e4-grain bench
   // bed 60 against 67-74 ns per particle-step with whole cells, interleaved (quarter cells: 58-63).
-  apply_order(s, spatial_order(p, 0.5 * (2.0 * r_max + s.neighbors.skin())));
+  return spatial_order(p, 0.5 * (2.0 * r_max + s.neighbors.skin()));
 }
+
+bool is_identity(const std::vector<std::uint32_t>& order) {
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (order[k] != k) return false;
+  return true;
+}
+
+void sort_spatially(MechanicsSystem& s) { apply_order(s, spatial_order(s)); }
 
 }  // namespace tpd::mechanics

@@ -19,7 +19,12 @@ std::vector<std::uint32_t> spatial_order(const Particles& p, double cell_edge);
 // Caches derived from the old order go stale (state_revision).
 void apply_order(MechanicsSystem& s, const std::vector<std::uint32_t>& order);
 
-// spatial_order with bins of half the neighbour grid's cell edge, then apply_order.
+// spatial_order with bins of half the neighbour grid's cell edge (edge r_max + skin / 2).
+std::vector<std::uint32_t> spatial_order(const MechanicsSystem& s);
+// Whether `order` leaves every grain where it is.
+bool is_identity(const std::vector<std::uint32_t>& order);
+
+// apply_order(s, spatial_order(s)).
 void sort_spatially(MechanicsSystem& s);
 
 }  // namespace tpd::mechanics

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <limits>
+#include <stdexcept>
 
 namespace tpd::thermal {
 namespace {
@@ -175,6 +176,12 @@ Change HeatOperator::set_network(const ConductanceNetwork& network) {
   }
   fill_source();
   return same ? Change::values : Change::pattern;
+}
+
+void HeatOperator::set_capacity(const Eigen::VectorXd& capacity) {
+  if (capacity.size() != capacity_.size()) throw std::logic_error("HeatOperator::set_capacity: another node count");
+  capacity_ = capacity;
+  inv_capacity_ = capacity_.cwiseInverse();
 }
 
 Change HeatOperator::set_wall_temperatures(const std::vector<double>& wall_temperature) {

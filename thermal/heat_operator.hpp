@@ -34,6 +34,8 @@ class HeatOperator {
   // the contact graph lists them, for the fast paths): refills L and b in place when its edges make L's
   // pattern (Change::values, no allocation), and rebuilds the pattern otherwise (Change::pattern).
   Change set_network(const ConductanceNetwork& network);
+  // New capacities C_i [J/K] for the same nodes (the grains were renumbered: coupling/scene_order.hpp).
+  void set_capacity(const Eigen::VectorXd& capacity);
   // Change::wall_temperatures if any differs from the current ones, Change::none otherwise.
   Change set_wall_temperatures(const std::vector<double>& wall_temperature);  // [K]
   const std::vector<double>& wall_temperatures() const { return wall_temperature_; }

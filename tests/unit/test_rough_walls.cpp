@@ -181,9 +181,10 @@ std::vector<double> slide(bool rough_floor) {
   coupling::Scene scene = coupling::build_scene(c);
   const std::vector<Vec3> start(scene.mechanics.particles.position);
   coupling::run_stages(scene, c, {});
-  std::vector<double> moved;
-  for (std::size_t i = 0; i < scene.mechanics.particles.mobile; ++i)
-    moved.push_back(scene.mechanics.particles.position[i].x - start[i].x);
+  // The run keeps its grains in spatial order: each grain is found through its id (its slot at the start).
+  const auto& p = scene.mechanics.particles;
+  std::vector<double> moved(p.mobile);
+  for (std::size_t k = 0; k < p.mobile; ++k) moved[p.id[k]] = p.position[k].x - start[p.id[k]].x;
   return moved;
 }
 

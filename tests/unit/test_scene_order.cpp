@@ -1,0 +1,208 @@
+// A run that sorts its grains (coupling/scene_order.hpp) is the run that does not, up to the order of
+// its sums. From a restart point in the middle of a heat stage with quasi-static expansion on a
+// rough-walled bed (glued grains, friction, conduction), one copy goes on as built and the other with its
+// grains shuffled, then sorted at the restart points every 100 DEM steps; 500 s and 7 macro-steps later both
+// agree grain by grain through the ids to round-off (positions, radii, temperatures, wall heat, contact
+// forces), and their frames.h5 rows are the same grains. A shuffled scene's checkpoint restores bit for
+// bit into a scene built afresh from the case, and a checkpoint whose ids do not fit is refused.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <random>
+
+#include "coupling/checkpoint.hpp"
+#include "coupling/scene.hpp"
+#include "coupling/scene_order.hpp"
+#include "coupling/stages.hpp"
+#include "coupling/stop_request.hpp"
+#include "io/case_error.hpp"
+#include "io/case_file.hpp"
+#include "io/frames_reader.hpp"
+#include "io/frames_writer.hpp"
+#include "mechanics/contact_graph.hpp"
+#include "mechanics/grain_ids.hpp"
+
+namespace tpd::coupling {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The settle and the hot stage of the small rough-walled cycling case (its cold stage dropped).
+io::Case rough_case(long sort_interval, double hot_time = 3000.0) {
+  io::Case c = io::load_case(TPD_SOURCE_DIR "/tests/cases/cycling_3d_glass_rough_small.toml",
+                             {"particles.count=60", "stages.0.max_time=0.15", "stages.1.max_time=" + std::to_string(hot_time),
+                              "stages.1.check_interval=500", "contact.sort_interval=" + std::to_string(sort_interval)});
+  c.stages.resize(2);
+  return c;
+}
+
+// The state at the first check of the hot stage (a restart point), with the cursor and results there.
+struct Midway {
+  io::CheckpointData scene, progress;
+};
+
+const Midway& midway() {
+  static const Midway made = [] {
+    const io::Case c = rough_case(0);
+    Scene scene = build_scene(c);
+    Midway m;
+    StageObserver o;
+    o.checkpoint = [&](const Scene& sc, const StageCursor& at, const std::vector<StageResult>& done, bool) {
+      if (at.stage != 1 || !at.mid_stage || !m.scene.reals.empty()) return;
+      capture_scene(sc, m.scene);
+      capture_progress(at, done, m.progress);
+      request_stop();
+    };
+    clear_stop_request();
+    run_stages(scene, c, o);
+    clear_stop_request();
+    return m;
+  }();
+  return made;
+}
+
+// A scene built from case c and put in the midway state; `shuffle`: then its grains in a random order.
+Scene from_midway(const io::Case& c, bool shuffle) {
+  Scene s = build_scene(c);
+  restore_scene(s, midway().scene);
+  if (shuffle) {
+    const auto& p = s.mechanics.particles;
+    std::vector<std::uint32_t> order(p.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::mt19937 rng(11);
+    std::shuffle(order.begin(), order.begin() + static_cast<long>(p.mobile), rng);
+    std::shuffle(order.begin() + static_cast<long>(p.mobile), order.end(), rng);
+    apply_order(s, order);
+  }
+  return s;
+}
+
+// Runs the rest of the hot stage, the case's last.
+void finish_hot_stage(Scene& s, const io::Case& c) {
+  const StageCursor cursor = restore_cursor(midway().progress);
+  clear_stop_request();
+  run_stages(s, c, StageObserver{}, &cursor, restore_results(midway().progress));
+}
+
+std::vector<std::size_t> slot_of_id(const mechanics::Particles& p) {
+  std::vector<std::size_t> at(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) at[p.id[k]] = k;
+  return at;
+}
+
+TEST(SceneOrder, SortedRunEqualsUnsortedRunGrainByGrain) {
+  ASSERT_FALSE(midway().scene.reals.empty()) << "the reference run never reached the hot stage's first check";
+  // The hot stage now ends at 1000 s, 500 s after the midway check: 7 macro-steps, about 7800 relaxation
+  // substeps and 2 more restart points.
+  const io::Case plain = rough_case(0, 1000.0), sorting = rough_case(100, 1000.0);
+  Scene a = from_midway(plain, false);
+  Scene b = from_midway(sorting, true);
+  ASSERT_GT(a.mechanics.particles.glued(), 0u);
+  ASSERT_TRUE(a.thermal && a.coupling);
+  {  // At once: the renumbered heat operator gives each grain the same dT/dt [K/s], to round-off.
+    auto& th_a = *a.thermal;
+    auto& th_b = *b.thermal;
+    th_a.follow(a.mechanics, a.mechanics.time);
+    th_b.follow(b.mechanics, b.mechanics.time);
+    Eigen::VectorXd ra(th_a.temperature.size()), rb(th_b.temperature.size());
+    th_a.op.rhs(th_a.temperature.data(), ra.data());
+    th_b.op.rhs(th_b.temperature.data(), rb.data());
+    const auto at = slot_of_id(b.mechanics.particles);
+    for (std::size_t i = 0; i < a.mechanics.particles.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(at[a.mechanics.particles.id[i]]);
+      const auto ii = static_cast<Eigen::Index>(i);
+      EXPECT_EQ(th_a.temperature[ii], th_b.temperature[k]) << "grain " << i;
+      EXPECT_NEAR(ra[ii], rb[k], 1e-12 * ra.cwiseAbs().maxCoeff()) << "grain " << i;
+    }
+  }
+  const double t0 = a.mechanics.time;  // [s]
+  const long macro0 = a.coupling->stats.macro_steps, substeps0 = a.coupling->stats.substeps;
+  finish_hot_stage(a, plain);
+  finish_hot_stage(b, sorting);
+  const mechanics::Particles &pa = a.mechanics.particles, &pb = b.mechanics.particles;
+  EXPECT_GT(a.mechanics.time, t0 + 400.0);
+  EXPECT_GE(a.coupling->stats.macro_steps, macro0 + 5);
+  EXPECT_GT(a.coupling->stats.substeps, substeps0 + 1000);  // the relaxations moved the grains
+  EXPECT_EQ(b.coupling->stats.substeps, a.coupling->stats.substeps);
+  EXPECT_GE(b.mechanics.sorts, 1u);  // the shuffled grains were sorted at the first check
+  EXPECT_NE(pb.id, pa.id);
+  const auto at = slot_of_id(pb);
+  double dx = 0.0, dr = 0.0, dT = 0.0;  // [m], [m], [K]
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    const std::size_t k = at[pa.id[i]];
+    dx = std::max(dx, norm(pa.position[i] - pb.position[k]));
+    dr = std::max(dr, std::abs(pa.radius[i] - pb.radius[k]));
+    dT = std::max(dT, std::abs(a.thermal->temperature[static_cast<Eigen::Index>(i)] - b.thermal->temperature[static_cast<Eigen::Index>(k)]));
+    EXPECT_EQ(pa.material[i], pb.material[k]);
+  }
+  // Round-off of sums taken in another order (forces, the heat operator's products, the sparse solver's
+  // ordering), carried through the relaxations and CVODE: measured dx 4.9e-14 m, dr 1.6e-15 m, dT 1.1e-7 K.
+  // A grain mixed up with another would be off by a diameter (3 mm) or by kelvins. Over the whole hot stage
+  // (3000 s, 17 macro-steps more) the differences grow to what the tolerances leave free (the relaxation
+  // stops at an unbalanced force of 1e-2, CVODE at rtol 1e-6): dx 4e-11 m, dT 1e-3 K.
+  EXPECT_LT(dx, 1e-12) << "positions [m]";
+  EXPECT_LT(dr, 1e-14) << "radii [m]";
+  EXPECT_LT(dT, 1e-5) << "temperatures [K]";
+  for (std::size_t w = 0; w < a.thermal->wall_energy.size(); ++w)
+    EXPECT_NEAR(a.thermal->wall_energy[w], b.thermal->wall_energy[w], 1e-8 * std::abs(a.thermal->wall_energy[w])) << "wall " << w;
+
+  // Both frames.h5 hold the same grain in the same row, with the same contacts.
+  const fs::path dir = fs::temp_directory_path() / "tpd_scene_order";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& [scene, name] : {std::pair<const Scene*, std::string>{&a, "a"}, {&b, "b"}}) {
+    io::FramesWriter w((dir / (name + ".h5")).string(), (dir / (name + ".xmf")).string(), scene->mechanics, true);
+    w.write(scene->mechanics, mechanics::current_contacts(scene->mechanics), scene->thermal->temperature.data());
+  }
+  const io::Frame fa = io::read_frame((dir / "a.h5").string(), 0), fb = io::read_frame((dir / "b.h5").string(), 0);
+  ASSERT_EQ(fa.position.size(), fb.position.size());
+  EXPECT_EQ(fa.glued_wall, fb.glued_wall);
+  EXPECT_EQ(fa.mass, fb.mass);
+  for (std::size_t i = 0; i < fa.position.size(); ++i) {
+    EXPECT_LT(norm(fa.position[i] - fb.position[i]), 1e-12) << "row " << i;
+    EXPECT_EQ(fa.position[i].x, pa.position[i].x) << "row " << i << " of the unsorted run is its slot";
+  }
+  EXPECT_EQ(fa.contact_pair, fb.contact_pair);
+  ASSERT_EQ(fa.contact_force.size(), fb.contact_force.size());
+  for (std::size_t k = 0; k < fa.contact_force.size(); ++k)
+    // F ~ d^(3/2): the light contacts (overlaps of 1e-8 m) feel dx most, measured 2e-6 of F.
+    EXPECT_NEAR(fa.contact_force[k], fb.contact_force[k], 1e-5 * std::abs(fa.contact_force[k])) << "contact " << k;
+  fs::remove_all(dir);
+}
+
+TEST(SceneOrder, AShuffledSceneRestoresBitForBit) {
+  const io::Case c = rough_case(100);
+  Scene shuffled = from_midway(c, true);
+  io::CheckpointData saved;
+  capture_scene(shuffled, saved);
+  Scene back = build_scene(c);  // grains in id order, as the case makes them
+  restore_scene(back, saved);
+  const mechanics::Particles &p = shuffled.mechanics.particles, &q = back.mechanics.particles;
+  EXPECT_EQ(q.id, p.id);
+  EXPECT_EQ(q.material, p.material);
+  EXPECT_EQ(q.glued_wall, p.glued_wall);
+  EXPECT_EQ(q.mass, p.mass);
+  for (std::size_t k = 0; k < p.size(); ++k) EXPECT_EQ(q.position[k].z, p.position[k].z) << "slot " << k;
+  EXPECT_TRUE(back.thermal->capacity == shuffled.thermal->capacity);  // rebuilt from the case, then put in order
+  EXPECT_TRUE(back.thermal->temperature == shuffled.thermal->temperature);
+  EXPECT_EQ(back.mechanics.neighbors.partner, shuffled.mechanics.neighbors.partner);
+  // The two go on alike, bit for bit.
+  finish_hot_stage(shuffled, c);
+  finish_hot_stage(back, c);
+  EXPECT_EQ(back.mechanics.steps, shuffled.mechanics.steps);
+  for (std::size_t k = 0; k < p.size(); ++k) EXPECT_EQ(q.position[k].x, p.position[k].x) << "slot " << k;
+  EXPECT_TRUE(back.thermal->temperature == shuffled.thermal->temperature);
+  EXPECT_EQ(back.mechanics.sorts, shuffled.mechanics.sorts);
+
+  // A checkpoint whose ids are not an order of this case's grains is refused.
+  io::CheckpointData damaged = saved;
+  damaged.integers["particles/id"][0] = damaged.integers["particles/id"][1];
+  Scene other = build_scene(c);
+  EXPECT_THROW(restore_scene(other, damaged), io::CaseError);
+}
+
+}  // namespace
+}  // namespace tpd::coupling
