@@ -67,7 +67,10 @@ void build_contact_graph(const MechanicsSystem& s, ContactGraph& g) {
   }
   g.pairs = g.size();
   const WallNeighbors& near = s.wall_neighbors;
-  const bool candidates = s.forces_valid && near.offset.size() == g.walls + 1;
+  // Only lists of the current neighbour list (a restored checkpoint brings a new one, whose wall lists
+  // the next force evaluation makes): stale candidates would miss the grains that moved to a wall since.
+  const bool candidates = s.forces_valid && near.offset.size() == g.walls + 1 &&
+                          near.valid(p, s.walls, s.neighbors.skin(), s.neighbors.stamp());
   for (std::size_t w = 0; w < g.walls; ++w) {
     if (candidates) {
       for (std::uint32_t k = near.offset[w]; k < near.offset[w + 1]; ++k) wall_contact(s, w, near.candidate[k], g);

@@ -1,5 +1,6 @@
 // Grains and contacts named by id (mechanics/grain_ids.hpp): the contacts are renamed, then each section
-// (grain pairs, wall contacts) is sorted unless it already is, as in a run that never sorted its grains.
+// (grain pairs, wall contacts) is sorted unless it already is (a run that never sorted its grains, without
+// rough walls).
 #include "mechanics/grain_ids.hpp"
 
 #include <algorithm>

@@ -2,7 +2,8 @@
 // keeps its grains in spatial order (mechanics/spatial_sort.hpp); frames.h5 and the analyses see them in
 // id order, so that a grain keeps its row in every frame and sorting changes no output beyond round-off.
 // Contacts named by id come in one canonical order: grain pairs (lower id first) by (i, j), then the wall
-// contacts by (wall, grain, force).
+// contacts by (wall, grain, force), a rough wall's glued grains among its own (before sorting existed,
+// those came after every flat wall's contacts).
 #pragma once
 #include <cstdint>
 #include <utility>

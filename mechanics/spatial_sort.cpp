@@ -75,12 +75,17 @@ void apply_order(MechanicsSystem& s, const std::vector<std::uint32_t>& order) {
       for (std::size_t k = 0; k < n; ++k) h[w * n + k] = s.wall_history[w * n + order[k]];
     s.wall_history.swap(h);
   }
-  s.neighbors.renumber(order);  // a new stamp: the walls' lists and the pair constants rebuild from it
+  // The lists keep their pairs and candidates under the new numbers (a new stamp: the pair constants
+  // rebuild from it); a rebuild instead would cost a full neighbour search per sort (on a falling 2e4-grain
+  // column, 41 searches in place of 3 over 45000 steps).
+  const std::uint64_t before = s.neighbors.stamp();
+  s.neighbors.renumber(order);
+  std::vector<std::uint32_t> slot_of(n);
+  for (std::size_t k = 0; k < n; ++k) slot_of[order[k]] = static_cast<std::uint32_t>(k);
+  s.wall_neighbors.renumber(slot_of, before, s.neighbors.stamp());
   s.contacts_at = ~std::uint64_t{0};
   ++s.state_revision;
-  // The walls' candidate lists hold grain numbers too: rebuild them (and the list, the pair constants) now,
-  // so that nothing reads them stale while the (permuted) forces stay valid.
-  if (s.model.contact) refresh_contact_lists(s);
+  if (s.model.contact) refresh_contact_lists(s);  // the pair constants now, so nothing reads them stale
 }
 
 std::vector<std::uint32_t> spatial_order(const MechanicsSystem& s) {

@@ -2,6 +2,8 @@
 // that the force loop visits the few grains near each wall instead of every grain for every wall.
 #include "mechanics/wall_neighbors.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace tpd::mechanics {
@@ -37,6 +39,14 @@ bool WallNeighbors::valid(const Particles& p, const Walls& walls, double skin, s
     if (2.0 * norm(moved) >= skin) return false;
   }
   return true;
+}
+
+void WallNeighbors::renumber(const std::vector<std::uint32_t>& slot_of, std::uint64_t from, std::uint64_t to) {
+  if (list_stamp_ != from || slot_of.size() != particles_) return;  // stale already: the next refresh rebuilds it
+  for (std::uint32_t& c : candidate) c = slot_of[c];
+  for (std::size_t w = 0; w + 1 < offset.size(); ++w)
+    std::sort(candidate.begin() + offset[w], candidate.begin() + offset[w + 1]);
+  list_stamp_ = to;
 }
 
 std::size_t WallNeighbors::bytes() const {

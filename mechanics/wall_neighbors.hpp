@@ -22,6 +22,9 @@ class WallNeighbors {
   // False when the list belongs to another neighbour list (rebuilt or restored since), other particles or
   // walls, or a plane wall has moved by skin/2 since.
   bool valid(const Particles& p, const Walls& walls, double skin, std::uint64_t list_stamp) const;
+  // After the grains were permuted (old slot i is now slot_of[i]) and the neighbour list renumbered from
+  // stamp `from` to stamp `to`: a list that belonged to `from` names the new slots and belongs to `to`.
+  void renumber(const std::vector<std::uint32_t>& slot_of, std::uint64_t from, std::uint64_t to);
   std::size_t bytes() const;
 
  private:

@@ -189,6 +189,14 @@ TEST(SceneOrder, AShuffledSceneRestoresBitForBit) {
   EXPECT_TRUE(back.thermal->capacity == shuffled.thermal->capacity);  // rebuilt from the case, then put in order
   EXPECT_TRUE(back.thermal->temperature == shuffled.thermal->temperature);
   EXPECT_EQ(back.mechanics.neighbors.partner, shuffled.mechanics.neighbors.partner);
+  {  // The restored scene's contacts are the state's, not those of the walls' lists of the poured start.
+    const mechanics::ContactGraph& gb = mechanics::current_contacts(back.mechanics);
+    const mechanics::ContactGraph& gs = mechanics::current_contacts(shuffled.mechanics);
+    EXPECT_GT(gs.wall_contacts(), 20u);
+    EXPECT_EQ(gb.i, gs.i);
+    EXPECT_EQ(gb.j, gs.j);
+    EXPECT_EQ(gb.normal_force, gs.normal_force);
+  }
   // The two go on alike, bit for bit.
   finish_hot_stage(shuffled, c);
   finish_hot_stage(back, c);
