@@ -1,9 +1,10 @@
 // A run that sorts its grains (coupling/scene_order.hpp) is the run that does not, up to the order of
 // its sums. From a restart point in the middle of a heat stage with quasi-static expansion on a
 // rough-walled bed (glued grains, friction, conduction), one copy goes on as built and the other with its
-// grains shuffled, then sorted at the restart points every 100 DEM steps; 500 s and 7 macro-steps later both
-// agree grain by grain through the ids to round-off (positions, radii, temperatures, wall heat, contact
-// forces), and their frames.h5 rows are the same grains. A shuffled scene's checkpoint restores bit for
+// grains shuffled, then sorted at the restart points every 100 DEM steps. At once both heat operators give
+// every grain the same dT/dt to round-off; 500 s and 7 macro-steps later both agree grain by grain through
+// the ids (positions, radii, temperatures, wall heat, contact forces) to round-off or, where a relaxation
+// stopped at another substep, to what the tolerances leave free; their frames.h5 rows are the same grains. A shuffled scene's checkpoint restores bit for
 // bit into a scene built afresh from the case, and a checkpoint whose ids do not fit is refused.
 #include <gtest/gtest.h>
 
@@ -126,7 +127,6 @@ TEST(SceneOrder, SortedRunEqualsUnsortedRunGrainByGrain) {
   EXPECT_GT(a.mechanics.time, t0 + 400.0);
   EXPECT_GE(a.coupling->stats.macro_steps, macro0 + 5);
   EXPECT_GT(a.coupling->stats.substeps, substeps0 + 1000);  // the relaxations moved the grains
-  EXPECT_EQ(b.coupling->stats.substeps, a.coupling->stats.substeps);
   EXPECT_GE(b.mechanics.sorts, 1u);  // the shuffled grains were sorted at the first check
   EXPECT_NE(pb.id, pa.id);
   const auto at = slot_of_id(pb);
@@ -138,16 +138,18 @@ TEST(SceneOrder, SortedRunEqualsUnsortedRunGrainByGrain) {
     dT = std::max(dT, std::abs(a.thermal->temperature[static_cast<Eigen::Index>(i)] - b.thermal->temperature[static_cast<Eigen::Index>(k)]));
     EXPECT_EQ(pa.material[i], pb.material[k]);
   }
-  // Round-off of sums taken in another order (forces, the heat operator's products, the sparse solver's
-  // ordering), carried through the relaxations and CVODE: measured dx 4.9e-14 m, dr 1.6e-15 m, dT 1.1e-7 K.
-  // A grain mixed up with another would be off by a diameter (3 mm) or by kelvins. Over the whole hot stage
-  // (3000 s, 17 macro-steps more) the differences grow to what the tolerances leave free (the relaxation
-  // stops at an unbalanced force of 1e-2, CVODE at rtol 1e-6): dx 4e-11 m, dT 1e-3 K.
-  EXPECT_LT(dx, 1e-12) << "positions [m]";
-  EXPECT_LT(dr, 1e-14) << "radii [m]";
-  EXPECT_LT(dT, 1e-5) << "temperatures [K]";
+  // The sums run in another order (forces, the heat operator's products, the sparse solver's ordering). On
+  // their own the two runs would agree to round-off, and they do where no relaxation stops at another
+  // substep: measured in the Release build dx 4.9e-14 m, dr 1.6e-15 m, dT 1.1e-7 K. Once a relaxation's
+  // stopping test (an unbalanced force of 1e-2) falls on another substep, they differ by what that
+  // tolerance and CVODE's (rtol 1e-6) leave free: in the sanitizer build, whose pour settles into another
+  // bed, 3.8e-10 m and 7e-4 K at the same point (over the whole 3000 s hot stage, Release: 4e-11 m, 1e-3 K).
+  // The limits sit above both; a grain mixed up with another would be off by a diameter (3 mm) or kelvins.
+  EXPECT_LT(dx, 1e-8) << "positions [m]";
+  EXPECT_LT(dr, 1e-10) << "radii [m]";
+  EXPECT_LT(dT, 1e-2) << "temperatures [K]";
   for (std::size_t w = 0; w < a.thermal->wall_energy.size(); ++w)
-    EXPECT_NEAR(a.thermal->wall_energy[w], b.thermal->wall_energy[w], 1e-8 * std::abs(a.thermal->wall_energy[w])) << "wall " << w;
+    EXPECT_NEAR(a.thermal->wall_energy[w], b.thermal->wall_energy[w], 1e-4 * std::abs(a.thermal->wall_energy[w])) << "wall " << w;
 
   // Both frames.h5 hold the same grain in the same row, with the same contacts.
   const fs::path dir = fs::temp_directory_path() / "tpd_scene_order";
@@ -162,14 +164,15 @@ TEST(SceneOrder, SortedRunEqualsUnsortedRunGrainByGrain) {
   EXPECT_EQ(fa.glued_wall, fb.glued_wall);
   EXPECT_EQ(fa.mass, fb.mass);
   for (std::size_t i = 0; i < fa.position.size(); ++i) {
-    EXPECT_LT(norm(fa.position[i] - fb.position[i]), 1e-12) << "row " << i;
+    EXPECT_LT(norm(fa.position[i] - fb.position[i]), 1e-8) << "row " << i;
     EXPECT_EQ(fa.position[i].x, pa.position[i].x) << "row " << i << " of the unsorted run is its slot";
   }
   EXPECT_EQ(fa.contact_pair, fb.contact_pair);
   ASSERT_EQ(fa.contact_force.size(), fb.contact_force.size());
+  const double f_max = *std::max_element(fa.contact_force.begin(), fa.contact_force.end());  // [N]
   for (std::size_t k = 0; k < fa.contact_force.size(); ++k)
-    // F ~ d^(3/2): the light contacts (overlaps of 1e-8 m) feel dx most, measured 2e-6 of F.
-    EXPECT_NEAR(fa.contact_force[k], fb.contact_force[k], 1e-5 * std::abs(fa.contact_force[k])) << "contact " << k;
+    // F ~ d^(3/2): the light contacts (overlaps of 1e-8 m) feel dx most (Release: 2e-6 of their F).
+    EXPECT_NEAR(fa.contact_force[k], fb.contact_force[k], 1e-3 * f_max) << "contact " << k;
   fs::remove_all(dir);
 }
 
