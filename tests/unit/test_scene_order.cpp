@@ -5,7 +5,8 @@
 // every grain the same dT/dt to round-off; 500 s and 7 macro-steps later both agree grain by grain through
 // the ids (positions, radii, temperatures, wall heat, contact forces) to round-off or, where a relaxation
 // stopped at another substep, to what the tolerances leave free; their frames.h5 rows are the same grains. A shuffled scene's checkpoint restores bit for
-// bit into a scene built afresh from the case, and a checkpoint whose ids do not fit is refused.
+// bit into a scene built afresh from the case, and a checkpoint whose ids do not fit is refused; a restored
+// poured bed with flat walls finds its wall contacts (not those of the starting packing's wall lists).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,6 +26,7 @@
 #include "io/frames_writer.hpp"
 #include "mechanics/contact_graph.hpp"
 #include "mechanics/grain_ids.hpp"
+#include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::coupling {
 namespace {
@@ -213,6 +215,29 @@ TEST(SceneOrder, AShuffledSceneRestoresBitForBit) {
   damaged.integers["particles/id"][0] = damaged.integers["particles/id"][1];
   Scene other = build_scene(c);
   EXPECT_THROW(restore_scene(other, damaged), io::CaseError);
+}
+
+// A checkpoint restored into a scene built from the case: its first contact graph is the restored state's,
+// not one read through the walls' candidate lists of the starting packing. A poured bed with flat walls
+// and conduction (the rough-walled one above has no flat-wall contacts; a scene with conduction makes its
+// contacts, and the walls' lists, when it is built): the grains start high in the column, so the walls'
+// lists of the start name none of the grains that lie on the floor after they fell.
+TEST(SceneOrder, ARestoredSceneFindsItsWallContacts) {
+  const io::Case c = io::load_case(TPD_SOURCE_DIR "/cases/paper2007/settle_3d_glass_poured.toml",
+                                   {"particles.count=100", "particles.insert.region_min=[-0.018,-0.018,0.02]",
+                                    R"(effects=["contact", "friction", "gravity", "conduction"])"});
+  Scene fallen = build_scene(c);
+  while (fallen.mechanics.time < 0.3) mechanics::advance(fallen.mechanics, 1000, mechanics::StepOptions{0.3});
+  const mechanics::ContactGraph& before = mechanics::current_contacts(fallen.mechanics);
+  ASSERT_GT(before.wall_contacts(), 10u);
+  io::CheckpointData saved;
+  capture_scene(fallen, saved);
+  Scene back = build_scene(c);
+  restore_scene(back, saved);
+  const mechanics::ContactGraph& after = mechanics::current_contacts(back.mechanics);
+  EXPECT_EQ(after.wall_contacts(), before.wall_contacts());
+  EXPECT_EQ(after.i, before.i);
+  EXPECT_EQ(after.j, before.j);
 }
 
 }  // namespace
