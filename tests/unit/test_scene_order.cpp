@@ -4,9 +4,10 @@
 // grains shuffled, then sorted at the restart points every 100 DEM steps. At once both heat operators give
 // every grain the same dT/dt to round-off; 500 s and 7 macro-steps later both agree grain by grain through
 // the ids (positions, radii, temperatures, wall heat, contact forces) to round-off or, where a relaxation
-// stopped at another substep, to what the tolerances leave free; their frames.h5 rows are the same grains. A shuffled scene's checkpoint restores bit for
-// bit into a scene built afresh from the case, and a checkpoint whose ids do not fit is refused; a restored
-// poured bed with flat walls finds its wall contacts (not those of the starting packing's wall lists).
+// stopped at another substep, to what the tolerances leave free; their frames.h5 rows are the same grains.
+// A shuffled scene's checkpoint restores bit for bit into a scene built afresh from the case, and a
+// checkpoint whose ids do not fit is refused; a restored poured bed with flat walls finds its wall
+// contacts (not those of the starting packing's wall lists).
 #include <gtest/gtest.h>
 
 #include <algorithm>
