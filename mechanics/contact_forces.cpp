@@ -3,11 +3,10 @@
 // v_rel = v_j - v_i + w_j x (-r_j' n) - w_i x (r_i' n) with r' = r - d/2; torque on i: (r_i' n) x F_t.
 // The model variant (friction, gravity, dimension) is resolved once outside the loops. The dynamic pair
 // forces run in batches of touching pairs (mechanics/contact_batch.hpp) with the per-pair constants of
-// mechanics/pair_constants.hpp; the walls and the at-rest pass use hertz_mindlin. With T threads the
+// mechanics/pair_constants.hpp; the walls (mechanics/wall_forces.hpp) use hertz_mindlin. With T threads the
 // rows of the half list are cut into T blocks of equal pair counts; block t adds its pair forces into its
 // own buffer (block 0 into the particles' arrays) and the buffers are summed in block order, so a run with
-// a given T gives the same bits every time. The at-rest pass (compute_rest_forces) runs the same loops with
-// every velocity zero and the springs read, not written: the true net force of a packing brought to rest.
+// a given T gives the same bits every time. The at-rest pass is mechanics/rest_forces.cpp.
 #include "mechanics/contact_forces.hpp"
 
 #include <algorithm>
@@ -15,86 +14,18 @@
 #include <utility>
 
 #include "mechanics/contact_batch.hpp"
+#include "mechanics/wall_forces.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
 namespace tpd::mechanics {
+
+using detail::body_forces;
+using detail::wall_forces;
+
 namespace {
-
-// What the at-rest pass adds up besides the forces: each grain's elastic normal contact load.
-struct RestTally {
-  double* load;       // [N] per grain
-  double* stiffness;  // [N/m] per grain
-  double* wall_stiffness;  // [N/m] per wall
-  double normal_sum = 0.0;  // [N] over all contacts
-  std::size_t contacts = 0;
-  // fn: elastic normal force [N], kn = dF_n/dd = 3/2 F_n / d [N/m]; j < 0: wall -(j + 1).
-  void add(std::size_t i, std::int64_t j, double fn, double kn) {
-    load[i] += fn;
-    stiffness[i] += kn;
-    if (j >= 0) {
-      load[static_cast<std::size_t>(j)] += fn;
-      stiffness[static_cast<std::size_t>(j)] += kn;
-    } else {
-      wall_stiffness[static_cast<std::size_t>(-(j + 1))] += kn;
-    }
-    normal_sum += fn;
-    ++contacts;
-  }
-};
-
-// The at-rest pair forces of every row of the half list, added into force[] and torque[] (all N entries):
-// every velocity zero (elastic normal force, the springs as they stand, capped), the springs left as they
-// are, and each contact's elastic normal force added into the tally of both grains.
-template <bool Friction>
-void rest_pair_forces(MechanicsSystem& s, Vec3* force, Vec3* torque, RestTally* tally) {
-  Particles& p = s.particles;
-  NeighborList& nl = s.neighbors;
-  const Vec3* x = p.position.data();
-  const double* r = p.radius.data();
-  const double* m = p.mass.data();
-  const std::uint16_t* mat = p.material.data();
-  const std::size_t mobile = p.mobile;  // partners j >= mobile are glued: part of a wall, of infinite mass
-  const std::uint32_t* partner = nl.partner.data();
-  const Vec3* history = Friction ? nl.history.data() : nullptr;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 xi = x[i];
-    const double ri = r[i];
-    const double mi = m[i];
-    const std::uint16_t mat_i = mat[i];
-    Vec3 fi{}, ti{};
-    for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = partner[k];
-      const Vec3 d = x[j] - xi;
-      const double sum = ri + r[j];
-      const double dist2 = dot(d, d);
-      if (dist2 >= sum * sum) continue;
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = (1.0 / dist) * d;
-      const double overlap = sum - dist;
-      const double rj = r[j];
-      const double ri_c = ri - 0.5 * overlap, rj_c = rj - 0.5 * overlap;  // [m] centre to contact point
-      const double mj = m[j];
-      const double r_star = ri * rj / sum;
-      const double m_star = j < mobile ? mi * mj / (mi + mj) : mi;
-      Vec3 spring{};
-      if constexpr (Friction) spring = history[k];
-      const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, mat[j]), overlap, r_star, m_star, nrm, Vec3{}, s.dt,
-                                                     Friction ? &spring : nullptr);
-      tally->add(i, j, c.normal_elastic, 1.5 * c.normal_elastic / overlap);
-      fi += c.on_i;
-      force[j] -= c.on_i;
-      if constexpr (Friction) {
-        ti += cross(ri_c * nrm, c.tangential_on_i);
-        torque[j] += cross(rj_c * nrm, c.tangential_on_i);
-      }
-    }
-    force[i] += fi;
-    torque[i] += ti;
-  }
-}
 
 // Scatters the evaluated lanes: force and torque on both grains, the springs back to their pairs.
 template <bool Friction>
@@ -172,82 +103,6 @@ void pair_forces_batched(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec
   scatter<Friction>(b, force, torque, history);
 }
 
-// Contact of particle i with a wall whose contact normal (particle -> wall) is nrm.
-template <bool Friction, bool AtRest>
-inline Vec3 wall_contact(MechanicsSystem& s, std::size_t i, const PairLaw& law, double overlap, const Vec3& nrm,
-                         const Vec3& wall_velocity, Vec3* history, Vec3* force, Vec3* torque, RestTally* tally,
-                         std::size_t wall) {
-  Particles& p = s.particles;
-  const double r_c = p.radius[i] - 0.5 * overlap;
-  Vec3 v_rel{};
-  if constexpr (!AtRest) {
-    v_rel = wall_velocity - p.velocity[i];
-    if constexpr (Friction) v_rel -= cross(p.angular_velocity[i], r_c * nrm);
-  }
-  Vec3 spring{};
-  if constexpr (Friction && AtRest) spring = *history;
-  const ContactForce c = hertz_mindlin<Friction>(law, overlap, p.radius[i], p.mass[i], nrm, v_rel, s.dt,
-                                                 !Friction ? nullptr : AtRest ? &spring : history);
-  force[i] += c.on_i;
-  if constexpr (Friction) torque[i] += cross(r_c * nrm, c.tangential_on_i);
-  if constexpr (AtRest) tally->add(i, -1 - static_cast<std::int64_t>(wall), c.normal_elastic, 1.5 * c.normal_elastic / overlap);
-  return c.on_i;
-}
-
-// Wall forces on the particles i0 <= i < i1 (of each wall's candidates, those in that range), added into
-// force[] and torque[]; on_wall[w] gets the force of these particles on wall w.
-template <bool Friction, bool AtRest = false>
-void wall_forces(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* on_wall, Vec3* force, Vec3* torque,
-                 RestTally* tally = nullptr) {
-  Particles& p = s.particles;
-  const std::size_t n = p.size();
-  const WallNeighbors& near = s.wall_neighbors;
-  auto candidates = [&](std::size_t w) {
-    const auto begin = near.candidate.begin() + near.offset[w], end = near.candidate.begin() + near.offset[w + 1];
-    return std::pair{std::lower_bound(begin, end, static_cast<std::uint32_t>(i0)),
-                     std::lower_bound(begin, end, static_cast<std::uint32_t>(i1))};
-  };
-  std::size_t w = 0;
-  for (const PlaneWall& wall : s.walls.planes) {
-    Vec3 sum{};
-    const Vec3 wall_velocity = wall.normal_velocity * wall.normal;
-    const Vec3 nrm = -wall.normal;
-    Vec3* hist = Friction ? s.wall_history.data() + w * n : nullptr;
-    const auto [first, last] = candidates(w);
-    for (auto it = first; it != last; ++it) {
-      const std::size_t i = *it;
-      const double h = dot(p.position[i] - wall.point, wall.normal);
-      const double overlap = p.radius[i] - h;
-      if (overlap <= 0.0) {
-        if constexpr (Friction && !AtRest) hist[i] = Vec3{};
-        continue;
-      }
-      const PairLaw& law = s.laws(p.material[i], wall.law_index);
-      sum -= wall_contact<Friction, AtRest>(s, i, law, overlap, nrm, wall_velocity, Friction ? hist + i : nullptr, force,
-                                            torque, tally, w);
-    }
-    on_wall[w++] = sum;
-  }
-  for (const CylinderWall& wall : s.walls.cylinders) {
-    Vec3 sum{};
-    Vec3* hist = Friction ? s.wall_history.data() + w * n : nullptr;
-    const auto [first, last] = candidates(w);
-    for (auto it = first; it != last; ++it) {
-      const std::size_t i = *it;
-      const Vec3 rho{p.position[i].x - wall.axis_x, p.position[i].y - wall.axis_y, 0.0};
-      const double rho_len = norm(rho);
-      const double overlap = rho_len + p.radius[i] - wall.radius;
-      if (overlap <= 0.0 || rho_len == 0.0) {
-        if constexpr (Friction && !AtRest) hist[i] = Vec3{};
-        continue;
-      }
-      const PairLaw& law = s.laws(p.material[i], wall.law_index);
-      sum -= wall_contact<Friction, AtRest>(s, i, law, overlap, (1.0 / rho_len) * rho, Vec3{},
-                                            Friction ? hist + i : nullptr, force, torque, tally, w);
-    }
-    on_wall[w++] = sum;
-  }
-}
 
 // The first row of block t of T: blocks of about equal numbers of listed pairs.
 std::size_t block_begin(const NeighborList& nl, std::size_t n, std::size_t t, std::size_t blocks) {
@@ -373,19 +228,6 @@ void refresh_contact_lists(MechanicsSystem& s) {
   }
 }
 
-namespace {
-// Without effect contact: the body force alone, and no lists at all.
-void body_forces(MechanicsSystem& s, std::vector<Vec3>& force, std::vector<Vec3>& torque) {
-  const Particles& p = s.particles;
-  force.assign(p.size(), Vec3{});
-  torque.assign(p.size(), Vec3{});
-  if (s.model.gravity)
-    for (std::size_t i = 0; i < p.size(); ++i) force[i] = p.mass[i] * s.gravity;
-  if (s.model.dimension == 2)
-    for (Vec3& f : force) f.z = 0.0;
-}
-}  // namespace
-
 void compute_forces(MechanicsSystem& s) {
   if (!s.model.contact) {
     body_forces(s, s.particles.force, s.particles.torque);
@@ -401,56 +243,6 @@ void compute_forces(MechanicsSystem& s) {
   }
   s.forces_valid = true;
   ++s.state_revision;
-}
-
-namespace {
-
-template <bool Friction>
-void rest_forces(MechanicsSystem& s, RestForces& out) {
-  Particles& p = s.particles;
-  const std::size_t n = p.size();
-  out.force.assign(n, Vec3{});
-  out.torque.assign(n, Vec3{});
-  out.contact_load.assign(n, 0.0);
-  out.contact_stiffness.assign(n, 0.0);
-  out.wall_force.assign(s.walls.count(), Vec3{});
-  out.wall_stiffness.assign(s.walls.count(), 0.0);
-  RestTally tally{out.contact_load.data(), out.contact_stiffness.data(), out.wall_stiffness.data()};
-  rest_pair_forces<Friction>(s, out.force.data(), out.torque.data(), &tally);
-  wall_forces<Friction, true>(s, 0, n, out.wall_force.data(), out.force.data(), out.torque.data(), &tally);
-  if (s.model.gravity)
-    for (std::size_t i = 0; i < p.mobile; ++i) out.force[i] += p.mass[i] * s.gravity;
-  for (std::size_t g = 0; g < p.glued(); ++g) out.wall_force[p.glued_wall[g]] += out.force[p.mobile + g];
-  if (s.model.dimension == 2) {
-    for (std::size_t i = 0; i < n; ++i) {
-      out.force[i].z = 0.0;
-      out.torque[i].x = 0.0;
-      out.torque[i].y = 0.0;
-    }
-  }
-  out.normal_force_sum = tally.normal_sum;
-  out.contacts = tally.contacts;
-}
-
-}  // namespace
-
-void compute_rest_forces(MechanicsSystem& s, RestForces& out) {
-  if (!s.model.contact) {
-    body_forces(s, out.force, out.torque);
-    out.contact_load.assign(s.particles.size(), 0.0);
-    out.contact_stiffness.assign(s.particles.size(), 0.0);
-    out.wall_force.assign(s.walls.count(), Vec3{});
-    out.wall_stiffness.assign(s.walls.count(), 0.0);
-    out.normal_force_sum = 0.0;
-    out.contacts = 0;
-    return;
-  }
-  refresh_contact_lists(s);
-  if (s.model.friction) {
-    rest_forces<true>(s, out);
-  } else {
-    rest_forces<false>(s, out);
-  }
 }
 
 }  // namespace tpd::mechanics

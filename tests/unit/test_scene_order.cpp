@@ -99,8 +99,8 @@ std::vector<std::size_t> slot_of_id(const mechanics::Particles& p) {
 
 TEST(SceneOrder, SortedRunEqualsUnsortedRunGrainByGrain) {
   ASSERT_FALSE(midway().scene.reals.empty()) << "the reference run never reached the hot stage's first check";
-  // The hot stage now ends at 1000 s, 500 s after the midway check: 7 macro-steps, about 7800 relaxation
-  // substeps and 2 more restart points.
+  // The hot stage now ends 1000 s after it began, 500 s after the midway check: 7 macro-steps, about 7800
+  // relaxation substeps and one more restart point (the check at t = 1000 s), where the sort comes due.
   const io::Case plain = rough_case(0, 1000.0), sorting = rough_case(100, 1000.0);
   Scene a = from_midway(plain, false);
   Scene b = from_midway(sorting, true);
