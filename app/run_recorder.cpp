@@ -247,7 +247,12 @@ void RunRecorder::sample(const coupling::Scene& sc) {
 
 void RunRecorder::frame(const coupling::Scene& sc) {
   const mechanics::ContactGraph& contacts = mechanics::current_contacts(sc.mechanics);
-  frames_->write(sc.mechanics, contacts, sc.thermal ? sc.thermal->temperature.data() : nullptr);
+  if (sc.thermal) {
+    const io::FrameHeat heat = coupling::frame_heat(sc, contacts, frame_heat_);
+    frames_->write(sc.mechanics, contacts, &heat);
+  } else {
+    frames_->write(sc.mechanics, contacts);
+  }
   if (analysis_) {
     const auto [snap, bed] = measure(sc, contacts);
     study_.add(snap, bed);

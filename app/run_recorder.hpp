@@ -17,6 +17,7 @@
 #include "app/bed_study_output.hpp"
 #include "app/column_table.hpp"
 #include "app/run_command.hpp"
+#include "coupling/frame_heat.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 #include "io/checkpoint_file.hpp"
@@ -117,6 +118,7 @@ class RunRecorder {
   std::optional<io::SeriesWriter> series_;
   std::optional<io::SeriesWriter> cycles_;  // one row per completed thermal cycle (and cycle 0), with [output.packing]
   std::optional<io::FramesWriter> frames_;
+  coupling::FrameHeatBuffers frame_heat_;  // a frame's heat side (runs with conduction)
   nlohmann::json cycle_rows_ = nlohmann::json::array();
   analysis::HeatingStudy study_;  // counts from the start of the first heat stage, or of the run
   // The run's checkpointed state; its study origin and counts are the study's and the writers' own.

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "io/write_error.hpp"
+#include "mechanics/contact_report.hpp"
 #include "mechanics/grain_ids.hpp"
 
 namespace tpd::io {
@@ -17,12 +18,21 @@ namespace tpd::io {
 struct FramesWriter::Impl {
   H5::H5File file;
   H5::DataSet time, position, velocity, radius, offset, pair, normal_force, wall_point, temperature;
+  // The contacts' lines and what they carry (files written before them have none: then `lines` is false
+  // and a resumed run goes on without them).
+  H5::DataSet tangential_force, line_point, line_index, conductance, heat_flow;
+  bool lines = true;
   hsize_t contact_total = 0;
+  hsize_t line_index_rows = 0;  // rows of /contacts/line_index: (2k, 2k+1) for k < rows
   // A frame in id order (mechanics/grain_ids.hpp), buffers kept from frame to frame.
   std::vector<mechanics::Vec3> vectors;
   std::vector<double> scalars;
   std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
   std::vector<double> forces;
+  std::vector<std::uint32_t> order;       // the canonical contact order
+  mechanics::ContactReport report;
+  std::vector<mechanics::Vec3> points;    // [m] line ends, two per contact
+  std::vector<double> tangential, conductance_out, heat_out;  // [N], [W/K], [W] per contact, canonical order
 };
 
 namespace {
@@ -79,14 +89,26 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
   impl_->offset = extendible(contacts, "offset", H5::PredType::NATIVE_UINT64, {64});
   impl_->pair = extendible(contacts, "pair", H5::PredType::NATIVE_INT64, {4096, 2});
   impl_->normal_force = extendible(contacts, "normal_force", H5::PredType::NATIVE_DOUBLE, {4096});
+  impl_->tangential_force = extendible(contacts, "tangential_force", H5::PredType::NATIVE_DOUBLE, {4096});
+  impl_->line_point = extendible(contacts, "line_point", H5::PredType::NATIVE_DOUBLE, {4096, 3});
+  impl_->line_index = extendible(contacts, "line_index", H5::PredType::NATIVE_INT64, {4096, 2});
+  if (with_temperature_) {
+    impl_->conductance = extendible(contacts, "conductance", H5::PredType::NATIVE_DOUBLE, {4096});
+    impl_->heat_flow = extendible(contacts, "heat_flow", H5::PredType::NATIVE_DOUBLE, {4096});
+  }
   const std::uint64_t zero = 0;
   append(impl_->offset, &zero, H5::PredType::NATIVE_UINT64, 1);
+  contact_offsets_.assign(1, 0);
   // Static per-particle data and the wall names, for analysis scripts; grains in id order, as every frame.
   const mechanics::Particles& p = s.particles;
   hsize_t dims[1] = {n_};
   H5::DataSet mass = root.createDataSet("mass", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims));
   mechanics::to_id_order(p, p.mass.data(), n_, impl_->scalars);
   if (n_) mass.write(impl_->scalars.data(), H5::PredType::NATIVE_DOUBLE);
+  std::vector<std::uint64_t> ids(n_);  // row k is grain k; for ParaView, which shows point data only
+  for (std::size_t k = 0; k < n_; ++k) ids[k] = k;
+  H5::DataSet id = root.createDataSet("id", H5::PredType::NATIVE_UINT64, H5::DataSpace(1, dims));
+  if (n_) id.write(ids.data(), H5::PredType::NATIVE_UINT64);
   std::string names;
   for (const std::string& w : s.walls.names()) names += (names.empty() ? "" : ",") + w;
   H5::StrType str(H5::PredType::C_S1, std::max<std::size_t>(1, names.size()));
@@ -154,6 +176,20 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
     impl_->offset = impl_->file.openDataSet("contacts/offset");
     impl_->pair = impl_->file.openDataSet("contacts/pair");
     impl_->normal_force = impl_->file.openDataSet("contacts/normal_force");
+    impl_->lines = impl_->file.nameExists("contacts/line_point") && impl_->file.nameExists("id") &&
+                   (!with_temperature_ || impl_->file.nameExists("contacts/heat_flow"));
+    if (impl_->lines) {
+      impl_->tangential_force = impl_->file.openDataSet("contacts/tangential_force");
+      impl_->line_point = impl_->file.openDataSet("contacts/line_point");
+      impl_->line_index = impl_->file.openDataSet("contacts/line_index");
+      hsize_t dims[2];
+      impl_->line_index.getSpace().getSimpleExtentDims(dims);
+      impl_->line_index_rows = dims[0];
+      if (with_temperature_) {
+        impl_->conductance = impl_->file.openDataSet("contacts/conductance");
+        impl_->heat_flow = impl_->file.openDataSet("contacts/heat_flow");
+      }
+    }
     const hsize_t keep = keep_frames;
     for (H5::DataSet* set : {&impl_->time, &impl_->position, &impl_->velocity, &impl_->radius, &impl_->wall_point})
       shrink(*set, keep);
@@ -164,6 +200,15 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
     impl_->contact_total = offsets.back();
     shrink(impl_->pair, impl_->contact_total);
     shrink(impl_->normal_force, impl_->contact_total);
+    if (impl_->lines) {
+      shrink(impl_->tangential_force, impl_->contact_total);
+      shrink(impl_->line_point, 2 * impl_->contact_total);
+      if (with_temperature_) {
+        shrink(impl_->conductance, impl_->contact_total);
+        shrink(impl_->heat_flow, impl_->contact_total);
+      }
+    }
+    contact_offsets_ = offsets;
     times_.resize(keep);
     if (keep) impl_->time.read(times_.data(), H5::PredType::NATIVE_DOUBLE);
     impl_->file.flush(H5F_SCOPE_GLOBAL);
@@ -180,11 +225,13 @@ FramesWriter::~FramesWriter() {
 }
 
 void FramesWriter::write(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
-                         const double* temperature) {
-  if (with_temperature_ != (temperature != nullptr))
-    throw std::logic_error("FramesWriter: temperature given for a run without conduction, or missing with it");
+                         const FrameHeat* heat) {
+  if (with_temperature_ != (heat != nullptr) ||
+      (heat && (!heat->temperature || !heat->conductance || heat->conductance->size() != contacts.size() ||
+                !heat->wall_temperature || heat->wall_temperature->size() != s.walls.count())))
+    throw std::logic_error("FramesWriter: heat given for a run without conduction, missing with it, or incomplete");
   try {
-    append_frame(s, contacts, temperature);
+    append_frame(s, contacts, heat);
   } catch (const H5::Exception& e) {
     throw WriteError("cannot write a frame to " + (std::filesystem::path(xmf_path_).parent_path() / h5_name_).string() +
                      " (is the disk full?): " + e.getDetailMsg());
@@ -196,7 +243,8 @@ void FramesWriter::write(const mechanics::MechanicsSystem& s, const mechanics::C
 }
 
 void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
-                                const double* temperature) {
+                                const FrameHeat* heat) {
+  const double* temperature = heat ? heat->temperature : nullptr;
   const mechanics::Particles& p = s.particles;
   append(impl_->time, &s.time, H5::PredType::NATIVE_DOUBLE, 1);
   static_assert(sizeof(mechanics::Vec3) == 3 * sizeof(double));
@@ -223,55 +271,142 @@ void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const mecha
   static_assert(sizeof(std::pair<std::int64_t, std::int64_t>) == 2 * sizeof(std::int64_t));
   append(impl_->pair, impl_->pairs.data(), H5::PredType::NATIVE_INT64, contacts.size());
   append(impl_->normal_force, impl_->forces.data(), H5::PredType::NATIVE_DOUBLE, contacts.size());
+  if (impl_->lines) append_lines(s, contacts, heat);
   impl_->contact_total += contacts.size();
   const std::uint64_t end = impl_->contact_total;
   append(impl_->offset, &end, H5::PredType::NATIVE_UINT64, 1);
+  contact_offsets_.push_back(end);
   impl_->file.flush(H5F_SCOPE_GLOBAL);
 }
+
+void FramesWriter::append_lines(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
+                                const FrameHeat* heat) {
+  Impl& m = *impl_;
+  const mechanics::Particles& p = s.particles;
+  const std::size_t count = contacts.size();
+  mechanics::canonical_contact_order(p, contacts, m.order);
+  mechanics::report_contacts(s, contacts, m.report);
+  m.points.resize(2 * count);
+  m.tangential.resize(count);
+  m.conductance_out.resize(heat ? count : 0);
+  m.heat_out.resize(heat ? count : 0);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t c = m.order[k];
+    const bool pair = c < contacts.pairs;
+    // A pair's first grain is its lower id (mechanics/grain_ids.hpp): the line starts there.
+    const bool swapped = pair && p.id[contacts.i[c]] > p.id[static_cast<std::size_t>(contacts.j[c])];
+    m.points[2 * k] = swapped ? m.report.end_j[c] : m.report.end_i[c];
+    m.points[2 * k + 1] = swapped ? m.report.end_i[c] : m.report.end_j[c];
+    m.tangential[k] = m.report.tangential_force[c];
+    if (heat) {
+      const double H = (*heat->conductance)[c];  // [W/K]
+      const double Ti = heat->temperature[contacts.i[c]];
+      const double other = pair ? heat->temperature[static_cast<std::size_t>(contacts.j[c])]
+                                : (*heat->wall_temperature)[mechanics::wall_of_partner(contacts.j[c])];
+      const double into_i = H * (other - Ti);  // [W]
+      m.conductance_out[k] = H;
+      m.heat_out[k] = swapped ? -into_i : into_i;
+    }
+  }
+  if (count > m.line_index_rows) {  // the ramp (2k, 2k+1) every frame's lines index into
+    std::vector<std::int64_t> more;
+    for (hsize_t k = m.line_index_rows; k < count; ++k) more.insert(more.end(), {2 * static_cast<std::int64_t>(k), 2 * static_cast<std::int64_t>(k) + 1});
+    append(m.line_index, more.data(), H5::PredType::NATIVE_INT64, count - m.line_index_rows);
+    m.line_index_rows = count;
+  }
+  append(m.line_point, m.points.data(), H5::PredType::NATIVE_DOUBLE, 2 * count);
+  append(m.tangential_force, m.tangential.data(), H5::PredType::NATIVE_DOUBLE, count);
+  if (heat) {
+    append(m.conductance, m.conductance_out.data(), H5::PredType::NATIVE_DOUBLE, count);
+    append(m.heat_flow, m.heat_out.data(), H5::PredType::NATIVE_DOUBLE, count);
+  }
+}
+
+namespace {
+
+// An XDMF hyperslab of an HDF5 dataset of dimensions `full`: `count` rows from row `first` along axis 0,
+// all of the other axes. A per-frame set (axis 0 the frames, count 1) reads as one frame, without that axis.
+enum class Axis { frames, rows };
+void hyperslab(std::ostream& x, const std::string& file, const std::string& set, const char* number_type,
+               std::vector<std::uint64_t> full, std::uint64_t first, std::uint64_t count, Axis axis) {
+  const std::size_t rank = full.size();
+  std::vector<std::uint64_t> start(rank, 0), stride(rank, 1), size = full;
+  start[0] = first;
+  size[0] = count;
+  auto row = [&](const std::vector<std::uint64_t>& v, std::size_t from) {
+    std::ostringstream o;
+    for (std::size_t a = from; a < v.size(); ++a) o << (a > from ? " " : "") << v[a];
+    return o.str();
+  };
+  const std::string dims = axis == Axis::frames ? row(size, 1) : row(size, 0);
+  x << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims << "\">\n"
+    << "<DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << row(start, 0) << ' ' << row(stride, 0) << ' '
+    << row(size, 0) << "</DataItem>\n"
+    << "<DataItem Dimensions=\"" << row(full, 0) << "\" NumberType=\"" << number_type
+    << "\" Precision=\"8\" Format=\"HDF\">" << file << ":/" << set << "</DataItem>\n</DataItem>\n";
+}
+
+}  // namespace
 
 void FramesWriter::write_xmf() const {
   const std::string tmp = xmf_path_ + ".tmp";
   {
     std::ofstream x(tmp);
     x.precision(17);
-    const std::size_t f = times_.size();
+    const std::uint64_t f = times_.size(), n = n_, m = impl_->contact_total;
+    // Two temporal collections: the grains as points, and the contacts as lines (a frame without contacts
+    // has an empty grid, so that a reader never shows an earlier frame's lines). Each is one block of
+    // the same name in ParaView, whatever the frame.
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-      << "<Grid Name=\"frames\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    auto slab = [&](std::size_t k, const char* set, std::size_t width) {
-      // Selection rows of the hyperslab: start, stride, count (one frame, all particles, all components).
-      std::ostringstream dims, full, selection;
-      dims << n_;
-      full << f << ' ' << n_;
-      selection << k << " 0" << (width ? " 0" : "") << " 1 1" << (width ? " 1" : "") << " 1 " << n_;
-      if (width) {
-        dims << ' ' << width;
-        full << ' ' << width;
-        selection << ' ' << width;
-      }
-      const int rank = width ? 3 : 2;
-      x << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims.str() << "\">\n"
-        << "<DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << selection.str() << "</DataItem>\n"
-        << "<DataItem Dimensions=\"" << full.str() << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-        << h5_name_ << ":/" << set << "</DataItem>\n</DataItem>\n";
+      << "<Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    auto attribute = [&](const char* name, const char* type, const char* center, const std::string& set,
+                         const std::vector<std::uint64_t>& full, std::uint64_t first, std::uint64_t count) {
+      x << "<Attribute Name=\"" << name << "\" AttributeType=\"" << type << "\" Center=\"" << center << "\">\n";
+      hyperslab(x, h5_name_, set, "Float", full, first, count, *center == 'N' ? Axis::frames : Axis::rows);
+      x << "</Attribute>\n";
     };
-    for (std::size_t k = 0; k < f; ++k) {
-      x << "<Grid Name=\"frame" << k << "\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n"
+    for (std::uint64_t k = 0; k < f; ++k) {
+      x << "<Grid Name=\"grains\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n"
         << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_ << "\" NodesPerElement=\"1\"/>\n"
         << "<Geometry GeometryType=\"XYZ\">\n";
-      slab(k, "position", 3);
-      x << "</Geometry>\n<Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-      slab(k, "radius", 0);
-      x << "</Attribute>\n<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n";
-      slab(k, "velocity", 3);
-      x << "</Attribute>\n";
-      if (with_temperature_) {
-        x << "<Attribute Name=\"temperature\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-        slab(k, "temperature", 0);
-        x << "</Attribute>\n";
+      hyperslab(x, h5_name_, "position", "Float", {f, n, 3}, k, 1, Axis::frames);
+      x << "</Geometry>\n";
+      attribute("radius", "Scalar", "Node", "radius", {f, n}, k, 1);
+      attribute("velocity", "Vector", "Node", "velocity", {f, n, 3}, k, 1);
+      if (with_temperature_) attribute("temperature", "Scalar", "Node", "temperature", {f, n}, k, 1);
+      if (impl_->lines) {
+        x << "<Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">\n<DataItem Dimensions=\"" << n_
+          << "\" NumberType=\"UInt\" Precision=\"8\" Format=\"HDF\">" << h5_name_ << ":/id</DataItem>\n</Attribute>\n";
       }
       x << "</Grid>\n";
     }
-    x << "</Grid>\n</Domain>\n</Xdmf>\n";
+    x << "</Grid>\n";
+    if (impl_->lines) {
+      x << "<Grid Name=\"contacts\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+      for (std::uint64_t k = 0; k < f; ++k) {
+        const std::uint64_t c0 = contact_offsets_[k], lines = contact_offsets_[k + 1] - c0;
+        x << "<Grid Name=\"contacts\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n";
+        if (lines == 0) {  // no lines; one point at the origin, since readers refuse a geometry of none
+          x << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"0\" NodesPerElement=\"2\"/>\n"
+            << "<Geometry GeometryType=\"XYZ\">\n<DataItem Dimensions=\"1 3\" Format=\"XML\">0 0 0</DataItem>\n</Geometry>\n</Grid>\n";
+          continue;
+        }
+        x << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"" << lines << "\" NodesPerElement=\"2\">\n";
+        hyperslab(x, h5_name_, "contacts/line_index", "Int", {impl_->line_index_rows, 2}, 0, lines, Axis::rows);
+        x << "</Topology>\n<Geometry GeometryType=\"XYZ\">\n";
+        hyperslab(x, h5_name_, "contacts/line_point", "Float", {2 * m, 3}, 2 * c0, 2 * lines, Axis::rows);
+        x << "</Geometry>\n";
+        attribute("normal_force", "Scalar", "Cell", "contacts/normal_force", {m}, c0, lines);
+        attribute("tangential_force", "Scalar", "Cell", "contacts/tangential_force", {m}, c0, lines);
+        if (with_temperature_) {
+          attribute("conductance", "Scalar", "Cell", "contacts/conductance", {m}, c0, lines);
+          attribute("heat_flow", "Scalar", "Cell", "contacts/heat_flow", {m}, c0, lines);
+        }
+        x << "</Grid>\n";
+      }
+      x << "</Grid>\n";
+    }
+    x << "</Domain>\n</Xdmf>\n";
     x.flush();
     if (!x) {
       x.close();

@@ -1,14 +1,17 @@
 // frames.h5: per frame the time, positions, velocities and radii of all N particles and the contact
-// list (pairs and elastic normal forces), in chunked, extendible datasets flushed each frame; and
-// frames.xmf beside it (XDMF 3, rewritten each frame) that ParaView opens as points with a radius.
-// Layout: /time (F), /position (F,N,3) [m], /velocity (F,N,3) [m/s], /radius (F,N) [m],
-// /wall_point (F,P,3) [m] and /wall_normal (P,3) (plane walls), /temperature (F,N) [K] (only with conduction),
-// /glued_wall (G) (rough walls: the last G grains are glued to these walls), /mass (N) [kg], attribute
-// gravity (3) [m/s^2],
-// /contacts/offset (F+1), /contacts/pair (M,2) (j < 0: wall -(1+w)), /contacts/normal_force (M) [N].
+// list, in chunked, extendible datasets flushed each frame; and frames.xmf beside it (XDMF 3, rewritten
+// each frame) that ParaView opens: per frame the grains as points and the contacts as lines.
+// Layout (docs/output.md has every dataset with its unit and shape): /time (F), /position (F,N,3) [m],
+// /velocity (F,N,3) [m/s], /radius (F,N) [m], /id (N), /wall_point (F,P,3) [m] and /wall_normal (P,3)
+// (plane walls), /temperature (F,N) [K] (only with conduction), /glued_wall (G) (rough walls: the last G
+// grains are glued to these walls), /mass (N) [kg], attributes gravity (3) [m/s^2] and dimension;
+// /contacts/offset (F+1), /contacts/pair (M,2) (j < 0: wall -(1+w)), /contacts/normal_force (M) [N],
+// /contacts/tangential_force (M) [N], /contacts/line_point (2M,3) [m], /contacts/line_index (L,2), and with
+// conduction /contacts/conductance (M) [W/K] and /contacts/heat_flow (M) [W] (into the pair's first grain).
 // Grains are rows in the order of their ids (the order the run made them), whatever order the run keeps
 // them in (mechanics/grain_ids.hpp): a grain has the same row in every frame, and contacts name grains by id.
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +20,13 @@
 #include "mechanics/contact_graph.hpp"
 
 namespace tpd::io {
+
+// The heat side of a frame (runs with conduction), per slot and per contact of the graph written.
+struct FrameHeat {
+  const double* temperature = nullptr;                   // [K] per grain
+  const std::vector<double>* conductance = nullptr;      // [W/K] per contact (thermal::contact_conductances)
+  const std::vector<double>* wall_temperature = nullptr; // [K] per wall at the frame's time
+};
 
 class FramesWriter {
  public:
@@ -30,9 +40,9 @@ class FramesWriter {
   FramesWriter(const FramesWriter&) = delete;
   FramesWriter& operator=(const FramesWriter&) = delete;
 
-  // temperature: [K] per particle, required exactly when the writer was made with_temperature.
+  // heat: required exactly when the writer was made with_temperature. contacts: the graph of s's state.
   void write(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
-             const double* temperature = nullptr);
+             const FrameHeat* heat = nullptr);
   std::size_t frames() const { return times_.size(); }
 
  private:
@@ -42,9 +52,11 @@ class FramesWriter {
   std::size_t n_;
   bool with_temperature_;
   std::vector<double> times_;
+  std::vector<std::uint64_t> contact_offsets_;  // /contacts/offset: frame k's contacts are rows [k], [k+1])
   void write_xmf() const;
   void append_frame(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
-                    const double* temperature);
+                    const FrameHeat* heat);
+  void append_lines(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts, const FrameHeat* heat);
 };
 
 }  // namespace tpd::io

@@ -33,7 +33,7 @@ void wall_contact(const MechanicsSystem& s, std::size_t w, std::size_t i, Contac
 }  // namespace
 
 std::size_t ContactGraph::bytes() const {
-  return i.capacity() * sizeof(std::uint32_t) + j.capacity() * sizeof(std::int32_t) +
+  return (i.capacity() + glued_grain.capacity()) * sizeof(std::uint32_t) + j.capacity() * sizeof(std::int32_t) +
          (overlap.capacity() + r_star.capacity() + normal_force.capacity()) * sizeof(double);
 }
 
@@ -45,10 +45,12 @@ void build_contact_graph(const MechanicsSystem& s, ContactGraph& g) {
   g.overlap.clear();
   g.r_star.clear();
   g.normal_force.clear();
+  g.glued_grain.clear();
   g.particles = p.size();
   g.mobile = p.mobile;
   g.walls = s.walls.count();
   g.pairs = 0;
+  g.glued_from = 0;
   if (!s.model.contact) return;  // nothing touches anything
   const bool listed = nl.offset.size() == p.size() + 1;
   if (listed) {
@@ -78,6 +80,7 @@ void build_contact_graph(const MechanicsSystem& s, ContactGraph& g) {
       for (std::size_t i = 0; i < p.mobile; ++i) wall_contact(s, w, i, g);  // glued grains are the walls'
     }
   }
+  g.glued_from = g.size();
   if (!listed || p.glued() == 0) return;
   for (std::size_t i = 0; i < p.mobile; ++i) {
     for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
@@ -89,6 +92,7 @@ void build_contact_graph(const MechanicsSystem& s, ContactGraph& g) {
       const double r_star = p.radius[i] * p.radius[j] / sum;
       push(g, static_cast<std::uint32_t>(i), wall_partner(p.glued_wall[j - p.mobile]), overlap, r_star,
            hertz_force(s.laws(p.material[i], p.material[j]), r_star, overlap));
+      g.glued_grain.push_back(j);
     }
   }
 }

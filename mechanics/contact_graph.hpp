@@ -28,6 +28,10 @@ struct ContactGraph {
   std::vector<double> r_star;        // [m] R* = r_i r_j / (r_i + r_j); r_i for a flat wall, the pair's for a glued grain
   std::vector<double> normal_force;  // [N] elastic Hertz normal force
   std::size_t pairs = 0;             // contacts 0..pairs-1 are grain pairs
+  // Contacts glued_from..size()-1 are those with glued grains, listed as their walls'; glued_grain[k -
+  // glued_from] is the glued grain's slot (what the frames need to draw the contact's line).
+  std::size_t glued_from = 0;
+  std::vector<std::uint32_t> glued_grain;
   std::size_t particles = 0;         // grains of the state it was built from, glued ones included
   std::size_t mobile = 0;            // of them, the moving ones
   std::size_t walls = 0;             // walls of that state

@@ -25,8 +25,12 @@ void to_id_order(const Particles& p, const T* v, std::size_t n, std::vector<T>& 
   for (std::size_t k = 0; k < n; ++k) out[p.id[k]] = v[k];
 }
 
+// The canonical order of g's contacts: contact order[k] of g is the k-th (ties, which only a grain
+// touching two glued grains of one wall with the same force could make, keep g's order).
+void canonical_contact_order(const Particles& p, const ContactGraph& g, std::vector<std::uint32_t>& order);
+
 // The contacts of g with grains named by id, in the canonical order above; wall partners keep
-// contact_graph.hpp's encoding (j < 0: wall -(1 + j)).
+// contact_graph.hpp's encoding (j < 0: wall -(1 + j)). In a pair the first grain has the lower id.
 void contacts_by_id(const Particles& p, const ContactGraph& g, std::vector<std::pair<std::int64_t, std::int64_t>>& pair,
                     std::vector<double>& force);
 

@@ -37,6 +37,19 @@ ConductanceNetwork build_network(const mechanics::ContactGraph& g, const std::ve
   return net;
 }
 
+void contact_conductances(const mechanics::ContactGraph& g, const ConductanceNetwork& net, std::vector<double>& H) {
+  H.assign(g.size(), 0.0);
+  std::size_t e = 0, l = 0;
+  for (std::size_t c = 0; c < g.size(); ++c) {
+    if (!mechanics::is_wall_partner(g.j[c])) {
+      H[c] = net.edges[e++].conductance;  // build_network makes an edge of every grain pair, in order
+    } else if (l < net.wall_links.size() && net.wall_links[l].i == g.i[c] &&
+               net.wall_links[l].wall == mechanics::wall_of_partner(g.j[c])) {
+      H[c] = net.wall_links[l++].conductance;  // and a link of every contact with an isothermal wall
+    }
+  }
+}
+
 void wall_heat(const ConductanceNetwork& net, const double* T, const std::vector<double>& wall_temperature, double* Q) {
   for (std::size_t w = 0; w < net.walls; ++w) Q[w] = 0.0;
   for (const WallLink& l : net.wall_links) Q[l.wall] += l.conductance * (wall_temperature[l.wall] - T[l.i]);

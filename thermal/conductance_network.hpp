@@ -42,6 +42,10 @@ void build_network(const mechanics::ContactGraph& g, const std::vector<std::uint
 ConductanceNetwork build_network(const mechanics::ContactGraph& g, const std::vector<std::uint16_t>& material,
                                  const std::vector<double>& conductivity, const std::vector<WallConduction>& walls);
 
+// The conductance of each contact of g [W/K], from net built from g: its edge or wall link, or 0 for a
+// contact with an insulated wall (which has no link).
+void contact_conductances(const mechanics::ContactGraph& g, const ConductanceNetwork& net, std::vector<double>& H);
+
 // Q_w = sum over wall w's links H_iw (T_w - T_i) [W], positive into the bed; Q has one entry per wall.
 void wall_heat(const ConductanceNetwork& net, const double* T, const std::vector<double>& wall_temperature, double* Q);
 

@@ -71,9 +71,13 @@ TEST(RunOutput, WritesSummarySeriesAndFrames) {
   f.openDataSet("contacts/offset").read(off.data(), H5::PredType::NATIVE_UINT64);
   EXPECT_GT(off.back(), off[1]);  // the settled frames have contacts
   const auto xmf = lines(out / "frames.xmf");
-  std::size_t grids = 0;
-  for (const auto& l : xmf) grids += l.find("GridType=\"Uniform\"") != std::string::npos;
-  EXPECT_EQ(grids, dims[0]);
+  std::size_t grains = 0, contacts = 0;  // per frame one grid of grains and one of contact lines
+  for (const auto& l : xmf) {
+    grains += l.find("<Grid Name=\"grains\" GridType=\"Uniform\"") != std::string::npos;
+    contacts += l.find("<Grid Name=\"contacts\" GridType=\"Uniform\"") != std::string::npos;
+  }
+  EXPECT_EQ(grains, dims[0]);
+  EXPECT_EQ(contacts, dims[0]);
   fs::remove_all(out);
 }
 

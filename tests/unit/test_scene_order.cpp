@@ -7,16 +7,21 @@
 // stopped at another substep, to what the tolerances leave free; their frames.h5 rows are the same grains.
 // A shuffled scene's checkpoint restores bit for bit into a scene built afresh from the case, and a
 // checkpoint whose ids do not fit is refused; a restored poured bed with flat walls finds its wall
-// contacts (not those of the starting packing's wall lists).
+// contacts (not those of the starting packing's wall lists). The frames' contact lines carry each
+// contact's forces and heat flow (they balance every grain's C dT/dt) and are the same lines when the
+// grains are shuffled.
 #include <gtest/gtest.h>
+#include <H5Cpp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <random>
+#include <type_traits>
 
 #include "coupling/checkpoint.hpp"
+#include "coupling/frame_heat.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/scene_order.hpp"
 #include "coupling/stages.hpp"
@@ -160,7 +165,10 @@ TEST(SceneOrder, SortedRunEqualsUnsortedRunGrainByGrain) {
   fs::create_directories(dir);
   for (const auto& [scene, name] : {std::pair<const Scene*, std::string>{&a, "a"}, {&b, "b"}}) {
     io::FramesWriter w((dir / (name + ".h5")).string(), (dir / (name + ".xmf")).string(), scene->mechanics, true);
-    w.write(scene->mechanics, mechanics::current_contacts(scene->mechanics), scene->thermal->temperature.data());
+    const mechanics::ContactGraph& g = mechanics::current_contacts(scene->mechanics);
+    coupling::FrameHeatBuffers buffers;
+    const io::FrameHeat heat = coupling::frame_heat(*scene, g, buffers);
+    w.write(scene->mechanics, g, &heat);
   }
   const io::Frame fa = io::read_frame((dir / "a.h5").string(), 0), fb = io::read_frame((dir / "b.h5").string(), 0);
   ASSERT_EQ(fa.position.size(), fb.position.size());
@@ -218,11 +226,132 @@ TEST(SceneOrder, AShuffledSceneRestoresBitForBit) {
   EXPECT_THROW(restore_scene(other, damaged), io::CaseError);
 }
 
+// Reads a whole dataset of doubles (or int64s) from an HDF5 file.
+template <class T>
+std::vector<T> read_set(const fs::path& file, const std::string& name) {
+  H5::H5File f(file.string(), H5F_ACC_RDONLY);
+  H5::DataSet set = f.openDataSet(name);
+  const hssize_t count = set.getSpace().getSimpleExtentNpoints();
+  std::vector<T> out(static_cast<std::size_t>(count));
+  if (count) set.read(out.data(), std::is_same_v<T, double> ? H5::PredType::NATIVE_DOUBLE : H5::PredType::NATIVE_INT64);
+  return out;
+}
+
+// One frame of scene sc written to dir/name.h5 (and .xmf).
+fs::path write_frame(Scene& sc, const fs::path& dir, const std::string& name) {
+  io::FramesWriter w((dir / (name + ".h5")).string(), (dir / (name + ".xmf")).string(), sc.mechanics, true);
+  const mechanics::ContactGraph& g = mechanics::current_contacts(sc.mechanics);
+  coupling::FrameHeatBuffers buffers;
+  const io::FrameHeat heat = coupling::frame_heat(sc, g, buffers);
+  w.write(sc.mechanics, g, &heat);
+  return dir / (name + ".h5");
+}
+
+struct LineCounts {
+  std::size_t contacts = 0, on_walls = 0, on_glued = 0, sheared = 0;
+};
+
+// The contact lines of the frame `file` written from sc (grains in id order): every line joins the centres
+// of the pair it names, or ends on the wall's surface, or at the glued grain, it touches; the tangential
+// forces keep to the Coulomb cone; the heat flows into each moving grain add up to its C dT/dt of the heat
+// operator (conservation at every node).
+LineCounts check_lines(Scene& sc, const fs::path& file) {
+  const mechanics::MechanicsSystem& m = sc.mechanics;
+  const mechanics::Particles& p = m.particles;
+  EXPECT_TRUE(mechanics::ids_in_order(p));
+  const auto pair = read_set<std::int64_t>(file, "contacts/pair");
+  const auto fn = read_set<double>(file, "contacts/normal_force");
+  const auto ft = read_set<double>(file, "contacts/tangential_force");
+  const auto H = read_set<double>(file, "contacts/conductance");
+  const auto Q = read_set<double>(file, "contacts/heat_flow");
+  const auto ends = read_set<double>(file, "contacts/line_point");
+  LineCounts n;
+  n.contacts = fn.size();
+  EXPECT_EQ(pair.size(), 2 * n.contacts);
+  EXPECT_EQ(ends.size(), 6 * n.contacts);
+  EXPECT_EQ(H.size(), n.contacts);
+  EXPECT_EQ(Q.size(), n.contacts);
+  if (pair.size() != 2 * n.contacts || ends.size() != 6 * n.contacts || Q.size() != n.contacts) return n;
+  auto end = [&](std::size_t k, int e) { return mechanics::Vec3{ends[6 * k + 3 * e], ends[6 * k + 3 * e + 1], ends[6 * k + 3 * e + 2]}; };
+  double mu = 0.0;  // the largest Coulomb coefficient of the run's laws
+  for (std::size_t x = 0; x < m.laws.count(); ++x)
+    for (std::size_t y = 0; y < m.laws.count(); ++y) mu = std::max(mu, m.laws(x, y).friction);
+  Eigen::VectorXd into(static_cast<Eigen::Index>(p.size()));  // [W] the heat flows summed per grain
+  into.setZero();
+  for (std::size_t k = 0; k < n.contacts; ++k) {
+    const auto i = static_cast<std::size_t>(pair[2 * k]);
+    const std::int64_t j = pair[2 * k + 1];
+    EXPECT_EQ(norm(end(k, 0) - p.position[i]), 0.0) << "contact " << k << " starts at grain " << i;
+    if (j >= 0) {
+      EXPECT_EQ(norm(end(k, 1) - p.position[static_cast<std::size_t>(j)]), 0.0) << "contact " << k;
+      into[static_cast<Eigen::Index>(j)] -= Q[k];
+    } else {
+      const std::size_t w = mechanics::wall_of_partner(static_cast<std::int32_t>(j));
+      bool glued = false;
+      for (std::size_t g = p.mobile; g < p.size(); ++g) glued = glued || norm(end(k, 1) - p.position[g]) == 0.0;
+      if (glued) {
+        ++n.on_glued;
+      } else {  // on the wall's surface [m]
+        EXPECT_LT(std::abs(m.walls.overlap(w, end(k, 1), 0.0)), 1e-12) << "contact " << k << " with wall " << w;
+        ++n.on_walls;
+      }
+    }
+    into[static_cast<Eigen::Index>(i)] += Q[k];
+    EXPECT_GE(ft[k], 0.0);
+    EXPECT_LE(ft[k], mu * fn[k] * (1.0 + 1e-12)) << "contact " << k << ": |F_t| at rest is on or inside the Coulomb cone";
+    n.sheared += ft[k] > 1e-3 * fn[k];
+    EXPECT_GE(H[k], 0.0);
+  }
+  thermal::ThermalState& th = *sc.thermal;
+  th.follow(m, m.time);
+  Eigen::VectorXd dTdt(th.temperature.size());
+  th.op.rhs(th.temperature.data(), dTdt.data());
+  const Eigen::VectorXd power = th.capacity.cwiseProduct(dTdt);  // [W]
+  // The limit: 1e-9 of the largest flow, and the round-off of L T (H T eps) for a bed at one temperature.
+  const double H_max = H.empty() ? 0.0 : *std::max_element(H.begin(), H.end());  // [W/K]
+  const double limit = 1e-9 * power.head(static_cast<Eigen::Index>(p.mobile)).cwiseAbs().maxCoeff() +
+                       1e-13 * H_max * th.temperature.cwiseAbs().maxCoeff();  // [W]
+  for (std::size_t i = 0; i < p.mobile; ++i)
+    EXPECT_NEAR(into[static_cast<Eigen::Index>(i)], power[static_cast<Eigen::Index>(i)], limit) << "grain " << i;
+  return n;
+}
+
+// frames.h5's contact lines (io/frames_writer.hpp) in the middle of the hot stage of the rough-walled bed
+// (check_lines), written from a scene in id order and from the same scene shuffled, which holds the same
+// lines with the same values.
+TEST(SceneOrder, FramesDrawEachContactWithTheForceAndHeatItCarries) {
+  const io::Case c = rough_case(0);
+  Scene a = from_midway(c, false), b = from_midway(c, true);
+  const fs::path dir = fs::temp_directory_path() / "tpd_frame_contacts";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path fa = write_frame(a, dir, "a"), fb = write_frame(b, dir, "b");
+  {  // the bed is not at one temperature: heat flows
+    const auto Q = read_set<double>(fa, "contacts/heat_flow");
+    EXPECT_GT(*std::max_element(Q.begin(), Q.end()), 1e-6);
+  }
+  const LineCounts n = check_lines(a, fa);
+  EXPECT_GT(n.contacts, 50u);
+  EXPECT_GT(n.on_glued, 10u);
+  EXPECT_GT(n.sheared, n.contacts / 4) << "the settled bed's springs carry tangential force";
+  // The shuffled scene's file: the same lines and values, row by row (the sums in another order).
+  for (const char* set : {"contacts/line_point", "contacts/tangential_force", "contacts/conductance", "contacts/heat_flow"}) {
+    const auto x = read_set<double>(fa, set), y = read_set<double>(fb, set);
+    ASSERT_EQ(x.size(), y.size()) << set;
+    double big = 0.0;
+    for (double v : x) big = std::max(big, std::abs(v));
+    for (std::size_t k = 0; k < x.size(); ++k) EXPECT_NEAR(x[k], y[k], 1e-9 * big) << set << " row " << k;
+  }
+  EXPECT_EQ(read_set<std::int64_t>(fb, "contacts/pair"), read_set<std::int64_t>(fa, "contacts/pair"));
+  fs::remove_all(dir);
+}
+
 // A checkpoint restored into a scene built from the case: its first contact graph is the restored state's,
 // not one read through the walls' candidate lists of the starting packing. A poured bed with flat walls
 // and conduction (the rough-walled one above has no flat-wall contacts; a scene with conduction makes its
 // contacts, and the walls' lists, when it is built): the grains start high in the column, so the walls'
-// lists of the start name none of the grains that lie on the floor after they fell.
+// lists of the start name none of the grains that lie on the floor after they fell. Its frame's contact
+// lines end on the flat walls.
 TEST(SceneOrder, ARestoredSceneFindsItsWallContacts) {
   const io::Case c = io::load_case(TPD_SOURCE_DIR "/cases/paper2007/settle_3d_glass_poured.toml",
                                    {"particles.count=100", "particles.insert.region_min=[-0.018,-0.018,0.02]",
@@ -239,6 +368,14 @@ TEST(SceneOrder, ARestoredSceneFindsItsWallContacts) {
   EXPECT_EQ(after.wall_contacts(), before.wall_contacts());
   EXPECT_EQ(after.i, before.i);
   EXPECT_EQ(after.j, before.j);
+  // Its frame draws the flat walls' contacts as lines that end on the walls (check_lines).
+  const fs::path dir = fs::temp_directory_path() / "tpd_frame_walls";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const LineCounts n = check_lines(back, write_frame(back, dir, "poured"));
+  EXPECT_EQ(n.on_walls, before.wall_contacts());
+  EXPECT_GT(n.sheared, 0u);
+  fs::remove_all(dir);
 }
 
 }  // namespace
