@@ -1,1 +1,7 @@
 add_subdirectory(unit)
+
+# scripts/paraview_snapshot.sh on a small run, when Debian's ParaView (pvbatch) is installed; skipped
+# (exit 77) otherwise.
+add_test(NAME paraview_snapshot
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/test_paraview_snapshot.sh $<TARGET_FILE:tpd> ${PROJECT_SOURCE_DIR})
+set_tests_properties(paraview_snapshot PROPERTIES SKIP_RETURN_CODE 77 LABELS "paraview")
