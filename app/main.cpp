@@ -11,6 +11,7 @@
 #include "app/fit_command.hpp"
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
+#include "app/version.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/thermal_bench.hpp"
 #include "io/case_error.hpp"
@@ -154,6 +155,7 @@ int dispatch(Commands& c) {
 int main(int argc, char** argv) {
   CLI::App app{"tpd: thermal particle dynamics (Vargas & McCarthy 2007), a DEM of heated, expanding grains"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", tpd::app::version_text(), "print tpd's version, commit, build type and libraries");
   Commands c;
   add_run_commands(app, c);
   add_analysis_commands(app, c);
