@@ -48,3 +48,30 @@ add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
+
+# cmake --install BUILD [--prefix P]: the tpd command, the cases, the scripts it and the users call, and the
+# docs. `tpd study` finds its plotting script beside the binary (P/share/tpd/scripts), or in this source tree.
+include(GNUInstallDirs)
+install(TARGETS tpd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tpd/cases)
+install(FILES scripts/plot_study.py scripts/plot_common.py scripts/plot_2d_study.py scripts/plot_3d_study.py
+              scripts/paraview_snapshot.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/tpd/scripts)
+install(PROGRAMS scripts/paraview_snapshot.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/tpd/scripts)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# cpack -G DEB (in BUILD): a Debian package that installs under /usr, its library dependencies found by
+# dpkg-shlibdeps from the binary.
+set(CPACK_PACKAGE_NAME tpd)
+set(CPACK_PACKAGE_VENDOR "tpd")
+set(CPACK_PACKAGE_CONTACT "tpd maintainers <tpd@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "thermal particle dynamics: DEM of heated, expanding grains with implicit heat conduction")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib, python3-h5py, python3-numpy")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "paraview, python3-paraview, xvfb")
+include(CPack)

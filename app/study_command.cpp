@@ -226,9 +226,21 @@ int run_one(const StudyOptions& options, const StudyPlan& plan, Row& r, std::siz
   return 0;
 }
 
+// scripts/plot_study.py: beside an installed binary (PREFIX/bin/tpd -> PREFIX/share/tpd/scripts), else in the
+// source tree the binary was built from.
+std::string plot_script() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = self.parent_path().parent_path() / "share" / "tpd" / "scripts" / "plot_study.py";
+    if (fs::exists(installed, ec)) return installed.string();
+  }
+  return std::string(TPD_SCRIPTS_DIR) + "/plot_study.py";
+}
+
 // study.png by scripts/plot_study.py; a missing matplotlib leaves the tables and says how to draw it.
 void draw_plot(const fs::path& out) {
-  const std::string script = std::string(TPD_SCRIPTS_DIR) + "/plot_study.py";
+  const std::string script = plot_script();
   // Debian's python3 (python3-matplotlib, scripts/setup.sh) before whatever python3 the PATH finds first.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string command =

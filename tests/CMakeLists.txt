@@ -5,3 +5,7 @@ add_subdirectory(unit)
 add_test(NAME paraview_snapshot
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/test_paraview_snapshot.sh $<TARGET_FILE:tpd> ${PROJECT_SOURCE_DIR})
 set_tests_properties(paraview_snapshot PROPERTIES SKIP_RETURN_CODE 77 LABELS "paraview")
+
+# cmake --install into a temporary prefix; the installed tpd runs an installed case outside the source tree.
+add_test(NAME install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/test_install.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install PROPERTIES LABELS "install")
