@@ -77,7 +77,9 @@ ColumnTable<SeriesSample> series_table(const coupling::Scene& scene, bool analys
     }
     t.add("energy_balance_residual", "J", [](const SeriesSample& x) { return x.thermal->energy_residual; });
   }
-  if (analysis) t.append(bed_columns(!scene.thermal), [](const SeriesSample& x) { return x.bed; });
+  // The bed study's columns without its <T>: with conduction the heat side's columns above have it, and
+  // without conduction there is none (the column would read nan in every row).
+  if (analysis) t.append(bed_columns(false), [](const SeriesSample& x) { return x.bed; });
   if (packing) {
     t.add("bed_height", "m", [](const SeriesSample& x) { return x.packing->bed_height; });
     t.add("phi_bed", "-", [](const SeriesSample& x) { return x.packing->phi_bed; });

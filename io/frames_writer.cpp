@@ -3,6 +3,7 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -237,9 +238,11 @@ void FramesWriter::write(const mechanics::MechanicsSystem& s, const mechanics::C
                      " (is the disk full?): " + e.getDetailMsg());
   }
   times_.push_back(s.time);
-  // The index lists every frame, so rewriting it costs O(frames): every frame while there are few,
-  // every tenth beyond a hundred, and once more when the writer closes.
-  if (times_.size() <= 100 || times_.size() % 10 == 0) write_xmf();
+  // The index lists every frame (about 4 kB each), so rewriting it costs O(frames): every frame while
+  // there are few, then every F/20-th (at least every tenth), so that the rewrites of a long run add up to
+  // O(F) and not O(F^2), and once more when the writer closes. A killed run's index may miss the last 5 %.
+  const std::size_t f = times_.size();
+  if (f <= 100 || f % std::max<std::size_t>(10, f / 20) == 0) write_xmf();
 }
 
 void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const mechanics::ContactGraph& contacts,
