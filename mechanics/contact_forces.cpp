@@ -3,7 +3,9 @@
 // v_rel = v_j - v_i + w_j x (-r_j' n) - w_i x (r_i' n) with r' = r - d/2; torque on i: (r_i' n) x F_t.
 // The model variant (friction, gravity, dimension) is resolved once outside the loops. The dynamic pair
 // forces run in batches of touching pairs (mechanics/contact_batch.hpp) with the per-pair constants of
-// mechanics/pair_constants.hpp; the walls (mechanics/wall_forces.hpp) use hertz_mindlin. With T threads the
+// mechanics/pair_constants.hpp, the partner 16 pairs ahead prefetched (on a bed larger than the cache the
+// gather and the scatter wait on partners' cache lines, not on bandwidth); the walls
+// (mechanics/wall_forces.hpp) use hertz_mindlin. With T threads the
 // rows of the half list are cut into T blocks of equal pair counts; block t adds its pair forces into its
 // own buffer (block 0 into the particles' arrays) and the buffers are summed in block order, so a run with
 // a given T gives the same bits every time. The at-rest pass is mechanics/rest_forces.cpp.
@@ -64,11 +66,21 @@ void pair_forces_batched(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec
   Vec3* history = Friction ? nl.history.data() : nullptr;
   ContactBatch b;
   b.size = 0;
+  constexpr std::uint32_t prefetch_distance = 16;
+  const std::uint32_t end = offset[p.size()];
   for (std::size_t i = i0; i < i1; ++i) {
     const Vec3 xi = x[i], vi = v[i], wi = w[i];
     const double ri = r[i];
     for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
+      {  // the partner 16 pairs ahead: its grain data for the gather, its force and torque for the scatter
+        const std::uint32_t ahead = partner[k + prefetch_distance < end ? k + prefetch_distance : k];
+        __builtin_prefetch(x + ahead);
+        __builtin_prefetch(v + ahead);
+        if constexpr (Friction) __builtin_prefetch(w + ahead);
+        __builtin_prefetch(force + ahead, 1);
+        if constexpr (Friction) __builtin_prefetch(torque + ahead, 1);
+      }
       const Vec3 d = x[j] - xi;
       const double sum = ri + r[j];
       const double dist2 = dot(d, d);
