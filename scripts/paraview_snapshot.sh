@@ -24,14 +24,41 @@ if ! [[ "$frame" =~ ^-?[0-9]+$ ]]; then
 fi
 need=()
 command -v pvbatch >/dev/null || need+=(paraview python3-paraview)
-[[ -n "${DISPLAY:-}" ]] || command -v xvfb-run >/dev/null || need+=(xvfb xauth)
+[[ -n "${DISPLAY:-}" ]] || command -v Xvfb >/dev/null || need+=(xvfb)
 if [[ ${#need[@]} -gt 0 ]]; then
   echo "installing ${need[*]} (Debian packages)" >&2
   sudo=""; [[ $(id -u) == 0 ]] || sudo=sudo
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
 fi
-# Debian's ParaView renders through X: a virtual display where there is none.
-display=()
-[[ -n "${DISPLAY:-}" ]] || display=(xvfb-run -a -s "-screen 0 1280x1024x24")
-"${display[@]}" pvbatch "$root/scripts/paraview_snapshot.py" "$(cd "$run" && pwd)/frames.xmf" "$frame" "$png"
+# Debian's ParaView renders through X: where there is no display, a virtual one of our own (Xvfb on a
+# display no other server holds, used once it listens, stopped and waited for at the end, so that the next
+# call never meets a server still shutting down on the same display).
+xvfb=""
+stop_xvfb() { if [[ -n "$xvfb" ]]; then kill "$xvfb" 2>/dev/null || true; wait "$xvfb" 2>/dev/null || true; xvfb=""; fi; }
+start_xvfb() {
+  local n=$((100 + $$ % 800))
+  while [[ -e /tmp/.X$n-lock || -e /tmp/.X11-unix/X$n ]]; do n=$((n + 1)); done
+  Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp >/dev/null 2>&1 &
+  xvfb=$!
+  for _ in $(seq 100); do
+    [[ -S /tmp/.X11-unix/X$n ]] && kill -0 "$xvfb" 2>/dev/null && { export DISPLAY=":$n"; return 0; }
+    kill -0 "$xvfb" 2>/dev/null || break
+    sleep 0.1
+  done
+  echo "$0: Xvfb :$n did not start" >&2
+  exit 1
+}
+trap stop_xvfb EXIT
+xmf="$(cd "$run" && pwd)/frames.xmf"
+own_display=0
+[[ -n "${DISPLAY:-}" ]] || own_display=1
+for attempt in 1 2 3; do
+  [[ $own_display == 0 ]] || start_xvfb
+  if pvbatch "$root/scripts/paraview_snapshot.py" "$xmf" "$frame" "$png"; then exit 0; fi
+  code=$?
+  # pvbatch aborts (134) when its X connection fails, which a virtual display still does now and then.
+  [[ $own_display == 1 && $code == 134 && $attempt -lt 3 ]] || exit "$code"
+  echo "$0: pvbatch lost its virtual display; once more" >&2
+  stop_xvfb
+done
