@@ -55,8 +55,9 @@ own_display=0
 [[ -n "${DISPLAY:-}" ]] || own_display=1
 for attempt in 1 2 3; do
   [[ $own_display == 0 ]] || start_xvfb
-  if pvbatch "$root/scripts/paraview_snapshot.py" "$xmf" "$frame" "$png"; then exit 0; fi
-  code=$?
+  code=0
+  pvbatch "$root/scripts/paraview_snapshot.py" "$xmf" "$frame" "$png" || code=$?
+  [[ $code != 0 ]] || exit 0
   # pvbatch aborts (134) when its X connection fails, which a virtual display still does now and then.
   [[ $own_display == 1 && $code == 134 && $attempt -lt 3 ]] || exit "$code"
   echo "$0: pvbatch lost its virtual display; once more" >&2
