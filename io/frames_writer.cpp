@@ -30,7 +30,7 @@ struct FramesWriter::Impl {
   std::vector<double> scalars;
   std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
   std::vector<double> forces;
-  std::vector<std::uint32_t> order;       // the canonical contact order
+  std::vector<std::uint32_t> order;       // the frame's canonical contact order (append_frame)
   mechanics::ContactReport report;
   std::vector<mechanics::Vec3> points;    // [m] line ends, two per contact
   std::vector<double> tangential, conductance_out, heat_out;  // [N], [W/K], [W] per contact, canonical order
@@ -270,7 +270,8 @@ void FramesWriter::append_frame(const mechanics::MechanicsSystem& s, const mecha
   for (std::size_t w = 0; w < s.walls.planes.size(); ++w) points[w] = s.walls.planes[w].point;
   append(impl_->wall_point, points.data(), H5::PredType::NATIVE_DOUBLE, 1);
   if (temperature) append(impl_->temperature, scalars(temperature), H5::PredType::NATIVE_DOUBLE, 1);
-  mechanics::contacts_by_id(p, contacts, impl_->pairs, impl_->forces);
+  mechanics::canonical_contact_order(p, contacts, impl_->order);  // one sort, for the pairs and the lines
+  mechanics::contacts_by_id(p, contacts, impl_->order, impl_->pairs, impl_->forces);
   static_assert(sizeof(std::pair<std::int64_t, std::int64_t>) == 2 * sizeof(std::int64_t));
   append(impl_->pair, impl_->pairs.data(), H5::PredType::NATIVE_INT64, contacts.size());
   append(impl_->normal_force, impl_->forces.data(), H5::PredType::NATIVE_DOUBLE, contacts.size());
@@ -287,7 +288,6 @@ void FramesWriter::append_lines(const mechanics::MechanicsSystem& s, const mecha
   Impl& m = *impl_;
   const mechanics::Particles& p = s.particles;
   const std::size_t count = contacts.size();
-  mechanics::canonical_contact_order(p, contacts, m.order);
   mechanics::report_contacts(s, contacts, m.report);
   m.points.resize(2 * count);
   m.tangential.resize(count);

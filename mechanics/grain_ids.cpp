@@ -51,6 +51,11 @@ void contacts_by_id(const Particles& p, const ContactGraph& g, std::vector<std::
                     std::vector<double>& force) {
   std::vector<std::uint32_t> order;
   canonical_contact_order(p, g, order);
+  contacts_by_id(p, g, order, pair, force);
+}
+
+void contacts_by_id(const Particles& p, const ContactGraph& g, const std::vector<std::uint32_t>& order,
+                    std::vector<std::pair<std::int64_t, std::int64_t>>& pair, std::vector<double>& force) {
   pair.resize(order.size());
   force.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) {

@@ -33,5 +33,8 @@ void canonical_contact_order(const Particles& p, const ContactGraph& g, std::vec
 // contact_graph.hpp's encoding (j < 0: wall -(1 + j)). In a pair the first grain has the lower id.
 void contacts_by_id(const Particles& p, const ContactGraph& g, std::vector<std::pair<std::int64_t, std::int64_t>>& pair,
                     std::vector<double>& force);
+// The same from an order made by canonical_contact_order (for callers that need the order as well).
+void contacts_by_id(const Particles& p, const ContactGraph& g, const std::vector<std::uint32_t>& order,
+                    std::vector<std::pair<std::int64_t, std::int64_t>>& pair, std::vector<double>& force);
 
 }  // namespace tpd::mechanics
