@@ -1,4 +1,4 @@
-// HDF5 (C++ API, serial) frame output with an XDMF index for ParaView.
+// HDF5 (C++ API, serial) frame output; the XDMF index beside it is io/frames_index.cpp's.
 #include "io/frames_writer.hpp"
 
 #include <H5Cpp.h>
@@ -6,10 +6,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "io/frames_index.hpp"
 #include "io/write_error.hpp"
 #include "mechanics/contact_report.hpp"
 #include "mechanics/grain_ids.hpp"
@@ -325,100 +324,9 @@ void FramesWriter::append_lines(const mechanics::MechanicsSystem& s, const mecha
   }
 }
 
-namespace {
-
-// An XDMF hyperslab of an HDF5 dataset of dimensions `full`: `count` rows from row `first` along axis 0,
-// all of the other axes. A per-frame set (axis 0 the frames, count 1) reads as one frame, without that axis.
-enum class Axis { frames, rows };
-void hyperslab(std::ostream& x, const std::string& file, const std::string& set, const char* number_type,
-               std::vector<std::uint64_t> full, std::uint64_t first, std::uint64_t count, Axis axis) {
-  const std::size_t rank = full.size();
-  std::vector<std::uint64_t> start(rank, 0), stride(rank, 1), size = full;
-  start[0] = first;
-  size[0] = count;
-  auto row = [&](const std::vector<std::uint64_t>& v, std::size_t from) {
-    std::ostringstream o;
-    for (std::size_t a = from; a < v.size(); ++a) o << (a > from ? " " : "") << v[a];
-    return o.str();
-  };
-  const std::string dims = axis == Axis::frames ? row(size, 1) : row(size, 0);
-  x << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << dims << "\">\n"
-    << "<DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << row(start, 0) << ' ' << row(stride, 0) << ' '
-    << row(size, 0) << "</DataItem>\n"
-    << "<DataItem Dimensions=\"" << row(full, 0) << "\" NumberType=\"" << number_type
-    << "\" Precision=\"8\" Format=\"HDF\">" << file << ":/" << set << "</DataItem>\n</DataItem>\n";
-}
-
-}  // namespace
-
 void FramesWriter::write_xmf() const {
-  const std::string tmp = xmf_path_ + ".tmp";
-  {
-    std::ofstream x(tmp);
-    x.precision(17);
-    const std::uint64_t f = times_.size(), n = n_, m = impl_->contact_total;
-    // Two temporal collections: the grains as points, and the contacts as lines (a frame without contacts
-    // has an empty grid, so that a reader never shows an earlier frame's lines). Each is one block of
-    // the same name in ParaView, whatever the frame.
-    x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-      << "<Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    auto attribute = [&](const char* name, const char* type, const char* center, const std::string& set,
-                         const std::vector<std::uint64_t>& full, std::uint64_t first, std::uint64_t count) {
-      x << "<Attribute Name=\"" << name << "\" AttributeType=\"" << type << "\" Center=\"" << center << "\">\n";
-      hyperslab(x, h5_name_, set, "Float", full, first, count, *center == 'N' ? Axis::frames : Axis::rows);
-      x << "</Attribute>\n";
-    };
-    for (std::uint64_t k = 0; k < f; ++k) {
-      x << "<Grid Name=\"grains\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n"
-        << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_ << "\" NodesPerElement=\"1\"/>\n"
-        << "<Geometry GeometryType=\"XYZ\">\n";
-      hyperslab(x, h5_name_, "position", "Float", {f, n, 3}, k, 1, Axis::frames);
-      x << "</Geometry>\n";
-      attribute("radius", "Scalar", "Node", "radius", {f, n}, k, 1);
-      attribute("velocity", "Vector", "Node", "velocity", {f, n, 3}, k, 1);
-      if (with_temperature_) attribute("temperature", "Scalar", "Node", "temperature", {f, n}, k, 1);
-      if (impl_->lines) {
-        x << "<Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">\n<DataItem Dimensions=\"" << n_
-          << "\" NumberType=\"UInt\" Precision=\"8\" Format=\"HDF\">" << h5_name_ << ":/id</DataItem>\n</Attribute>\n";
-      }
-      x << "</Grid>\n";
-    }
-    x << "</Grid>\n";
-    if (impl_->lines) {
-      x << "<Grid Name=\"contacts\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-      for (std::uint64_t k = 0; k < f; ++k) {
-        const std::uint64_t c0 = contact_offsets_[k], lines = contact_offsets_[k + 1] - c0;
-        x << "<Grid Name=\"contacts\" GridType=\"Uniform\">\n<Time Value=\"" << times_[k] << "\"/>\n";
-        if (lines == 0) {  // no lines; one point at the origin, since readers refuse a geometry of none
-          x << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"0\" NodesPerElement=\"2\"/>\n"
-            << "<Geometry GeometryType=\"XYZ\">\n<DataItem Dimensions=\"1 3\" Format=\"XML\">0 0 0</DataItem>\n</Geometry>\n</Grid>\n";
-          continue;
-        }
-        x << "<Topology TopologyType=\"Polyline\" NumberOfElements=\"" << lines << "\" NodesPerElement=\"2\">\n";
-        hyperslab(x, h5_name_, "contacts/line_index", "Int", {impl_->line_index_rows, 2}, 0, lines, Axis::rows);
-        x << "</Topology>\n<Geometry GeometryType=\"XYZ\">\n";
-        hyperslab(x, h5_name_, "contacts/line_point", "Float", {2 * m, 3}, 2 * c0, 2 * lines, Axis::rows);
-        x << "</Geometry>\n";
-        attribute("normal_force", "Scalar", "Cell", "contacts/normal_force", {m}, c0, lines);
-        attribute("tangential_force", "Scalar", "Cell", "contacts/tangential_force", {m}, c0, lines);
-        if (with_temperature_) {
-          attribute("conductance", "Scalar", "Cell", "contacts/conductance", {m}, c0, lines);
-          attribute("heat_flow", "Scalar", "Cell", "contacts/heat_flow", {m}, c0, lines);
-        }
-        x << "</Grid>\n";
-      }
-      x << "</Grid>\n";
-    }
-    x << "</Domain>\n</Xdmf>\n";
-    x.flush();
-    if (!x) {
-      x.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw WriteError("cannot write " + xmf_path_ + " (is the disk full?)");
-    }
-  }
-  std::filesystem::rename(tmp, xmf_path_);
+  write_frames_index(xmf_path_, {h5_name_, n_, with_temperature_, impl_->lines, times_, contact_offsets_,
+                                 impl_->line_index_rows});
 }
 
 }  // namespace tpd::io
