@@ -49,7 +49,7 @@ void scatter(const ContactBatch& b, Vec3* force, Vec3* torque, Vec3* history) {
 // The dynamic pair forces of the rows i0 <= i < i1: the touching pairs are gathered into contiguous
 // batches (mechanics/contact_batch.hpp), evaluated lane by lane and scattered back in list order, so the
 // sums are the same bits for the same rows. A listed pair that does not touch has its spring zeroed.
-template <bool Friction>
+template <bool Friction, bool OneLaw>
 void pair_forces_batched(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec3* force, Vec3* torque) {
   Particles& p = s.particles;
   NeighborList& nl = s.neighbors;
@@ -94,7 +94,7 @@ void pair_forces_batched(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec
       b.dist2[l] = dist2;
       b.r_i[l] = ri, b.r_j[l] = r[j];
       b.damping[l] = damping[k];
-      const LawLane& lane = lanes[law[k]];
+      const LawLane& lane = OneLaw ? lanes[0] : lanes[law[k]];
       b.e_star[l] = lane.e_star;
       const Vec3 dv = v[j] - vi;
       b.dvx[l] = dv.x, b.dvy[l] = dv.y, b.dvz[l] = dv.z;
@@ -136,8 +136,10 @@ void pair_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks) {
     std::fill(force, force + n, Vec3{});
     std::fill(torque, torque + n, Vec3{});
   }
-  pair_forces_batched<Friction>(s, block_begin(s.neighbors, n, t, blocks), block_begin(s.neighbors, n, t + 1, blocks),
-                                force, torque);
+  const std::size_t i0 = block_begin(s.neighbors, n, t, blocks), i1 = block_begin(s.neighbors, n, t + 1, blocks);
+  // One law for every pair (one material, the common case): its lane is read once, not per pair.
+  if (s.pair_constants.lanes.size() == 1) pair_forces_batched<Friction, true>(s, i0, i1, force, torque);
+  else pair_forces_batched<Friction, false>(s, i0, i1, force, torque);
 }
 
 template <bool Friction>
@@ -154,9 +156,6 @@ void particle_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks, Vec3*
     }
   }
   wall_forces<Friction>(s, i0, i1, on_wall, p.force.data(), p.torque.data());
-  if (s.model.gravity) {  // a glued grain's weight is its wall's business
-    for (std::size_t i = i0; i < std::min(i1, p.mobile); ++i) p.force[i] += p.mass[i] * s.gravity;
-  }
   if (s.model.dimension == 2) {
     for (std::size_t i = i0; i < i1; ++i) {
       p.force[i].z = 0.0;
@@ -171,7 +170,15 @@ void all_forces(MechanicsSystem& s) {
   Particles& p = s.particles;
   const std::size_t n = p.size();
   const std::size_t walls = s.walls.count();
-  std::fill(p.force.begin(), p.force.end(), Vec3{});
+  // The forces start from the weights (a glued grain's weight is its wall's business): one pass over the
+  // grains fewer than adding m g after the contacts, which on a bed larger than the cache is 48 B per grain
+  // less to stream.
+  if (s.model.gravity) {
+    for (std::size_t i = 0; i < p.mobile; ++i) p.force[i] = p.mass[i] * s.gravity;
+    std::fill(p.force.begin() + static_cast<long>(p.mobile), p.force.end(), Vec3{});
+  } else {
+    std::fill(p.force.begin(), p.force.end(), Vec3{});
+  }
   std::fill(p.torque.begin(), p.torque.end(), Vec3{});
   const std::size_t blocks = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(s.threads), n));
   s.wall_partials.assign(blocks * walls, Vec3{});
