@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/git_commit.hpp"
+#include "numerics/mpi_session.hpp"
 
 namespace tpd::app {
 
@@ -26,7 +27,8 @@ std::string version_text() {
     << BOOST_VERSION / 100000 << '.' << BOOST_VERSION / 100 % 1000 << '.' << BOOST_VERSION % 100 << ", toml++ "
     << TOML_LIB_MAJOR << '.' << TOML_LIB_MINOR << '.' << TOML_LIB_PATCH << ", CLI11 " << CLI11_VERSION
     << ", nlohmann_json " << NLOHMANN_JSON_VERSION_MAJOR << '.' << NLOHMANN_JSON_VERSION_MINOR << '.'
-    << NLOHMANN_JSON_VERSION_PATCH;
+    << NLOHMANN_JSON_VERSION_PATCH << "\n"
+    << numerics::mpi_libraries();
   return o.str();
 }
 

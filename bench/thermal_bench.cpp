@@ -86,7 +86,7 @@ std::vector<LinearSolverKind> solvers_for(std::size_t n, const ThermalBenchOptio
     solvers.clear();
     for (const std::string& name : o.solvers)
       for (LinearSolverKind k : {LinearSolverKind::ldlt, LinearSolverKind::cholmod, LinearSolverKind::pcg,
-                                 LinearSolverKind::klu, LinearSolverKind::spgmr})
+                                 LinearSolverKind::hypre, LinearSolverKind::klu, LinearSolverKind::spgmr})
         if (name_of(k) == name) solvers.push_back(k);
   }
   return solvers;

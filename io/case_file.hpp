@@ -97,7 +97,7 @@ struct WallTemperature : thermal::TemperatureProgram {
 struct ConductionSpec {
   double initial_temperature = 293.15;  // [K]
   thermal::IntegratorKind integrator = thermal::IntegratorKind::cvode;  // cvode | dopri5 | rosenbrock4 | euler
-  thermal::LinearSolverKind linear_solver = thermal::LinearSolverKind::automatic;  // auto | ldlt | cholmod | pcg | klu | spgmr
+  thermal::LinearSolverKind linear_solver = thermal::LinearSolverKind::automatic;  // auto | ldlt | cholmod | pcg | hypre | klu | spgmr
   double rtol = 1e-6;                   // [-]
   double atol = 1e-6;                   // [K]
   double euler_fraction = 0.5;          // [-]

@@ -3,6 +3,7 @@
 #include <initializer_list>
 
 #include "io/case_reading.hpp"
+#include "numerics/mpi_session.hpp"
 
 namespace tpd::io::detail {
 
@@ -14,8 +15,11 @@ ConductionSpec read_conduction(TomlReader& t, const Case& c) {
   cs.integrator = t.option<I>("integrator", I::cvode,
                                {{"cvode", I::cvode}, {"dopri5", I::dopri5}, {"rosenbrock4", I::rosenbrock4}, {"euler", I::explicit_euler}});
   cs.linear_solver = t.option<L>("linear_solver", L::automatic,
-                                  {{"auto", L::automatic}, {"ldlt", L::ldlt}, {"cholmod", L::cholmod}, {"pcg", L::pcg},
+                                  {{"auto", L::automatic}, {"ldlt", L::ldlt}, {"cholmod", L::cholmod}, {"pcg", L::pcg}, {"hypre", L::hypre},
                                    {"klu", L::klu}, {"spgmr", L::spgmr}});
+  if (cs.linear_solver == L::hypre && !numerics::have_mpi())
+    t.fail("linear_solver", "\"hypre\" needs a tpd built with MPI and hypre (cmake -DTPD_MPI=ON); this one has "
+                            "auto, ldlt, cholmod, pcg, klu, spgmr");
   if (cs.integrator != I::cvode && t.has("linear_solver"))
     t.fail("linear_solver", "only the cvode integrator takes a linear solver");
   cs.rtol = t.number("rtol", 1e-6, Range{1e-14, 1.0, false, true});

@@ -1,9 +1,10 @@
-// The three SPD solvers.
+// The SPD solvers of Eigen and CHOLMOD; hypre's is in numerics/hypre_solver.cpp.
 #include "numerics/spd_solver.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+#include "numerics/hypre_solver.hpp"
 #include <stdexcept>
 #include <string>
 
@@ -78,6 +79,7 @@ std::unique_ptr<SpdSolver> make_spd_solver(SpdSolverKind kind, double pcg_tolera
     case SpdSolverKind::ldlt: return std::make_unique<LdltSolver>();
     case SpdSolverKind::cholmod: return std::make_unique<CholmodSolver>();
     case SpdSolverKind::pcg: return std::make_unique<PcgSolver>(pcg_tolerance);
+    case SpdSolverKind::hypre: return make_hypre_solver(pcg_tolerance);
   }
   throw std::logic_error("make_spd_solver: not an SPD solver kind");
 }

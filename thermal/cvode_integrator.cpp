@@ -27,6 +27,7 @@ numerics::SpdSolverKind spd_kind_of(LinearSolverKind kind) {
     case LinearSolverKind::ldlt: return numerics::SpdSolverKind::ldlt;
     case LinearSolverKind::cholmod: return numerics::SpdSolverKind::cholmod;
     case LinearSolverKind::pcg: return numerics::SpdSolverKind::pcg;
+    case LinearSolverKind::hypre: return numerics::SpdSolverKind::hypre;
     default: throw std::logic_error("CVODE: " + name_of(kind) + " is not one of our SPD solvers");
   }
 }

@@ -41,6 +41,7 @@ std::string name_of(LinearSolverKind kind) {
     case LinearSolverKind::ldlt: return "ldlt";
     case LinearSolverKind::cholmod: return "cholmod";
     case LinearSolverKind::pcg: return "pcg";
+    case LinearSolverKind::hypre: return "hypre";
     case LinearSolverKind::klu: return "klu";
     case LinearSolverKind::spgmr: return "spgmr";
   }

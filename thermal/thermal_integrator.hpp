@@ -14,7 +14,7 @@ namespace tpd::thermal {
 
 enum class IntegratorKind { cvode, dopri5, rosenbrock4, explicit_euler };
 // The linear solver inside CVODE's Newton iteration. automatic: ldlt up to 20000 nodes, pcg beyond.
-enum class LinearSolverKind { automatic, ldlt, cholmod, pcg, klu, spgmr };
+enum class LinearSolverKind { automatic, ldlt, cholmod, pcg, hypre, klu, spgmr };
 
 struct IntegratorSpec {
   IntegratorKind kind = IntegratorKind::cvode;

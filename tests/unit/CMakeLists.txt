@@ -26,6 +26,10 @@ tpd_test(test_run_output sanitize)
 tpd_test(test_heat_network sanitize)
 tpd_test(test_no_allocation sanitize)
 tpd_test(test_thermal_integrators sanitize)
+tpd_test(test_hypre_solver sanitize)
+# Open MPI's start-up leaks by design and from modules it unloads (no symbols to suppress): leak checking is
+# off for the one test that starts MPI; AddressSanitizer's other checks and UBSan stay on.
+set_tests_properties(test_hypre_solver PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 tpd_test(test_heat_scene sanitize)
 tpd_test(test_coupling sanitize)
 tpd_test(test_relaxation sanitize)
