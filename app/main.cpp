@@ -16,6 +16,7 @@
 #include "bench/thermal_bench.hpp"
 #include "io/case_error.hpp"
 #include "io/write_error.hpp"
+#include "numerics/mpi_session.hpp"
 
 namespace {
 
@@ -110,14 +111,33 @@ void add_bench_commands(CLI::App& app, Commands& c) {
   c.bench_thermal->add_option("--sizes", c.thermal_options.sizes, "settled-bed sizes")->delimiter(',');
   c.bench_thermal->add_option("--stiff-sizes", c.thermal_options.stiff_sizes, "coarse grains of the stiff beds")->delimiter(',');
   c.bench_thermal->add_option("--rtols", c.thermal_options.rtols, "CVODE relative tolerances")->delimiter(',');
-  c.bench_thermal->add_option("--solvers", c.thermal_options.solvers, "CVODE linear solvers (ldlt,cholmod,pcg,klu,spgmr)")
+  c.bench_thermal->add_option("--solvers", c.thermal_options.solvers, "CVODE linear solvers (ldlt,cholmod,pcg,hypre,klu,spgmr)")
       ->delimiter(',');
   c.bench_thermal->add_flag("!--no-explicit", c.thermal_options.explicit_methods, "skip dopri5, rosenbrock4 and Euler");
   c.bench_thermal->add_option("--max-explicit-steps", c.thermal_options.max_explicit_steps,
                               "explicit runs needing more steps are timed on a shortened horizon and scaled");
 }
 
+// Under mpirun with R > 1 ranks: MPI starts, and only the commands that share work between ranks go on
+// (`tpd study` spreads its runs over them). Returns an exit code to stop with, or -1 to go on.
+int check_ranks(const Commands& c) {
+  const int ranks = tpd::numerics::launched_ranks();
+  if (ranks == 1) return -1;
+  if (!tpd::numerics::have_mpi()) {
+    std::cerr << "tpd: started on " << ranks << " ranks, but this tpd was built without MPI (cmake -DTPD_MPI=ON); "
+              << "each rank would do the whole job alone. Run it without mpirun.\n";
+    return 2;
+  }
+  tpd::numerics::ensure_mpi();
+  if (*c.study) return -1;
+  if (tpd::numerics::world_rank() == 0)
+    std::cerr << "tpd: only `tpd study` shares its work between MPI ranks (one run per rank at a time); this "
+              << "command runs on one rank: start it without mpirun, or with -np 1\n";
+  return 2;
+}
+
 int dispatch(Commands& c) {
+  if (const int code = check_ranks(c); code >= 0) return code;
   if (*c.run) {
     if (c.options.case_file.empty() && c.options.resume_dir.empty()) {
       std::cerr << "tpd run: give a case file, or --resume DIR\n";

@@ -22,6 +22,7 @@
 #include "coupling/stop_request.hpp"
 #include "io/case_error.hpp"
 #include "io/case_file.hpp"
+#include "numerics/mpi_session.hpp"
 
 namespace tpd::app {
 namespace {
@@ -193,20 +194,31 @@ StudyPlan plan_study(const StudyOptions& options) {
   return plan;
 }
 
+// The outcome of one run as the ranks exchange it: run_case's exit code, or reused.
+constexpr int reused_code = 1000;
+
+// This process's name in progress lines: "study" alone, "study (rank r/R)" under mpirun.
+std::string speaker() {
+  const int ranks = numerics::world_size();
+  if (ranks == 1) return "study";
+  return "study (rank " + std::to_string(numerics::world_rank()) + "/" + std::to_string(ranks) + ")";
+}
+
 // One run of the study, or its earlier output when that was made from the same case and settings.
-// Returns run_case's exit code (0 when reused).
-int run_one(const StudyOptions& options, const StudyPlan& plan, Row& r, std::size_t done, std::size_t total) {
+// Returns run_case's exit code, or reused_code.
+int run_one(const StudyOptions& options, const StudyPlan& plan, const Row& r, std::size_t done, std::size_t total) {
   const std::vector<std::string> o = all_overrides(options, r.variant);
   const nlohmann::json id = identity(plan.case_text, o);
-  std::cerr << "study: [" << done << "/" << total << "] " << (r.variant.label.empty() ? "as in the case" : r.variant.label)
-            << std::flush;
+  // Each line written whole (std::cerr writes every << at once), so that the ranks' lines do not interleave.
+  std::ostringstream line;
+  line << speaker() << ": [" << done << "/" << total << "] " << (r.variant.label.empty() ? "as in the case" : r.variant.label);
   if (reusable(r.dir, id)) {
-    r.status = "reused";
-    r.facts = read_run_facts(r.dir);
-    std::cerr << ": reused (" << number_text(r.facts->wall_time) << " s)\n";
-    return 0;
+    line << ": reused (" << number_text(read_run_facts(r.dir).wall_time) << " s)\n";
+    std::cerr << line.str();
+    return reused_code;
   }
-  std::cerr << "\n";
+  line << "\n";
+  std::cerr << line.str();
   RunOptions ro;
   ro.case_file = options.case_file;
   ro.out_dir = r.dir;
@@ -215,15 +227,20 @@ int run_one(const StudyOptions& options, const StudyPlan& plan, Row& r, std::siz
   ro.quiet = options.quiet;
   fs::remove(fs::path(r.dir) / "study_run.json");
   const int code = run_case(ro);
-  if (code != 0) {
-    r.status = code == 130 ? "interrupted" : "failed (exit " + std::to_string(code) + ")";
-    return code;
-  }
+  if (code != 0) return code;
   std::ofstream(fs::path(r.dir) / "study_run.json") << id.dump() << "\n";
-  r.status = "ok";
-  r.facts = read_run_facts(r.dir);
-  std::cerr << "study:   " << number_text(r.facts->wall_time) << " s wall\n";
+  std::cerr << speaker() + ":   " + number_text(read_run_facts(r.dir).wall_time) + " s wall\n";
   return 0;
+}
+
+// A row's status and facts from its run's outcome.
+void record(Row& r, int code) {
+  if (code == 0 || code == reused_code) {
+    r.status = code == 0 ? "ok" : "reused";
+    r.facts = read_run_facts(r.dir);
+  } else {
+    r.status = code == 130 ? "interrupted" : "failed (exit " + std::to_string(code) + ")";
+  }
 }
 
 // scripts/plot_study.py: beside an installed binary (PREFIX/bin/tpd -> PREFIX/share/tpd/scripts), else in the
@@ -250,23 +267,42 @@ void draw_plot(const fs::path& out) {
               << "Draw it with: " << command << "\n";
 }
 
-// The reference, then every run against it; the tables, the plot.
-int run_planned(const StudyOptions& options, StudyPlan& plan) {
-  Row& reference = plan.reference;
+// The runs: run k (0 the reference, then the rows) is rank k % R's of R ranks (under mpirun; all of them
+// on one). On one rank a failed reference ends the study (nothing to compare with); a run interrupted
+// (exit 130) ends this rank's share. Returns every run's outcome on every rank (-1: not run).
+std::vector<int> run_share(const StudyOptions& options, const StudyPlan& plan) {
+  const int rank = numerics::world_rank(), ranks = numerics::world_size();
   const std::size_t total = plan.rows.size() + 1;
-  int code = run_one(options, plan, reference, 1, total);
-  if (code != 0) {
+  std::vector<int> codes(total, -1);
+  for (std::size_t k = 0; k < total; ++k) {
+    if (static_cast<int>(k % static_cast<std::size_t>(ranks)) != rank) continue;
+    const Row& r = k == 0 ? plan.reference : plan.rows[k - 1];
+    codes[k] = run_one(options, plan, r, k + 1, total);
+    if (codes[k] == 130) break;
+    if (k == 0 && ranks == 1 && codes[k] != 0 && codes[k] != reused_code) break;
+  }
+  return numerics::max_over_ranks(codes);
+}
+
+// Rank 0's part once every run is done: every run against the reference; the tables, the plot.
+int compare_and_report(const StudyOptions& options, StudyPlan& plan, const std::vector<int>& codes) {
+  Row& reference = plan.reference;
+  const bool interrupted = std::find(codes.begin(), codes.end(), 130) != codes.end();
+  record(reference, codes[0]);
+  if (!reference.facts) {
+    for (std::size_t k = 1; k < codes.size(); ++k)
+      if (codes[k] != -1) record(plan.rows[k - 1], codes[k]);
     std::cerr << "tpd study: the reference run " << reference.status << "; nothing to compare with\n";
     write_tables(plan.out, options.case_file, reference, plan.rows);
-    return code == 130 ? 130 : 1;
+    return interrupted ? 130 : 1;
   }
   bool failures = false;
-  std::size_t done = 1;
-  for (Row& r : plan.rows) {
-    code = run_one(options, plan, r, ++done, total);
-    if (code == 130) break;
-    if (code != 0) {
-      failures = true;
+  for (std::size_t k = 1; k < codes.size(); ++k) {
+    Row& r = plan.rows[k - 1];
+    if (codes[k] == -1) continue;  // not run: the study was interrupted first
+    record(r, codes[k]);
+    if (!r.facts) {
+      failures |= codes[k] != 130;
       continue;
     }
     try {
@@ -276,12 +312,12 @@ int run_planned(const StudyOptions& options, StudyPlan& plan) {
       failures = true;
       continue;
     }
-    std::cerr << "study:   max |T - T_ref| " << cell(r.errors->temperature_max) << " K, <T> "
+    std::cerr << "study: " << r.variant.label << ": max |T - T_ref| " << cell(r.errors->temperature_max) << " K, <T> "
               << cell(r.errors->mean_temperature) << " K, <F> " << cell(r.errors->mean_force) << ", phi "
               << cell(r.errors->packing_fraction) << "\n";
   }
   write_tables(plan.out, options.case_file, reference, plan.rows);
-  if (code == 130) {
+  if (interrupted) {
     std::cerr << "tpd study: interrupted; " << plan.out.string() << "/study.csv holds the runs that finished\n";
     return 130;
   }
@@ -291,6 +327,13 @@ int run_planned(const StudyOptions& options, StudyPlan& plan) {
   std::ifstream md(plan.out / "study.md");
   std::cout << md.rdbuf();
   return failures ? 1 : 0;
+}
+
+int run_planned(const StudyOptions& options, StudyPlan& plan) {
+  const std::vector<int> codes = run_share(options, plan);
+  int code = 0;
+  if (numerics::world_rank() == 0) code = compare_and_report(options, plan, codes);
+  return numerics::from_rank_zero(code);
 }
 
 }  // namespace
