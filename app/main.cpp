@@ -12,6 +12,7 @@
 #include "app/run_command.hpp"
 #include "app/study_command.hpp"
 #include "app/version.hpp"
+#include "bench/heat_ranks_bench.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/thermal_bench.hpp"
 #include "io/case_error.hpp"
@@ -35,7 +36,9 @@ struct Commands {
   std::size_t bench_tiled_steps = 200;  // bench mechanics --steps (with --bed)
   std::size_t scene_particles = 4000, scene_steps = 5000;  // bench scene
   CLI::App *run = nullptr, *check = nullptr, *analyze = nullptr, *fit = nullptr, *study = nullptr;
-  CLI::App *bench_mechanics = nullptr, *bench_scene = nullptr, *bench_thermal = nullptr;
+  CLI::App *bench_mechanics = nullptr, *bench_scene = nullptr, *bench_thermal = nullptr, *bench_heat_ranks = nullptr;
+  std::size_t heat_ranks_size = 100000;  // bench heat-ranks
+  std::vector<double> heat_ranks_rtols = {1e-4, 1e-6};
 };
 
 void add_run_commands(CLI::App& app, Commands& c) {
@@ -107,6 +110,10 @@ void add_bench_commands(CLI::App& app, Commands& c) {
   c.bench_scene = bench->add_subcommand("scene", "a scene without thermal effects against the stepper alone");
   c.bench_scene->add_option("--particles", c.scene_particles, "grains");
   c.bench_scene->add_option("--steps", c.scene_steps, "steps per timing");
+  c.bench_heat_ranks = bench->add_subcommand(
+      "heat-ranks", "the heat solve on MPI ranks (mpirun -np R tpd bench heat-ranks) against the serial solvers");
+  c.bench_heat_ranks->add_option("--size", c.heat_ranks_size, "grains of the settled bed");
+  c.bench_heat_ranks->add_option("--rtols", c.heat_ranks_rtols, "CVODE relative tolerances")->delimiter(',');
   c.bench_thermal = bench->add_subcommand("thermal", "work-precision of the thermal integrators");
   c.bench_thermal->add_option("--sizes", c.thermal_options.sizes, "settled-bed sizes")->delimiter(',');
   c.bench_thermal->add_option("--stiff-sizes", c.thermal_options.stiff_sizes, "coarse grains of the stiff beds")->delimiter(',');
@@ -129,9 +136,10 @@ int check_ranks(const Commands& c) {
     return 2;
   }
   tpd::numerics::ensure_mpi();
-  if (*c.study) return -1;
+  if (*c.study || *c.bench_heat_ranks) return -1;
   if (tpd::numerics::world_rank() == 0)
-    std::cerr << "tpd: only `tpd study` shares its work between MPI ranks (one run per rank at a time); this "
+    std::cerr << "tpd: only `tpd study` (one run per rank at a time) and `tpd bench heat-ranks` share their work "
+              << "between MPI ranks; this "
               << "command runs on one rank: start it without mpirun, or with -np 1\n";
   return 2;
 }
@@ -166,6 +174,7 @@ int dispatch(Commands& c) {
   if (*c.fit) return tpd::app::fit_series(c.fit_options);
   if (*c.bench_mechanics) return tpd::bench::run_mechanics_bench(c.sizes, c.target, c.bench_threads, c.bench_bed, c.bench_order, c.bench_tiled_steps);
   if (*c.bench_thermal) return tpd::bench::run_thermal_bench(c.thermal_options);
+  if (*c.bench_heat_ranks) return tpd::bench::run_heat_ranks_bench(c.heat_ranks_size, c.heat_ranks_rtols);
   if (*c.bench_scene) return tpd::bench::run_scene_bench(c.scene_particles, c.scene_steps);
   return 2;
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bench/bed_heat.hpp"
 #include "bench/settled_bed.hpp"
 #include "mechanics/verlet_stepper.hpp"
 #include "thermal/conductance_network.hpp"
@@ -29,27 +30,6 @@ struct Run {
   IntegratorStats stats;
   bool extrapolated = false;
 };
-
-HeatOperator bed_operator(const mechanics::MechanicsSystem& s) {
-  const mechanics::Material glass = mechanics::builtin_materials().at("glass");
-  std::vector<WallConduction> walls(s.walls.count());
-  walls[0] = {true, 0.0};  // the bottom wall, rigid and perfectly conducting: k_iw = 2 k_i
-  ConductanceNetwork net = build_network(mechanics::build_contact_graph(s), s.particles.material, {glass.conductivity}, walls);
-  Eigen::VectorXd c(static_cast<Eigen::Index>(s.particles.size()));
-  for (Eigen::Index i = 0; i < c.size(); ++i) c[i] = s.particles.mass[static_cast<std::size_t>(i)] * glass.heat_capacity;
-  std::vector<double> wall_t(s.walls.count(), 300.0);
-  wall_t[0] = 400.0;
-  return HeatOperator(std::move(net), std::move(c), wall_t);
-}
-
-double median_time_constant(const HeatOperator& op) {
-  std::vector<double> tau;
-  const auto& L = op.laplacian();
-  for (Eigen::Index i = 0; i < L.rows(); ++i)
-    if (L.coeff(i, i) > 0.0) tau.push_back(op.capacity()[i] / L.coeff(i, i));
-  std::nth_element(tau.begin(), tau.begin() + static_cast<long>(tau.size() / 2), tau.end());
-  return tau[tau.size() / 2];
-}
 
 Run integrate(const HeatOperator& op, IntegratorSpec spec, double horizon, const Eigen::VectorXd* reference,
               const std::string& method, double setting, double max_explicit_steps) {
@@ -181,14 +161,14 @@ int run_thermal_bench(const ThermalBenchOptions& o) {
   for (std::size_t n : o.sizes) {
     if (n == 0) continue;
     mechanics::MechanicsSystem s = settled_glass_bed(n);
-    bench_bed("settled bed", bed_operator(s), o);
+    bench_bed("settled bed", bed_heat_operator(s), o);
   }
   for (std::size_t n : o.stiff_sizes) {
     if (n == 0) continue;
     mechanics::MechanicsSystem s = settled_glass_bed(n);
     const std::size_t fines = add_fines(s, n / 10, 1e-6, 7);
     std::printf("\n(stiff bed: %zu coarse grains of 2 mm and %zu fines of 2 um, each touching one coarse grain)\n", n, fines);
-    bench_bed("stiff bed", bed_operator(s), o);
+    bench_bed("stiff bed", bed_heat_operator(s), o);
   }
   return 0;
 }

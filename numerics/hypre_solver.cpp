@@ -1,7 +1,7 @@
-// hypre's PCG + BoomerAMG behind SpdSolver (numerics/hypre_solver.hpp). The AMG settings are hypre's
-// recommended ones for 3D diffusion-like problems: HMIS coarsening, extended+i interpolation truncated to
-// 4 entries a row, one symmetric hybrid Gauss-Seidel sweep down and up (a symmetric preconditioner, as
-// conjugate gradients need), strong threshold 0.5.
+// hypre's PCG + BoomerAMG behind SpdSolver and HypreRowSolver (numerics/hypre_solver.hpp). The AMG
+// settings are hypre's recommended ones for 3D diffusion-like problems: HMIS coarsening, extended+i
+// interpolation truncated to 4 entries a row, one symmetric hybrid Gauss-Seidel sweep down and up (a
+// symmetric preconditioner, as conjugate gradients need), strong threshold 0.5.
 #include "numerics/hypre_solver.hpp"
 
 #include <stdexcept>
@@ -10,7 +10,6 @@
 #ifdef TPD_HAVE_MPI
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
-#include <mpi.h>
 
 #include <numeric>
 #include <vector>
@@ -30,135 +29,166 @@ void check(HYPRE_Int code, const char* what) {
   }
 }
 
-class HypreSolver : public SpdSolver {
- public:
-  explicit HypreSolver(double tolerance) : tolerance_(tolerance) { ensure_mpi(); }
-  ~HypreSolver() override {
+HYPRE_ParVector par(HYPRE_IJVector v) {
+  void* object = nullptr;
+  HYPRE_IJVectorGetObject(v, &object);
+  return static_cast<HYPRE_ParVector>(object);
+}
+
+}  // namespace
+
+struct HypreRowSolver::Impl {
+  MPI_Comm comm;
+  double tolerance;  // [-] relative residual ||r|| / ||b||
+  Eigen::SparseMatrix<double, Eigen::RowMajor> full;
+  HYPRE_Int lo = 0, hi = 0;
+  bool built = false;
+  std::vector<HYPRE_BigInt> rows;  // lo .. hi-1
+  std::vector<HYPRE_Int> row_sizes;
+  std::vector<double> zeros;
+  HYPRE_IJMatrix matrix = nullptr;
+  HYPRE_ParCSRMatrix parcsr = nullptr;
+  HYPRE_IJVector b = nullptr, x = nullptr;
+  HYPRE_Solver amg = nullptr, pcg = nullptr;
+  long iterations = 0;
+
+  ~Impl() {
     release_solver();
     release_system();
   }
-  HypreSolver(const HypreSolver&) = delete;
-  HypreSolver& operator=(const HypreSolver&) = delete;
 
-  void factorize(const Eigen::SparseMatrix<double>& A, bool same_pattern) override {
-    full_ = A.selfadjointView<Eigen::Lower>();
-    const auto n = static_cast<HYPRE_Int>(full_.rows());
-    if (!matrix_ || !same_pattern || n != n_) {
-      release_solver();
-      release_system();
-      build_system(n);
-    } else {
-      check(HYPRE_IJMatrixInitialize(matrix_), "IJMatrixInitialize");
+  HYPRE_Int local() const { return hi - lo; }
+
+  void set_vector(HYPRE_IJVector v, const double* values) {
+    check(HYPRE_IJVectorInitialize(v), "IJVectorInitialize");
+    check(HYPRE_IJVectorSetValues(v, local(), rows.data(), values ? values : zeros.data()), "IJVectorSetValues");
+    check(HYPRE_IJVectorAssemble(v), "IJVectorAssemble");
+  }
+  void build_system(HYPRE_Int first, HYPRE_Int last) {
+    lo = first, hi = last;
+    rows.resize(static_cast<std::size_t>(local()));
+    std::iota(rows.begin(), rows.end(), lo);
+    row_sizes.resize(static_cast<std::size_t>(local()));
+    zeros.assign(static_cast<std::size_t>(local()), 0.0);
+    fill_row_sizes();
+    check(HYPRE_IJMatrixCreate(comm, lo, hi - 1, lo, hi - 1, &matrix), "IJMatrixCreate");
+    check(HYPRE_IJMatrixSetObjectType(matrix, HYPRE_PARCSR), "IJMatrixSetObjectType");
+    check(HYPRE_IJMatrixSetRowSizes(matrix, row_sizes.data()), "IJMatrixSetRowSizes");
+    check(HYPRE_IJMatrixInitialize(matrix), "IJMatrixInitialize");
+    for (HYPRE_IJVector* v : {&b, &x}) {
+      check(HYPRE_IJVectorCreate(comm, lo, hi - 1, v), "IJVectorCreate");
+      check(HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR), "IJVectorSetObjectType");
     }
-    for (HYPRE_Int r = 0; r < n; ++r) row_sizes_[r] = full_.outerIndexPtr()[r + 1] - full_.outerIndexPtr()[r];
-    check(HYPRE_IJMatrixSetValues(matrix_, n, row_sizes_.data(), rows_.data(), full_.innerIndexPtr(), full_.valuePtr()),
-          "IJMatrixSetValues");
-    check(HYPRE_IJMatrixAssemble(matrix_), "IJMatrixAssemble");
-    void* object = nullptr;
-    check(HYPRE_IJMatrixGetObject(matrix_, &object), "IJMatrixGetObject");
-    parcsr_ = static_cast<HYPRE_ParCSRMatrix>(object);
-    release_solver();
-    build_solver();
-    set_vector(b_, nullptr);
-    set_vector(x_, nullptr);
-    check(HYPRE_ParCSRPCGSetup(pcg_, parcsr_, par(b_), par(x_)), "PCG / BoomerAMG setup");
+    built = true;
+  }
+  void fill_row_sizes() {
+    for (HYPRE_Int r = lo; r < hi; ++r) row_sizes[r - lo] = full.outerIndexPtr()[r + 1] - full.outerIndexPtr()[r];
+  }
+  void build_solver() {
+    check(HYPRE_BoomerAMGCreate(&amg), "BoomerAMGCreate");
+    HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+    HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
+    HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
+    HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+    HYPRE_BoomerAMGSetStrongThreshold(amg, 0.5);
+    HYPRE_BoomerAMGSetRelaxType(amg, 6);  // symmetric hybrid Gauss-Seidel
+    HYPRE_BoomerAMGSetNumSweeps(amg, 1);
+    HYPRE_BoomerAMGSetMaxIter(amg, 1);  // one V-cycle per application
+    HYPRE_BoomerAMGSetTol(amg, 0.0);
+    check(HYPRE_ParCSRPCGCreate(comm, &pcg), "ParCSRPCGCreate");
+    HYPRE_PCGSetTol(pcg, tolerance);
+    HYPRE_PCGSetMaxIter(pcg, 1000);
+    HYPRE_PCGSetTwoNorm(pcg, 1);
+    HYPRE_PCGSetPrintLevel(pcg, 0);
+    check(HYPRE_ParCSRPCGSetPrecond(pcg, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg), "ParCSRPCGSetPrecond");
+  }
+  void release_solver() {
+    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+    if (amg) HYPRE_BoomerAMGDestroy(amg);
+    pcg = amg = nullptr;
+  }
+  void release_system() {
+    if (matrix) HYPRE_IJMatrixDestroy(matrix);
+    if (b) HYPRE_IJVectorDestroy(b);
+    if (x) HYPRE_IJVectorDestroy(x);
+    matrix = nullptr;
+    b = x = nullptr;
+    parcsr = nullptr;
+    built = false;
   }
 
-  void solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) override {
-    if (!pcg_) throw std::logic_error("hypre: solve() before factorize()");
-    if (r.size() != n_) throw std::logic_error("hypre: right-hand side of another size");
-    if (x.size() != n_) x = Eigen::VectorXd::Zero(n_);
-    set_vector(b_, r.data());
-    set_vector(x_, x.data());
-    const HYPRE_Int code = HYPRE_ParCSRPCGSolve(pcg_, parcsr_, par(b_), par(x_));
+  void factorize(const Eigen::SparseMatrix<double>& A, bool same_pattern, HYPRE_Int first, HYPRE_Int last) {
+    full = A.selfadjointView<Eigen::Lower>();
+    if (!built || !same_pattern || first != lo || last != hi) {
+      release_solver();
+      release_system();
+      build_system(first, last);
+    } else {
+      check(HYPRE_IJMatrixInitialize(matrix), "IJMatrixInitialize");
+      fill_row_sizes();
+    }
+    const HYPRE_BigInt* cols = full.innerIndexPtr() + full.outerIndexPtr()[lo];
+    const double* values = full.valuePtr() + full.outerIndexPtr()[lo];
+    check(HYPRE_IJMatrixSetValues(matrix, local(), row_sizes.data(), rows.data(), cols, values), "IJMatrixSetValues");
+    check(HYPRE_IJMatrixAssemble(matrix), "IJMatrixAssemble");
+    void* object = nullptr;
+    check(HYPRE_IJMatrixGetObject(matrix, &object), "IJMatrixGetObject");
+    parcsr = static_cast<HYPRE_ParCSRMatrix>(object);
+    release_solver();
+    build_solver();
+    set_vector(b, nullptr);
+    set_vector(x, nullptr);
+    check(HYPRE_ParCSRPCGSetup(pcg, parcsr, par(b), par(x)), "PCG / BoomerAMG setup");
+  }
+
+  void solve(const double* r, double* out) {
+    if (!pcg) throw std::logic_error("hypre: solve() before factorize()");
+    set_vector(b, r);
+    set_vector(x, out);
+    const HYPRE_Int code = HYPRE_ParCSRPCGSolve(pcg, parcsr, par(b), par(x));
     HYPRE_Int its = 0;
     double residual = 0.0;  // [-] ||r|| / ||b||
-    HYPRE_ParCSRPCGGetNumIterations(pcg_, &its);
-    HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(pcg_, &residual);
-    iterations_ += its;
+    HYPRE_ParCSRPCGGetNumIterations(pcg, &its);
+    HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(pcg, &residual);
+    iterations += its;
     if (code != 0) {
       HYPRE_ClearAllErrors();
       throw std::runtime_error("hypre PCG: no convergence in " + std::to_string(its) + " iterations (relative residual " +
                                std::to_string(residual) + ")");
     }
-    check(HYPRE_IJVectorGetValues(x_, n_, rows_.data(), x.data()), "IJVectorGetValues");
+    check(HYPRE_IJVectorGetValues(x, local(), rows.data(), out), "IJVectorGetValues");
   }
+};
 
-  long iterations() const override { return iterations_; }
+HypreRowSolver::HypreRowSolver(MPI_Comm comm, double tolerance) : impl_(std::make_unique<Impl>()) {
+  ensure_mpi();
+  impl_->comm = comm;
+  impl_->tolerance = tolerance;
+}
+HypreRowSolver::~HypreRowSolver() = default;
+void HypreRowSolver::factorize(const Eigen::SparseMatrix<double>& A, bool same_pattern, int lo, int hi) {
+  impl_->factorize(A, same_pattern, lo, hi);
+}
+void HypreRowSolver::solve(const double* r, double* x) { impl_->solve(r, x); }
+long HypreRowSolver::iterations() const { return impl_->iterations; }
+
+namespace {
+
+// The whole system on this rank alone.
+class HypreSolver : public SpdSolver {
+ public:
+  explicit HypreSolver(double tolerance) : rows_(MPI_COMM_SELF, tolerance) {}
+  void factorize(const Eigen::SparseMatrix<double>& A, bool same_pattern) override {
+    rows_.factorize(A, same_pattern, 0, static_cast<int>(A.rows()));
+  }
+  void solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) override {
+    x = Eigen::VectorXd::Zero(r.size());  // from zero: the last solve's x (another right-hand side) took more iterations
+    rows_.solve(r.data(), x.data());
+  }
+  long iterations() const override { return rows_.iterations(); }
 
  private:
-  static HYPRE_ParVector par(HYPRE_IJVector v) {
-    void* object = nullptr;
-    HYPRE_IJVectorGetObject(v, &object);
-    return static_cast<HYPRE_ParVector>(object);
-  }
-  void set_vector(HYPRE_IJVector v, const double* values) {
-    check(HYPRE_IJVectorInitialize(v), "IJVectorInitialize");
-    if (values) check(HYPRE_IJVectorSetValues(v, n_, rows_.data(), values), "IJVectorSetValues");
-    else check(HYPRE_IJVectorSetValues(v, n_, rows_.data(), zeros_.data()), "IJVectorSetValues");
-    check(HYPRE_IJVectorAssemble(v), "IJVectorAssemble");
-  }
-  void build_system(HYPRE_Int n) {
-    n_ = n;
-    rows_.resize(static_cast<std::size_t>(n));
-    std::iota(rows_.begin(), rows_.end(), 0);
-    row_sizes_.resize(static_cast<std::size_t>(n));
-    zeros_.assign(static_cast<std::size_t>(n), 0.0);
-    for (HYPRE_Int r = 0; r < n; ++r) row_sizes_[r] = full_.outerIndexPtr()[r + 1] - full_.outerIndexPtr()[r];
-    check(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &matrix_), "IJMatrixCreate");
-    check(HYPRE_IJMatrixSetObjectType(matrix_, HYPRE_PARCSR), "IJMatrixSetObjectType");
-    check(HYPRE_IJMatrixSetRowSizes(matrix_, row_sizes_.data()), "IJMatrixSetRowSizes");
-    check(HYPRE_IJMatrixInitialize(matrix_), "IJMatrixInitialize");
-    for (HYPRE_IJVector* v : {&b_, &x_}) {
-      check(HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, v), "IJVectorCreate");
-      check(HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR), "IJVectorSetObjectType");
-    }
-  }
-  void build_solver() {
-    check(HYPRE_BoomerAMGCreate(&amg_), "BoomerAMGCreate");
-    HYPRE_BoomerAMGSetPrintLevel(amg_, 0);
-    HYPRE_BoomerAMGSetCoarsenType(amg_, 10);  // HMIS
-    HYPRE_BoomerAMGSetInterpType(amg_, 6);    // extended+i
-    HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
-    HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.5);
-    HYPRE_BoomerAMGSetRelaxType(amg_, 6);  // symmetric hybrid Gauss-Seidel
-    HYPRE_BoomerAMGSetNumSweeps(amg_, 1);
-    HYPRE_BoomerAMGSetMaxIter(amg_, 1);  // one V-cycle per application
-    HYPRE_BoomerAMGSetTol(amg_, 0.0);
-    check(HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &pcg_), "ParCSRPCGCreate");
-    HYPRE_PCGSetTol(pcg_, tolerance_);
-    HYPRE_PCGSetMaxIter(pcg_, 1000);
-    HYPRE_PCGSetTwoNorm(pcg_, 1);
-    HYPRE_PCGSetPrintLevel(pcg_, 0);
-    check(HYPRE_ParCSRPCGSetPrecond(pcg_, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, amg_), "ParCSRPCGSetPrecond");
-  }
-  void release_solver() {
-    if (pcg_) HYPRE_ParCSRPCGDestroy(pcg_);
-    if (amg_) HYPRE_BoomerAMGDestroy(amg_);
-    pcg_ = nullptr;
-    amg_ = nullptr;
-  }
-  void release_system() {
-    if (matrix_) HYPRE_IJMatrixDestroy(matrix_);
-    if (b_) HYPRE_IJVectorDestroy(b_);
-    if (x_) HYPRE_IJVectorDestroy(x_);
-    matrix_ = nullptr;
-    b_ = x_ = nullptr;
-    parcsr_ = nullptr;
-    n_ = 0;
-  }
-
-  double tolerance_;  // [-] relative residual ||r|| / ||b||
-  Eigen::SparseMatrix<double, Eigen::RowMajor> full_;
-  HYPRE_Int n_ = 0;
-  std::vector<HYPRE_BigInt> rows_;
-  std::vector<HYPRE_Int> row_sizes_;
-  std::vector<double> zeros_;
-  HYPRE_IJMatrix matrix_ = nullptr;
-  HYPRE_ParCSRMatrix parcsr_ = nullptr;
-  HYPRE_IJVector b_ = nullptr, x_ = nullptr;
-  HYPRE_Solver amg_ = nullptr, pcg_ = nullptr;
-  long iterations_ = 0;
+  HypreRowSolver rows_;
 };
 
 }  // namespace

@@ -203,6 +203,23 @@ void HeatOperator::rhs(const double* T, double* dTdt) const {
   out = (source_ - out).cwiseProduct(inv_capacity_);
 }
 
+void HeatOperator::rhs_rows(const double* T, std::size_t lo, std::size_t hi, double* dTdt) const {
+  const int* outer = laplacian_.outerIndexPtr();
+  const int* inner = laplacian_.innerIndexPtr();
+  const double* value = laplacian_.valuePtr();
+  for (std::size_t i = lo; i < hi; ++i) {
+    double lt = 0.0;  // (L T)_i [W]: L is symmetric, so column i's entries are row i's
+    for (int k = outer[i]; k < outer[i + 1]; ++k) lt += value[k] * T[inner[k]];
+    dTdt[i - lo] = (source_[static_cast<Eigen::Index>(i)] - lt) * inv_capacity_[static_cast<Eigen::Index>(i)];
+  }
+}
+
+void HeatOperator::wall_heat_rows(const double* T, std::size_t lo, std::size_t hi, double* Q) const {
+  for (std::size_t w = 0; w < network_.walls; ++w) Q[w] = 0.0;
+  for (const WallLink& l : network_.wall_links)
+    if (l.i >= lo && l.i < hi) Q[l.wall] += l.conductance * (wall_temperature_[l.wall] - T[l.i]);
+}
+
 void HeatOperator::apply_jacobian(const double* v, double* Jv) const {
   const auto n = static_cast<Eigen::Index>(network_.nodes);
   Eigen::Map<const Eigen::VectorXd> x(v, n);

@@ -43,6 +43,6 @@ mpirun -np 2 "$tpd" run "$case_file" --out "$work/run" > "$work/run.log" 2>&1
 code=$?
 set -e
 [[ $code -ne 0 ]] || { cat "$work/run.log"; echo "tpd run on 2 ranks should refuse"; exit 1; }
-grep -q "only \`tpd study\` shares its work between MPI ranks" "$work/run.log" || { cat "$work/run.log"; exit 1; }
+grep -q "share their work between MPI ranks" "$work/run.log" || { cat "$work/run.log"; exit 1; }
 [[ ! -e "$work/run/summary.json" ]] || { echo "tpd run on 2 ranks wrote a run"; exit 1; }
 echo "tpd run on 2 ranks: refused (exit $code)"

@@ -30,6 +30,17 @@ tpd_test(test_hypre_solver sanitize)
 # Open MPI's start-up leaks by design and from modules it unloads (no symbols to suppress): leak checking is
 # off for the one test that starts MPI; AddressSanitizer's other checks and UBSan stay on.
 set_tests_properties(test_hypre_solver PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+# The heat solve on MPI ranks: on one rank as it is, and on 2 and 3 ranks (3 oversubscribed on 2 cores).
+tpd_test(test_heat_ranks sanitize)
+if(TPD_MPI)
+  set(tpd_mpi_environment "ASAN_OPTIONS=detect_leaks=0;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  set_tests_properties(test_heat_ranks PROPERTIES ENVIRONMENT "${tpd_mpi_environment}")
+  foreach(ranks 2 3)
+    add_test(NAME test_heat_ranks_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} -np ${ranks} $<TARGET_FILE:test_heat_ranks>)
+    set_tests_properties(test_heat_ranks_${ranks} PROPERTIES LABELS "sanitize;mpi" ENVIRONMENT "${tpd_mpi_environment}"
+                         PROCESSORS ${ranks})
+  endforeach()
+endif()
 tpd_test(test_heat_scene sanitize)
 tpd_test(test_coupling sanitize)
 tpd_test(test_relaxation sanitize)

@@ -1,0 +1,18 @@
+// CVODE on the ranks of MPI_COMM_WORLD: the network heat equation C dT/dt = b - L T with grain i's row
+// owned by the rank whose block [lo, hi) holds i (blocks of equal size in rank order; grains in spatial
+// order make each block a slab of the bed). The state is an NVECTOR_PARALLEL of the owned rows; each RHS
+// exchanges the temperatures of the neighbours other ranks own (the halo, MPI_Alltoallv); the Newton
+// systems (C + gamma L) x = C r are solved by hypre's PCG + BoomerAMG on the same row blocks; the wall heat
+// quadrature sums the ranks' shares (MPI_Allreduce). Every rank holds the whole operator (the contact graph
+// is not distributed yet) and gets the whole temperature field back at the end of each advance.
+#pragma once
+#include <memory>
+
+#include "thermal/thermal_integrator.hpp"
+
+namespace tpd::thermal {
+
+// Collective over MPI_COMM_WORLD in every call. Throws std::runtime_error in a build without MPI.
+std::unique_ptr<ThermalIntegrator> make_cvode_ranks_integrator(const IntegratorSpec& spec);
+
+}  // namespace tpd::thermal
