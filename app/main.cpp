@@ -182,6 +182,7 @@ int dispatch(Commands& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tpd::numerics::restore_malloc_defaults();
   CLI::App app{"tpd: thermal particle dynamics (Vargas & McCarthy 2007), a DEM of heated, expanding grains"};
   app.require_subcommand(1);
   app.set_version_flag("--version", tpd::app::version_text(), "print tpd's version, commit, build type and libraries");

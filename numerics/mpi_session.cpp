@@ -1,6 +1,8 @@
 // MPI and hypre started once per process (numerics/mpi_session.hpp).
 #include "numerics/mpi_session.hpp"
 
+#include <malloc.h>
+
 #include <cstdlib>
 
 #ifdef TPD_HAVE_MPI
@@ -93,6 +95,10 @@ int launched_ranks() {
       if (n > 0) return n;
     }
   return 1;
+}
+
+void restore_malloc_defaults() {
+  mallopt(M_MMAP_MAX, 65536);  // glibc's default: blocks above the mmap threshold are mapped, and unmapped when freed
 }
 
 bool launched_by_mpirun() {

@@ -7,6 +7,11 @@
 
 namespace tpd::numerics {
 
+// Undoes what a library of hypre's chain (Debian's libsuperlu_dist and its dependencies) does when it is
+// loaded: mallopt(M_MMAP_MAX, 0), which makes glibc serve large blocks from the heap and keep them resident
+// after they are freed (a 1e6-grain bench held 1430 instead of 749 B per grain). Called first in main.
+void restore_malloc_defaults();
+
 // Whether this build has MPI and hypre (CMake option TPD_MPI).
 bool have_mpi();
 // "Open MPI 4.1.4, hypre 2.26.0", or "without MPI and hypre" (for tpd --version).
