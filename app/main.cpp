@@ -128,15 +128,16 @@ void add_bench_commands(CLI::App& app, Commands& c) {
 // Under mpirun with R > 1 ranks: MPI starts, and only the commands that share work between ranks go on
 // (`tpd study` spreads its runs over them). Returns an exit code to stop with, or -1 to go on.
 int check_ranks(const Commands& c) {
-  const int ranks = tpd::numerics::launched_ranks();
-  if (ranks == 1) return -1;
+  if (!tpd::numerics::launched_by_mpirun()) return -1;
   if (!tpd::numerics::have_mpi()) {
+    const int ranks = tpd::numerics::launched_ranks();
+    if (ranks == 1) return -1;
     std::cerr << "tpd: started on " << ranks << " ranks, but this tpd was built without MPI (cmake -DTPD_MPI=ON); "
               << "each rank would do the whole job alone. Run it without mpirun.\n";
     return 2;
   }
   tpd::numerics::ensure_mpi();
-  if (*c.study || *c.bench_heat_ranks) return -1;
+  if (tpd::numerics::world_size() == 1 || *c.study || *c.bench_heat_ranks) return -1;
   if (tpd::numerics::world_rank() == 0)
     std::cerr << "tpd: only `tpd study` (one run per rank at a time) and `tpd bench heat-ranks` share their work "
               << "between MPI ranks; this "
@@ -195,22 +196,27 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  // A failure that escapes on one of several MPI ranks ends them all (the others may wait in a collective).
+  auto fail = [](int code) {
+    tpd::numerics::abort_other_ranks(code);
+    return code;
+  };
   try {
     return dispatch(c);
   } catch (const tpd::io::WriteError& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return fail(2);
   } catch (const tpd::io::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return fail(2);
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory (the run needs more than this machine has)\n";
-    return 2;
+    return fail(2);
   } catch (const H5::Exception& e) {
     std::cerr << "error: HDF5: " << e.getDetailMsg() << '\n';
-    return 2;
+    return fail(2);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return 1;
+    return fail(1);
   }
 }

@@ -277,7 +277,14 @@ std::vector<int> run_share(const StudyOptions& options, const StudyPlan& plan) {
   for (std::size_t k = 0; k < total; ++k) {
     if (static_cast<int>(k % static_cast<std::size_t>(ranks)) != rank) continue;
     const Row& r = k == 0 ? plan.reference : plan.rows[k - 1];
-    codes[k] = run_one(options, plan, r, k + 1, total);
+    try {
+      codes[k] = run_one(options, plan, r, k + 1, total);
+    } catch (const std::exception& e) {
+      if (ranks == 1) throw;  // as a serial study has always done: the error and exit 2 (or 1)
+      // On several ranks the others wait for this rank's outcomes: the run counts as failed.
+      std::cerr << speaker() + ": run " + std::to_string(k + 1) + " failed: " + e.what() + "\n";
+      codes[k] = 1;
+    }
     if (codes[k] == 130) break;
     if (k == 0 && ranks == 1 && codes[k] != 0 && codes[k] != reused_code) break;
   }
@@ -331,8 +338,20 @@ int compare_and_report(const StudyOptions& options, StudyPlan& plan, const std::
 
 int run_planned(const StudyOptions& options, StudyPlan& plan) {
   const std::vector<int> codes = run_share(options, plan);
+  if (numerics::world_size() == 1) return compare_and_report(options, plan, codes);
   int code = 0;
-  if (numerics::world_rank() == 0) code = compare_and_report(options, plan, codes);
+  if (numerics::world_rank() == 0) {
+    // The other ranks wait for rank 0's exit code: an error here must still reach them.
+    try {
+      code = compare_and_report(options, plan, codes);
+    } catch (const io::CaseError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      code = 2;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      code = 1;
+    }
+  }
   return numerics::from_rank_zero(code);
 }
 

@@ -11,6 +11,7 @@
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 
+#include <cstdio>
 #include <numeric>
 #include <vector>
 
@@ -22,10 +23,17 @@ namespace tpd::numerics {
 #ifdef TPD_HAVE_MPI
 namespace {
 
+// A failed hypre call throws on one rank; on several, the others would wait in the next collective, so
+// it ends them all with the message.
 void check(HYPRE_Int code, const char* what) {
   if (code != 0) {
     HYPRE_ClearAllErrors();
-    throw std::runtime_error(std::string("hypre: ") + what + " failed (error " + std::to_string(code) + ")");
+    const std::string message = std::string("hypre: ") + what + " failed (error " + std::to_string(code) + ")";
+    if (world_size() > 1) {
+      std::fprintf(stderr, "rank %d: %s\n", world_rank(), message.c_str());
+      abort_other_ranks(1);
+    }
+    throw std::runtime_error(message);
   }
 }
 
@@ -148,13 +156,17 @@ struct HypreRowSolver::Impl {
     const HYPRE_Int code = HYPRE_ParCSRPCGSolve(pcg, parcsr, par(b), par(x));
     HYPRE_Int its = 0;
     double residual = 0.0;  // [-] ||r|| / ||b||
-    HYPRE_ParCSRPCGGetNumIterations(pcg, &its);
+    double bb = 0.0;
+    HYPRE_ParVectorInnerProd(par(b), par(b), &bb);  // collective, as the solve
+    // For b = 0 hypre returns x = 0 at once and leaves the last solve's count in place.
+    if (bb > 0.0) HYPRE_ParCSRPCGGetNumIterations(pcg, &its);
     HYPRE_ParCSRPCGGetFinalRelativeResidualNorm(pcg, &residual);
     iterations += its;
     if (code != 0) {
       HYPRE_ClearAllErrors();
-      throw std::runtime_error("hypre PCG: no convergence in " + std::to_string(its) + " iterations (relative residual " +
-                               std::to_string(residual) + ")");
+      // Decided from global norms: every rank throws here alike.
+      throw std::runtime_error("hypre PCG: failed (code " + std::to_string(code) + ") after " + std::to_string(its) +
+                               " iterations, relative residual " + std::to_string(residual));
     }
     check(HYPRE_IJVectorGetValues(x, local(), rows.data(), out), "IJVectorGetValues");
   }

@@ -78,6 +78,10 @@ int from_rank_zero(int value) {
   if (world_size() > 1) MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);
   return value;
 }
+
+void abort_other_ranks(int code) {
+  if (world_size() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+}
 #else
 bool have_mpi() { return false; }
 std::string mpi_libraries() { return "without MPI and hypre"; }
@@ -86,10 +90,11 @@ int world_rank() { return 0; }
 int world_size() { return 1; }
 std::vector<int> max_over_ranks(std::vector<int> values) { return values; }
 int from_rank_zero(int value) { return value; }
+void abort_other_ranks(int) {}
 #endif
 
 int launched_ranks() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "MPI_LOCALNRANKS"})
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
     if (const char* v = std::getenv(name)) {
       const int n = std::atoi(v);
       if (n > 0) return n;
@@ -102,7 +107,7 @@ void restore_malloc_defaults() {
 }
 
 bool launched_by_mpirun() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
     if (std::getenv(name)) return true;
   return false;
 }

@@ -18,7 +18,8 @@ bool have_mpi();
 std::string mpi_libraries();
 // Starts MPI and hypre if they are not running yet; a no-op in a build without MPI.
 void ensure_mpi();
-// Whether the process was started by mpirun / mpiexec (Open MPI's or a PMI launcher's environment).
+// Whether the process was started by mpirun / mpiexec / srun (Open MPI's, a PMI or a PMIx launcher's
+// environment); then MPI_COMM_WORLD's size is the number of ranks.
 bool launched_by_mpirun();
 // This process's rank and the number of ranks of MPI_COMM_WORLD (0 and 1 without MPI or before it starts).
 int world_rank();
@@ -30,5 +31,8 @@ int launched_ranks();
 std::vector<int> max_over_ranks(std::vector<int> values);
 // Rank 0's value on every rank.
 int from_rank_zero(int value);
+// On several ranks: MPI_Abort(MPI_COMM_WORLD, code), after a failure on this rank that the others cannot
+// know of (they may be waiting in a collective). Returns on one rank or without MPI.
+void abort_other_ranks(int code);
 
 }  // namespace tpd::numerics

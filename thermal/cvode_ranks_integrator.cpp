@@ -104,8 +104,10 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
   void advance(const HeatOperator& op, double t0, double t1, Eigen::VectorXd& T,
                std::vector<double>& wall_energy) override {
     if (t1 <= t0) return;
-    if (!mem_ || needs_init_ || t0 != t_ || op_ != &op || halo_.nodes != op.size() ||
-        halo_.pattern_id != op.pattern_id())
+    // The same decision on every rank (initialise is collective): from what the caller told, the time and
+    // the operator's pattern, never from addresses.
+    op_ = &op;
+    if (!mem_ || needs_init_ || t0 != t_ || halo_.nodes != op.size() || halo_.pattern_id != op.pattern_id())
       initialise(op, t0, T);
     check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
     double t = t0;
@@ -148,6 +150,7 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
       ++finished_.restarts;
     }
     op_ = &op;
+    error_.clear();
     if (halo_.nodes != op.size() || halo_.pattern_id != op.pattern_id()) {
       halo_ = build_halo(op, rank_, ranks_);
       same_blocks_ = false;
@@ -292,6 +295,9 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
 }  // namespace
 
 std::unique_ptr<ThermalIntegrator> make_cvode_ranks_integrator(const IntegratorSpec& spec) {
+  if (spec.kind != IntegratorKind::cvode ||
+      (spec.linear_solver != LinearSolverKind::hypre && spec.linear_solver != LinearSolverKind::automatic))
+    throw std::invalid_argument("CVODE on ranks: only cvode with the hypre linear solver runs on several ranks");
   return std::make_unique<CvodeRanksIntegrator>(spec);
 }
 #else
