@@ -45,6 +45,10 @@ HYPRE_ParVector par(HYPRE_IJVector v) {
 
 }  // namespace
 
+// Eigen's column indices (int) go to hypre as they are: Debian's hypre has 32-bit HYPRE_BigInt.
+static_assert(sizeof(HYPRE_BigInt) == sizeof(int) && sizeof(HYPRE_Int) == sizeof(int),
+              "a hypre built with --enable-bigint or --enable-mixedint needs the column indices copied");
+
 struct HypreRowSolver::Impl {
   MPI_Comm comm;
   double tolerance;  // [-] relative residual ||r|| / ||b||
