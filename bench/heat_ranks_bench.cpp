@@ -30,18 +30,9 @@ void barrier() {
 
 // The ghosts of each rank's block of rows (neighbours another rank owns): the values it receives per RHS.
 std::vector<std::size_t> ghosts_per_rank(const HeatOperator& op, int ranks) {
-  const auto n = static_cast<long long>(op.size());
-  const auto& L = op.laplacian();
   std::vector<std::size_t> count(static_cast<std::size_t>(ranks));
-  for (int r = 0; r < ranks; ++r) {
-    const int lo = static_cast<int>(n * r / ranks), hi = static_cast<int>(n * (r + 1) / ranks);
-    std::vector<int> g;
-    for (int i = lo; i < hi; ++i)
-      for (int k = L.outerIndexPtr()[i]; k < L.outerIndexPtr()[i + 1]; ++k)
-        if (L.innerIndexPtr()[k] < lo || L.innerIndexPtr()[k] >= hi) g.push_back(L.innerIndexPtr()[k]);
-    std::sort(g.begin(), g.end());
-    count[r] = static_cast<std::size_t>(std::unique(g.begin(), g.end()) - g.begin());
-  }
+  for (int r = 0; r < ranks; ++r)
+    count[r] = block_ghosts(op, block_first(op.size(), r, ranks), block_first(op.size(), r + 1, ranks)).size();
   return count;
 }
 

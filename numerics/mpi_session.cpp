@@ -17,6 +17,12 @@ namespace tpd::numerics {
 
 #ifdef TPD_HAVE_MPI
 namespace {
+bool running() {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  return initialized != 0;
+}
+
 void finish() {
   int finalized = 0;
   MPI_Finalized(&finalized);
@@ -40,9 +46,7 @@ std::string mpi_libraries() {
 }
 
 void ensure_mpi() {
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (initialized) return;
+  if (running()) return;
   int provided = 0;
   if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
     throw std::runtime_error("MPI_Init_thread failed");
@@ -51,20 +55,14 @@ void ensure_mpi() {
 }
 
 int world_rank() {
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (!initialized) return 0;
   int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (running()) MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   return rank;
 }
 
 int world_size() {
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (!initialized) return 1;
   int size = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (running()) MPI_Comm_size(MPI_COMM_WORLD, &size);
   return size;
 }
 

@@ -117,10 +117,7 @@ class CvodeIntegrator : public ThermalIntegrator {
   void add_current(IntegratorStats& s) const {
     long v = 0;
     void* m = mem_.get();
-    CVodeGetNumSteps(m, &v), s.steps += v;
-    CVodeGetNumRhsEvals(m, &v), s.rhs_evaluations += v;
-    CVodeGetNumErrTestFails(m, &v), s.error_test_failures += v;
-    CVodeGetNumNonlinSolvConvFails(m, &v), s.nonlinear_failures += v;
+    add_step_counts(m, s);
     if (resolved_ == LinearSolverKind::spgmr) {
       CVodeGetNumLinIters(m, &v), s.linear_iterations += v;
       CVodeGetNumLinRhsEvals(m, &v), s.rhs_evaluations += v;
@@ -200,7 +197,7 @@ class CvodeIntegrator : public ThermalIntegrator {
         }
         iterations_at_init_ = spd_->iterations();
           matrix_.reset(require(SUNDenseMatrix(1, 1, ctx), "placeholder matrix"));
-        linear_solver_.reset(make_spd_linear_solver(ctx));
+        linear_solver_.reset(make_direct_linear_solver<CvodeIntegrator, &CvodeIntegrator::solve_newton>(ctx, this));
         check(CVodeSetLinearSolver(m, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
         check(CVodeSetLinSysFn(m, &CvodeIntegrator::linear_system), "CVodeSetLinSysFn", t0);
         break;
@@ -264,32 +261,19 @@ class CvodeIntegrator : public ThermalIntegrator {
     return 0;
   }
 
-  // Our SUNLinearSolver: type DIRECT, setup done in linear_system, solve x = (C + gamma L)^-1 C b.
-  SUNLinearSolver make_spd_linear_solver(SUNContext ctx) {
-    SUNLinearSolver ls = require(SUNLinSolNewEmpty(ctx), "custom linear solver");
-    ls->content = this;
-    ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
-    ls->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
-    ls->ops->setup = [](SUNLinearSolver, SUNMatrix) { return 0; };
-    ls->ops->solve = [](SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
-      auto* me = static_cast<CvodeIntegrator*>(s->content);
-      const auto n = me->op_->capacity().size();
-      Eigen::Map<const Eigen::VectorXd> rhs(N_VGetArrayPointer(b), n);
-      me->scratch_r_ = me->op_->capacity().cwiseProduct(rhs);
-      try {
-        me->spd_->solve(me->scratch_r_, me->scratch_x_);
-      } catch (const std::exception& e) {
-        me->error_ = e.what();
-        return SUNLS_PACKAGE_FAIL_UNREC;
-      }
-      std::copy(me->scratch_x_.data(), me->scratch_x_.data() + n, N_VGetArrayPointer(x));
-      return SUNLS_SUCCESS;
-    };
-    ls->ops->free = [](SUNLinearSolver s) {
-      SUNLinSolFreeEmpty(s);
-      return 0;
-    };
-    return ls;
+  // Our SUNLinearSolver's solve (setup is done in linear_system): x = (C + gamma L)^-1 C b.
+  int solve_newton(N_Vector x, N_Vector b) {
+    const auto n = op_->capacity().size();
+    Eigen::Map<const Eigen::VectorXd> rhs(N_VGetArrayPointer(b), n);
+    scratch_r_ = op_->capacity().cwiseProduct(rhs);
+    try {
+      spd_->solve(scratch_r_, scratch_x_);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      return SUNLS_PACKAGE_FAIL_UNREC;
+    }
+    std::copy(scratch_x_.data(), scratch_x_.data() + n, N_VGetArrayPointer(x));
+    return SUNLS_SUCCESS;
   }
 
   IntegratorSpec spec_;

@@ -4,6 +4,7 @@
 // a quadrature inside the error test; any change to the operator or the state starts it afresh.
 #include "thermal/cvode_ranks_integrator.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #ifdef TPD_HAVE_MPI
@@ -22,6 +23,23 @@
 #endif
 
 namespace tpd::thermal {
+
+int block_first(std::size_t n, int r, int ranks) {
+  return static_cast<int>(static_cast<long long>(n) * r / ranks);
+}
+
+std::vector<int> block_ghosts(const HeatOperator& op, int lo, int hi) {
+  const Eigen::SparseMatrix<double>& L = op.laplacian();
+  std::vector<int> ghosts;
+  for (int i = lo; i < hi; ++i)
+    for (int k = L.outerIndexPtr()[i]; k < L.outerIndexPtr()[i + 1]; ++k) {
+      const int j = L.innerIndexPtr()[k];  // L is symmetric: column i's rows are row i's columns
+      if (j < lo || j >= hi) ghosts.push_back(j);
+    }
+  std::sort(ghosts.begin(), ghosts.end());
+  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  return ghosts;
+}
 
 #ifdef TPD_HAVE_MPI
 namespace {
@@ -42,21 +60,12 @@ struct Halo {
 
 Halo build_halo(const HeatOperator& op, int rank, int ranks) {
   Halo h;
-  const int n = static_cast<int>(op.size());
   h.nodes = op.size();
   h.pattern_id = op.pattern_id();
   h.first.resize(static_cast<std::size_t>(ranks) + 1);
-  for (int r = 0; r <= ranks; ++r) h.first[r] = static_cast<int>(static_cast<long long>(n) * r / ranks);
+  for (int r = 0; r <= ranks; ++r) h.first[r] = block_first(op.size(), r, ranks);
   const int lo = h.first[rank], hi = h.first[rank + 1];
-  const Eigen::SparseMatrix<double>& L = op.laplacian();
-  std::vector<int> ghosts;
-  for (int i = lo; i < hi; ++i)
-    for (int k = L.outerIndexPtr()[i]; k < L.outerIndexPtr()[i + 1]; ++k) {
-      const int j = L.innerIndexPtr()[k];
-      if (j < lo || j >= hi) ghosts.push_back(j);
-    }
-  std::sort(ghosts.begin(), ghosts.end());
-  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  const std::vector<int> ghosts = block_ghosts(op, lo, hi);
   h.recv_index = ghosts;  // sorted, so grouped by owner in rank order
   h.recv_count.assign(static_cast<std::size_t>(ranks), 0);
   for (int j : ghosts) {
@@ -136,10 +145,7 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
   void add_current(IntegratorStats& s) const {
     long v = 0;
     void* m = mem_.get();
-    CVodeGetNumSteps(m, &v), s.steps += v;
-    CVodeGetNumRhsEvals(m, &v), s.rhs_evaluations += v;
-    CVodeGetNumErrTestFails(m, &v), s.error_test_failures += v;
-    CVodeGetNumNonlinSolvConvFails(m, &v), s.nonlinear_failures += v;
+    add_step_counts(m, s);
     CVodeGetNumLinSolvSetups(m, &v), s.linear_setups += v;
     if (solver_) s.linear_iterations += solver_->iterations() - iterations_at_init_;
   }
@@ -177,7 +183,7 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
     check(CVodeSetUserData(m, this), "CVodeSetUserData", t0);
     check(CVodeSetMaxNumSteps(m, 1000000), "CVodeSetMaxNumSteps", t0);
     matrix_.reset(require(SUNDenseMatrix(1, 1, ctx), "placeholder matrix"));
-    linear_solver_.reset(make_linear_solver(ctx));
+    linear_solver_.reset(make_direct_linear_solver<CvodeRanksIntegrator, &CvodeRanksIntegrator::solve_newton>(ctx, this));
     check(CVodeSetLinearSolver(m, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
     check(CVodeSetLinSysFn(m, &CvodeRanksIntegrator::linear_system), "CVodeSetLinSysFn", t0);
     check(CVodeQuadInit(m, &CvodeRanksIntegrator::quadrature, q_.get()), "CVodeQuadInit", t0);
@@ -215,12 +221,8 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
       N_VConst(0.0, q);
       return 0;
     }
-    const int lo = me->halo_.first[me->rank_];
-    // wall_heat_rows reads T at the owned rows only: the owned block placed at its global offset.
-    std::copy(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + (me->halo_.first[me->rank_ + 1] - lo),
-              me->ghosted_.data() + lo);
-    op.wall_heat_rows(me->ghosted_.data(), static_cast<std::size_t>(lo), static_cast<std::size_t>(me->halo_.first[me->rank_ + 1]),
-                      me->quad_share_.data());
+    op.wall_heat_rows(N_VGetArrayPointer(y), static_cast<std::size_t>(me->halo_.first[me->rank_]),
+                      static_cast<std::size_t>(me->halo_.first[me->rank_ + 1]), me->quad_share_.data());
     MPI_Allreduce(me->quad_share_.data(), N_VGetArrayPointer(q), static_cast<int>(op.walls()), MPI_DOUBLE, MPI_SUM,
                   MPI_COMM_WORLD);
     return 0;
@@ -240,33 +242,21 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
     *jcur = SUNTRUE;
     return 0;
   }
-  SUNLinearSolver make_linear_solver(SUNContext ctx) {
-    SUNLinearSolver ls = require(SUNLinSolNewEmpty(ctx), "custom linear solver");
-    ls->content = this;
-    ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
-    ls->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
-    ls->ops->setup = [](SUNLinearSolver, SUNMatrix) { return 0; };
-    ls->ops->solve = [](SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
-      auto* me = static_cast<CvodeRanksIntegrator*>(s->content);
-      const int lo = me->halo_.first[me->rank_], hi = me->halo_.first[me->rank_ + 1];
-      const double* rhs = N_VGetArrayPointer(b);
-      me->scratch_r_.resize(static_cast<std::size_t>(hi - lo));
-      me->scratch_x_.assign(static_cast<std::size_t>(hi - lo), 0.0);
-      for (int i = lo; i < hi; ++i) me->scratch_r_[i - lo] = me->op_->capacity()[i] * rhs[i - lo];
-      try {
-        me->solver_->solve(me->scratch_r_.data(), me->scratch_x_.data());
-      } catch (const std::exception& e) {
-        me->error_ = e.what();
-        return SUNLS_PACKAGE_FAIL_UNREC;
-      }
-      std::copy(me->scratch_x_.begin(), me->scratch_x_.end(), N_VGetArrayPointer(x));
-      return SUNLS_SUCCESS;
-    };
-    ls->ops->free = [](SUNLinearSolver s) {
-      SUNLinSolFreeEmpty(s);
-      return 0;
-    };
-    return ls;
+  // Our SUNLinearSolver's solve on the owned rows (setup is done in linear_system): x = (C + gamma L)^-1 C b.
+  int solve_newton(N_Vector x, N_Vector b) {
+    const int lo = halo_.first[rank_], hi = halo_.first[rank_ + 1];
+    const double* rhs = N_VGetArrayPointer(b);
+    scratch_r_.resize(static_cast<std::size_t>(hi - lo));
+    scratch_x_.assign(static_cast<std::size_t>(hi - lo), 0.0);
+    for (int i = lo; i < hi; ++i) scratch_r_[i - lo] = op_->capacity()[i] * rhs[i - lo];
+    try {
+      solver_->solve(scratch_r_.data(), scratch_x_.data());
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      return SUNLS_PACKAGE_FAIL_UNREC;
+    }
+    std::copy(scratch_x_.begin(), scratch_x_.end(), N_VGetArrayPointer(x));
+    return SUNLS_SUCCESS;
   }
 
   IntegratorSpec spec_;

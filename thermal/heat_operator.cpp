@@ -214,10 +214,10 @@ void HeatOperator::rhs_rows(const double* T, std::size_t lo, std::size_t hi, dou
   }
 }
 
-void HeatOperator::wall_heat_rows(const double* T, std::size_t lo, std::size_t hi, double* Q) const {
+void HeatOperator::wall_heat_rows(const double* T_rows, std::size_t lo, std::size_t hi, double* Q) const {
   for (std::size_t w = 0; w < network_.walls; ++w) Q[w] = 0.0;
   for (const WallLink& l : network_.wall_links)
-    if (l.i >= lo && l.i < hi) Q[l.wall] += l.conductance * (wall_temperature_[l.wall] - T[l.i]);
+    if (l.i >= lo && l.i < hi) Q[l.wall] += l.conductance * (wall_temperature_[l.wall] - T_rows[l.i - lo]);
 }
 
 void HeatOperator::apply_jacobian(const double* v, double* Jv) const {

@@ -47,8 +47,9 @@ class HeatOperator {
   // The rows lo <= i < hi of rhs into dTdt[0 .. hi - lo), reading T [K] at those rows and their neighbours
   // only (the rows one MPI rank owns: thermal/cvode_ranks_integrator.hpp).
   void rhs_rows(const double* T, std::size_t lo, std::size_t hi, double* dTdt) const;  // [K/s]
-  // wall_heat from the links of the grains lo <= i < hi only [W] (a rank's share of the sum).
-  void wall_heat_rows(const double* T, std::size_t lo, std::size_t hi, double* Q) const;
+  // wall_heat from the links of the grains lo <= i < hi only [W] (a rank's share of the sum), with
+  // T_rows[i - lo] the temperature [K] of grain i.
+  void wall_heat_rows(const double* T_rows, std::size_t lo, std::size_t hi, double* Q) const;
   void wall_heat(const double* T, double* Q) const;  // [W] per wall, positive into the bed
   double energy(const double* T) const;               // [J] sum C T
   void apply_jacobian(const double* v, double* Jv) const;  // J v = -C^-1 L v

@@ -56,4 +56,33 @@ T* require(T* handle, const char* what) {
   return handle;
 }
 
+// Our own Newton solver as CVODE takes it (toolchain.md): a SUNLinearSolver of type DIRECT whose setup
+// happens in the CVodeSetLinSysFn callback and whose solve is (owner->*Solve)(x, b), returning a SUNLS_ code.
+template <class Owner, int (Owner::*Solve)(N_Vector x, N_Vector b)>
+SUNLinearSolver make_direct_linear_solver(SUNContext ctx, Owner* owner) {
+  SUNLinearSolver ls = require(SUNLinSolNewEmpty(ctx), "custom linear solver");
+  ls->content = owner;
+  ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  ls->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  ls->ops->setup = [](SUNLinearSolver, SUNMatrix) { return 0; };
+  ls->ops->solve = [](SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    return (static_cast<Owner*>(s->content)->*Solve)(x, b);
+  };
+  ls->ops->free = [](SUNLinearSolver s) {
+    SUNLinSolFreeEmpty(s);
+    return 0;
+  };
+  return ls;
+}
+
+// Adds CVODE's step, RHS, error-test and nonlinear-failure counts since its memory was made to s.
+template <class Stats>
+void add_step_counts(void* cvode_memory, Stats& s) {
+  long v = 0;
+  CVodeGetNumSteps(cvode_memory, &v), s.steps += v;
+  CVodeGetNumRhsEvals(cvode_memory, &v), s.rhs_evaluations += v;
+  CVodeGetNumErrTestFails(cvode_memory, &v), s.error_test_failures += v;
+  CVodeGetNumNonlinSolvConvFails(cvode_memory, &v), s.nonlinear_failures += v;
+}
+
 }  // namespace tpd::thermal::sundials
