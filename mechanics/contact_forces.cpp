@@ -62,7 +62,7 @@ void pair_forces_batched(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec
   const std::uint32_t* offset = nl.offset.data();
   const double* damping = pc.damping.data();
   const std::uint32_t* law = pc.law.data();
-  const LawLane* lanes = pc.lanes.data();
+  const LawLane* lanes = OneLaw ? &pc.lanes[pc.single_law] : pc.lanes.data();
   Vec3* history = Friction ? nl.history.data() : nullptr;
   ContactBatch b;
   b.size = 0;
@@ -76,6 +76,7 @@ void pair_forces_batched(MechanicsSystem& s, std::size_t i0, std::size_t i1, Vec
       {  // the partner 16 pairs ahead: its grain data for the gather, its force and torque for the scatter
         const std::uint32_t ahead = partner[k + prefetch_distance < end ? k + prefetch_distance : k];
         __builtin_prefetch(x + ahead);
+        __builtin_prefetch(r + ahead);
         __builtin_prefetch(v + ahead);
         if constexpr (Friction) __builtin_prefetch(w + ahead);
         __builtin_prefetch(force + ahead, 1);
@@ -138,7 +139,7 @@ void pair_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks) {
   }
   const std::size_t i0 = block_begin(s.neighbors, n, t, blocks), i1 = block_begin(s.neighbors, n, t + 1, blocks);
   // One law for every pair (one material, the common case): its lane is read once, not per pair.
-  if (s.pair_constants.lanes.size() == 1) pair_forces_batched<Friction, true>(s, i0, i1, force, torque);
+  if (s.pair_constants.single_law != PairConstants::kMixed) pair_forces_batched<Friction, true>(s, i0, i1, force, torque);
   else pair_forces_batched<Friction, false>(s, i0, i1, force, torque);
 }
 
@@ -173,13 +174,16 @@ void all_forces(MechanicsSystem& s) {
   // The forces start from the weights (a glued grain's weight is its wall's business): one pass over the
   // grains fewer than adding m g after the contacts, which on a bed larger than the cache is 48 B per grain
   // less to stream.
+  // The stepper's last pass may have done so for the moving grains already (MechanicsSystem::forces_started).
+  const std::size_t from = s.forces_started ? p.mobile : 0;
+  s.forces_started = false;
   if (s.model.gravity) {
-    for (std::size_t i = 0; i < p.mobile; ++i) p.force[i] = p.mass[i] * s.gravity;
-    std::fill(p.force.begin() + static_cast<long>(p.mobile), p.force.end(), Vec3{});
+    for (std::size_t i = from; i < p.mobile; ++i) p.force[i] = p.mass[i] * s.gravity;
+    std::fill(p.force.begin() + static_cast<long>(std::max(from, p.mobile)), p.force.end(), Vec3{});
   } else {
-    std::fill(p.force.begin(), p.force.end(), Vec3{});
+    std::fill(p.force.begin() + static_cast<long>(from), p.force.end(), Vec3{});
   }
-  std::fill(p.torque.begin(), p.torque.end(), Vec3{});
+  std::fill(p.torque.begin() + static_cast<long>(from), p.torque.end(), Vec3{});
   const std::size_t blocks = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(s.threads), n));
   s.wall_partials.assign(blocks * walls, Vec3{});
   if (blocks == 1) {
@@ -249,6 +253,7 @@ void refresh_contact_lists(MechanicsSystem& s) {
 
 void compute_forces(MechanicsSystem& s) {
   if (!s.model.contact) {
+    s.forces_started = false;
     body_forces(s, s.particles.force, s.particles.torque);
     s.forces_valid = true;
     ++s.state_revision;

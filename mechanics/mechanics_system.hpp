@@ -41,6 +41,10 @@ struct MechanicsSystem {
   double time = 0.0;    // [s] simulated time
   std::uint64_t steps = 0;
   bool forces_valid = false;  // particles.force/torque hold the forces of the current state
+  // The moving grains' force and torque already hold the next evaluation's start (m g or 0, and 0): the
+  // stepper's closing-kick pass wrote it while it read the old forces (mechanics/verlet_stepper.cpp), so
+  // the force computation skips its own pass. Only compute_forces reads and clears it.
+  bool forces_started = false;
   // Spatial sorting of the grains (mechanics/spatial_sort.hpp): every sort_interval steps, at the next
   // restart point of the run (coupling/scene_order.hpp); 0: never. sorted_at: the steps at the last sort
   // (the relaxations' substeps included); sorts: how many of them moved grains.

@@ -42,6 +42,10 @@ void PairConstants::build(const Particles& p, const NeighborList& nl, const Cont
       law[k] = static_cast<std::uint32_t>(row);
     }
   }
+  single_law = pairs > 0 ? law[0] : (lanes.empty() ? kMixed : 0);
+  for (std::size_t k = 1; k < pairs && single_law != kMixed; ++k)
+    if (law[k] != single_law) single_law = kMixed;
+  if (single_law != kMixed) law = {};  // nothing to stream per pair
   list_stamp_ = nl.stamp();
 }
 

@@ -15,8 +15,13 @@ namespace tpd::mechanics {
 
 struct PairConstants {
   std::vector<double> damping;     // [kg/(s m^(1/2))] per listed pair
-  std::vector<std::uint32_t> law;  // per listed pair: its row of `lanes`
+  std::vector<std::uint32_t> law;  // per listed pair: its row of `lanes`; empty when they all share one
   std::vector<LawLane> lanes;      // per ordered pair of law indices (a, b): row a * count + b
+  // The row every listed pair uses when they all use the same one (one material among the grains, the
+  // common case: the walls' rows are the walls' business), so the kernel reads it once and `law` holds
+  // nothing; kMixed otherwise.
+  static constexpr std::uint32_t kMixed = ~std::uint32_t{0};
+  std::uint32_t single_law = kMixed;
 
   // Whether these belong to the list with this stamp and to this table of laws.
   bool valid(const NeighborList& nl, const ContactTable& laws) const;

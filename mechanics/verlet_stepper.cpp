@@ -57,10 +57,15 @@ void drift(MechanicsSystem& s) {
 // The closing half-kick of one step, the opening half-kick of the next and its drift, in one pass over the
 // grains: the same operations in the same order as kick, kick, drift (so the same bits), with the grains'
 // arrays read once instead of three times (what limits the step on beds larger than the cache).
+// The same pass also starts the next force evaluation (force = m g or 0, torque = 0) where it has just
+// read the old forces, so that the force computation needs no pass of its own (MechanicsSystem::
+// forces_started): on a bed larger than the cache that is the force and torque arrays streamed once less.
+template <bool Gravity>
 void kick_kick_drift(MechanicsSystem& s, double h, double alpha) {
   Particles& p = s.particles;
   const std::size_t n = p.mobile;
   const double dt = s.dt;
+  const Vec3 g = s.gravity;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 dv = (h * p.inv_mass[i]) * p.force[i];
     Vec3 v = p.velocity[i];
@@ -73,10 +78,18 @@ void kick_kick_drift(MechanicsSystem& s, double h, double alpha) {
     w += dw;
     p.angular_velocity[i] = w;
     p.position[i] += dt * v;
+    p.force[i] = Gravity ? p.mass[i] * g : Vec3{};
+    p.torque[i] = Vec3{};
   }
+  s.forces_started = s.model.contact;
   kick_walls(s, h, alpha);
   kick_walls(s, h, alpha);
   drift_walls(s);
+}
+
+void kick_kick_drift(MechanicsSystem& s, double h, double alpha) {
+  if (s.model.gravity) kick_kick_drift<true>(s, h, alpha);
+  else kick_kick_drift<false>(s, h, alpha);
 }
 
 void apply_local_damping(MechanicsSystem& s, double alpha) {

@@ -2,7 +2,8 @@
 // wall forces equal the one-thread ones to round-off (1e-12 of the largest), and a run with a given T
 // repeats itself bit for bit. Beds: the lattices of tests/cases/cycling_3d_glass_small.toml (3D, a
 // cylinder and a floor, friction) and settle_2d_steel_small.toml (2D, four planes) collapsed for a few
-// milliseconds under 200 g, so that most grains touch.
+// milliseconds under 200 g, so that most grains touch. Also: the stepper's pass that starts the next force
+// evaluation (MechanicsSystem::forces_started) gives the bits of the force computation's own start.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -89,6 +90,23 @@ TEST_P(ForceThreads, ARunWithTwoThreadsRepeatsBitForBit) {
   EXPECT_TRUE(same_bits(a.particles.angular_velocity, b.particles.angular_velocity));
   // Against one thread the trajectories part only by round-off, grown over 2000 steps: well below 1e-9 d.
   expect_near(a.particles.position, serial.particles.position, 3e-12);
+}
+
+// advance(s, n) starts the forces of steps 2..n in its kick-kick-drift pass; n calls of advance(s, 1)
+// never do (each ends on a plain kick). The two must be the same bits, with and without local damping.
+TEST_P(ForceThreads, TheStepperStartingTheForcesChangesNoBit) {
+  const MechanicsSystem start = fallen_bed(GetParam(), 1e-3);
+  for (double damping : {0.0, 0.3}) {
+    MechanicsSystem fused = start, apart = start;
+    mechanics::advance(fused, 300, mechanics::StepOptions{damping});
+    for (int k = 0; k < 300; ++k) mechanics::advance(apart, 1, mechanics::StepOptions{damping});
+    EXPECT_FALSE(fused.forces_started);
+    EXPECT_TRUE(same_bits(fused.particles.position, apart.particles.position)) << damping;
+    EXPECT_TRUE(same_bits(fused.particles.velocity, apart.particles.velocity)) << damping;
+    EXPECT_TRUE(same_bits(fused.particles.angular_velocity, apart.particles.angular_velocity)) << damping;
+    EXPECT_TRUE(same_bits(fused.particles.force, apart.particles.force)) << damping;
+    EXPECT_TRUE(same_bits(fused.particles.torque, apart.particles.torque)) << damping;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Beds, ForceThreads,
