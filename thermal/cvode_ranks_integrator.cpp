@@ -98,8 +98,19 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
     ranks_ = numerics::world_size();
   }
 
+  // As the serial integrator decides: new operator values or pattern keep CVODE's history under the
+  // carry-on policy (coupling.cvode_after_rebuild), a new state or new wall temperatures start afresh.
   void changed(Change what) override {
-    if (what != Change::none) needs_init_ = true;
+    switch (what) {
+      case Change::none: return;
+      case Change::values:
+      case Change::pattern:
+        if (spec_.reinit_on_new_operator) needs_init_ = true;
+        else graph_changed_ = true;
+        return;
+      case Change::wall_temperatures:
+      case Change::state: needs_init_ = true; return;
+    }
   }
 
   std::string describe() const override { return "cvode/hypre on " + std::to_string(ranks_) + " ranks"; }
@@ -107,6 +118,7 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
   IntegratorStats stats() const override {
     IntegratorStats s = finished_;
     if (mem_) add_current(s);
+    s.failed_carry_ons = failed_carry_ons_;
     return s;
   }
 
@@ -115,17 +127,26 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
     if (t1 <= t0) return;
     // The same decision on every rank (initialise is collective): from what the caller told, the time and
     // the operator's pattern, never from addresses.
+    const bool fits = mem_ && halo_.nodes == op.size() && op.walls() == q_reported_.size();
+    const bool carry_on = graph_changed_ && !needs_init_ && fits && t0 == t_;
+    graph_changed_ = false;
     op_ = &op;
-    if (!mem_ || needs_init_ || t0 != t_ || halo_.nodes != op.size() || halo_.pattern_id != op.pattern_id())
+    if (carry_on) {
+      // Same state, new graph: CVODE keeps its history; a new pattern needs a new halo (same row blocks),
+      // and the next Newton setup gives hypre the new C + gamma L.
+      if (halo_.pattern_id != op.pattern_id()) halo_ = build_halo(op, rank_, ranks_);
+    } else if (!mem_ || needs_init_ || t0 != t_ || halo_.nodes != op.size() || halo_.pattern_id != op.pattern_id()) {
       initialise(op, t0, T);
-    check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
-    double t = t0;
-    while (t < t1) {
-      const int flag = CVode(mem_.get(), t1, y_.get(), &t, CV_NORMAL);
-      if (flag < 0 && !error_.empty())
-        throw std::runtime_error("CVODE on ranks: CVode failed at t = " + std::to_string(t) + " s: " + error_);
-      check(flag, "CVode", t);
-      if (flag == CV_TSTOP_RETURN) break;
+    }
+    try {
+      integrate_to(t0, t1);
+    } catch (const std::runtime_error&) {
+      if (!carry_on) throw;
+      // The history did not fit the new graph: start afresh from t0 and try again (every rank alike: CVODE's
+      // tests are global reductions, so all ranks fail together).
+      initialise(op, t0, T);
+      ++failed_carry_ons_;
+      integrate_to(t0, t1);
     }
     t_ = t1;
     // The whole field back on every rank.
@@ -142,6 +163,22 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
   }
 
  private:
+  void integrate_to(double t0, double t1) {
+    error_.clear();
+    cvode_message_.clear();
+    check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
+    double t = t0;
+    while (t < t1) {
+      const int flag = CVode(mem_.get(), t1, y_.get(), &t, CV_NORMAL);
+      if (flag < 0 && !error_.empty())
+        throw std::runtime_error("CVODE on ranks: CVode failed at t = " + std::to_string(t) + " s: " + error_);
+      if (flag < 0 && !cvode_message_.empty())
+        throw std::runtime_error("CVODE on ranks: CVode failed at t = " + std::to_string(t) + " s: " + cvode_message_);
+      check(flag, "CVode", t);
+      if (flag == CV_TSTOP_RETURN) break;
+    }
+  }
+
   void add_current(IntegratorStats& s) const {
     long v = 0;
     void* m = mem_.get();
@@ -182,6 +219,9 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
     check(CVodeSStolerances(m, spec_.rtol, spec_.atol), "CVodeSStolerances", t0);
     check(CVodeSetUserData(m, this), "CVodeSetUserData", t0);
     check(CVodeSetMaxNumSteps(m, 1000000), "CVodeSetMaxNumSteps", t0);
+    // CVODE's own messages go into the exception a failure throws (or are dropped when a carry-on is
+    // redone from a fresh start), not to every rank's stderr.
+    check(CVodeSetErrHandlerFn(m, &CvodeRanksIntegrator::on_cvode_error, this), "CVodeSetErrHandlerFn", t0);
     matrix_.reset(require(SUNDenseMatrix(1, 1, ctx), "placeholder matrix"));
     linear_solver_.reset(make_direct_linear_solver<CvodeRanksIntegrator, &CvodeRanksIntegrator::solve_newton>(ctx, this));
     check(CVodeSetLinearSolver(m, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
@@ -280,6 +320,14 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
   std::string error_;
   double t_ = 0.0;
   bool needs_init_ = true;
+  bool graph_changed_ = false;  // told of new operator values or pattern, under the carry-on policy
+  long failed_carry_ons_ = 0;
+  std::string cvode_message_;  // the last message of CVODE's error handler
+
+  static void on_cvode_error(int, const char* module, const char* function, char* message, void* user_data) {
+    auto* me = static_cast<CvodeRanksIntegrator*>(user_data);
+    me->cvode_message_ = std::string(module) + "." + function + ": " + message;
+  }
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "thermal/thermal_integrator.hpp"
 
 #include "thermal/cvode_integrator.hpp"
+#include "thermal/cvode_ranks_integrator.hpp"
 #include "thermal/explicit_integrators.hpp"
 #include "thermal/rosenbrock4_integrator.hpp"
 
@@ -17,7 +18,7 @@ LinearSolverKind resolve_linear_solver(LinearSolverKind kind, std::size_t nodes)
 
 std::unique_ptr<ThermalIntegrator> make_integrator(const IntegratorSpec& spec) {
   switch (spec.kind) {
-    case IntegratorKind::cvode: return make_cvode_integrator(spec);
+    case IntegratorKind::cvode: return spec.on_ranks ? make_cvode_ranks_integrator(spec) : make_cvode_integrator(spec);
     case IntegratorKind::dopri5: return make_dopri5(spec);
     case IntegratorKind::rosenbrock4: return make_rosenbrock4(spec);
     case IntegratorKind::explicit_euler: return make_explicit_euler(spec);

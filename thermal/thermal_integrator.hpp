@@ -27,6 +27,9 @@ struct IntegratorSpec {
   // CVODE when told the operator changed (the contact graph was rebuilt) with the state unchanged:
   // true: re-initialise (order 1, a fresh step-size search); false: carry on with its history.
   bool reinit_on_new_operator = true;
+  // cvode only: the heat solve shared between the ranks of MPI_COMM_WORLD (thermal/cvode_ranks_integrator.hpp,
+  // hypre for the Newton systems); every rank must then make the same calls. The other integrators ignore it.
+  bool on_ranks = false;
 };
 
 struct IntegratorStats {
