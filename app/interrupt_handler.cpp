@@ -11,7 +11,7 @@
 namespace tpd::app {
 namespace {
 extern "C" void on_signal(int) {
-  if (!coupling::stop_requested()) {
+  if (!coupling::stop_requested_here()) {
     static const char message[] = "\ntpd: stopping at the next check; the outputs and a checkpoint are kept\n";
     [[maybe_unused]] const auto written = write(2, message, sizeof message - 1);
   }

@@ -137,11 +137,11 @@ int check_ranks(const Commands& c) {
     return 2;
   }
   tpd::numerics::ensure_mpi();
-  if (tpd::numerics::world_size() == 1 || *c.study || *c.bench_heat_ranks) return -1;
+  if (tpd::numerics::world_size() == 1 || *c.run || *c.study || *c.bench_heat_ranks) return -1;
   if (tpd::numerics::world_rank() == 0)
-    std::cerr << "tpd: only `tpd study` (one run per rank at a time) and `tpd bench heat-ranks` share their work "
-              << "between MPI ranks; this "
-              << "command runs on one rank: start it without mpirun, or with -np 1\n";
+    std::cerr << "tpd: only `tpd run` (the heat solve shared), `tpd study` (one run per rank at a time) and `tpd bench "
+              << "heat-ranks` share their work between MPI ranks; this command runs on one rank: start it without "
+              << "mpirun, or with -np 1\n";
   return 2;
 }
 

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/interrupt_handler.hpp"
+#include "app/run_ranks.hpp"
 #include "app/run_recorder.hpp"
 #include "app/run_summary.hpp"
 #include "coupling/checkpoint.hpp"
@@ -26,6 +27,7 @@
 #include "io/checkpoint_archive.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/write_error.hpp"
+#include "numerics/mpi_session.hpp"
 
 namespace tpd::app {
 namespace {
@@ -126,7 +128,7 @@ void check_stages_done(const io::Case& c, const std::vector<coupling::StageResul
 
 // Reads and checks everything before the output folder is touched. Returns an exit code when the run ends
 // here (2: bad input or a damaged checkpoint; 0: a finished run asked to resume), nothing otherwise.
-std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
+std::optional<int> load_run(const RunOptions& options, LoadedRun& run, const RankRun& ranks) {
   io::Case& c = run.c;
   std::optional<coupling::Scene>& system = run.scene;
   const bool resuming = run.resuming = !options.resume_dir.empty();
@@ -176,6 +178,7 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
       case_text = io::read_case_text(case_file);
     }
     c = io::parse_case(case_text, case_file, overrides);
+    share_heat_solve(c, ranks);  // several ranks: the heat solve on all of them
     if (resuming && resumed.texts.count("from_frames_digest") &&
         resumed.text("from_frames_digest") != c.particles.frame_digest)
       throw io::CaseError(c.particles.from_frames + " (particles.from_frames) has changed since the run began: the frame it "
@@ -215,9 +218,37 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run) {
   return std::nullopt;
 }
 
+// A failure that only this rank may have met (writing the outputs, on rank 0): with several ranks the
+// others may be waiting in a collective, so they are ended too. Returns `code`.
+int end_alone(int code, const RankRun& ranks) {
+  if (ranks.shared()) numerics::abort_other_ranks(code);
+  return code;
+}
+
+// A rank other than 0: the same stages with nothing recorded. A divergence is every rank's (the state is
+// the same everywhere) and rank 0 reports it; any other failure here may be this rank's alone.
+int follow_run(coupling::Scene& scene, const io::Case& c, LoadedRun& run, const RankRun& ranks) {
+  try {
+    const std::vector<coupling::StageResult> results =
+        coupling::run_stages(scene, c, coupling::silent_observer(), run.cursor ? &*run.cursor : nullptr,
+                             run.resuming ? run.results : std::vector<coupling::StageResult>{});
+    return !results.empty() && results.back().ended_by == coupling::StageEnd::interrupted ? 130 : 0;
+  } catch (const coupling::Diverged&) {
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "error on rank " << ranks.rank << ": " << e.what() << '\n';
+    return end_alone(1, ranks);
+  }
+}
+
 int run_case_here(const RunOptions& options) {
+  const RankRun ranks = join_ranks(options.alone);
   LoadedRun run;
-  if (const auto code = load_run(options, run)) return *code;
+  {
+    // Every rank reads the same case and meets the same errors: rank 0 says them.
+    const MutedStderr muted(ranks.shared() && !ranks.records());
+    if (const auto code = load_run(options, run, ranks)) return *code;
+  }
   io::Case& c = run.c;
   std::optional<coupling::Scene>& system = run.scene;
   const bool resuming = run.resuming;
@@ -228,18 +259,27 @@ int run_case_here(const RunOptions& options) {
   const std::filesystem::path out = resuming ? std::filesystem::path(options.resume_dir)
                                     : options.out_dir.empty() ? std::filesystem::path("runs") / c.name
                                                               : std::filesystem::path(options.out_dir);
-  if (const int code = prepare_output_folder(out, options, resuming)) return code;
+  // Rank 0 alone touches the output folder and records the run; the others follow it silently.
+  if (const int code = agree_on(ranks.records() ? prepare_output_folder(out, options, resuming) : 0, ranks)) return code;
   install_interrupt_handler();
   std::optional<RunRecorder> recorder_slot;
-  try {
-    recorder_slot.emplace(c, scene, out, options, run.identity, resuming ? &*run.recorder_state : nullptr);
-  } catch (const std::exception& e) {  // files that do not fit the checkpoint
-    std::cerr << "error: " << out.string() << ": " << e.what() << '\n';
-    return 2;
+  int recorder_code = 0;
+  if (ranks.records()) {
+    try {
+      recorder_slot.emplace(c, scene, out, options, run.identity, resuming ? &*run.recorder_state : nullptr);
+    } catch (const std::exception& e) {  // files that do not fit the checkpoint
+      std::cerr << "error: " << out.string() << ": " << e.what() << '\n';
+      recorder_code = 2;
+    }
   }
+  if (const int code = agree_on(recorder_code, ranks)) return code;
+  if (!ranks.records()) return follow_run(scene, c, run, ranks);
   RunRecorder& recorder = *recorder_slot;
 
   std::vector<coupling::StageResult> results;
+  if (ranks.shared() && !options.quiet)
+    std::fprintf(stderr, "%s: on %d MPI ranks: the mechanics on each, the heat solve shared, the outputs from rank 0\n",
+                 c.name.c_str(), ranks.ranks);
   if (resuming && !options.quiet)
     std::fprintf(stderr, "%s: resuming at t = %.6g s, stage %zu of %zu%s\n", c.name.c_str(), s.time, resumed_cursor->stage + 1,
                  c.stages.size(), resumed_cursor->mid_stage ? " (in the middle)" : "");
@@ -258,22 +298,23 @@ int run_case_here(const RunOptions& options) {
     return 3;
   } catch (const io::WriteError& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return end_alone(2, ranks);
   } catch (const std::runtime_error& e) {
     // A solver failure: say what failed and when; what was written so far stays.
     std::cerr << "error: " << e.what() << '\n';
-    return 1;
+    return end_alone(1, ranks);
   } catch (const H5::Exception& e) {
     std::cerr << "error: writing the outputs in " << out.string() << " failed: " << e.getDetailMsg() << '\n';
-    return 2;
+    return end_alone(2, ranks);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return end_alone(2, ranks);
   }
   const double wall_seconds = recorder.wall_seconds();
   const bool interrupted = !results.empty() && results.back().ended_by == coupling::StageEnd::interrupted;
   nlohmann::json j = run_summary(c, scene, results, wall_seconds, interrupted, resuming);
   recorder.add_to_summary(j, scene);
+  j["ranks"] = ranks.ranks;
   write_json_atomically(out / "summary.json", j);
   if (!options.quiet)
     std::fprintf(stderr, "%s: %s, %.4g s simulated in %s, %llu steps; output in %s\n", c.name.c_str(),
@@ -289,18 +330,20 @@ int run_case_here(const RunOptions& options) {
 }  // namespace
 
 // Whatever the run could not write (its last summary included) is an exit code, not an exception.
+// These are rank 0's (the one that writes): on several ranks the others are ended with it.
 int run_case(const RunOptions& options) {
+  const RankRun ranks = options.alone ? RankRun{} : RankRun{numerics::world_rank(), numerics::world_size()};
   try {
     return run_case_here(options);
   } catch (const io::WriteError& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return end_alone(2, ranks);
   } catch (const H5::Exception& e) {
     std::cerr << "error: writing the outputs failed: " << e.getDetailMsg() << '\n';
-    return 2;
+    return end_alone(2, ranks);
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return end_alone(2, ranks);
   }
 }
 

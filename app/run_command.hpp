@@ -17,6 +17,9 @@ struct RunOptions {
   double checkpoint_seconds = 60.0;  // [s] of wall time between checkpoints inside a mechanics stage
   long stop_after_checkpoints = 0;   // tests: ask the run to stop at its N-th checkpoint (0: never)
   int threads = 1;  // threads of the contact forces: the same count gives the same bits, another count differs by round-off
+  // This process runs the case by itself, even among several MPI ranks (a study's run on its rank);
+  // otherwise the ranks of MPI_COMM_WORLD run it together (app/run_ranks.hpp).
+  bool alone = false;
 };
 
 int run_case(const RunOptions& options);    // exit code: 0, 2 bad input or an earlier run in the way, 130 interrupted

@@ -225,6 +225,7 @@ int run_one(const StudyOptions& options, const StudyPlan& plan, const Row& r, st
   ro.overrides = o;
   ro.force = true;
   ro.quiet = options.quiet;
+  ro.alone = true;  // each rank runs its own share of the study
   fs::remove(fs::path(r.dir) / "study_run.json");
   const int code = run_case(ro);
   if (code != 0) return code;

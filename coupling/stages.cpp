@@ -51,6 +51,15 @@ std::optional<io::StageSpec::Type> stage_type_named(const std::string& name) {
   return std::nullopt;
 }
 
+StageObserver silent_observer() {
+  StageObserver o;
+  o.stage_starting = o.stage_begin = o.stage_end = [](const Scene&, const io::StageSpec&) {};
+  o.sample = o.frame = [](const Scene&) {};
+  o.progress = [](const Scene&, const io::StageSpec&, double) {};
+  o.checkpoint = [](const Scene&, const StageCursor&, const std::vector<StageResult>&, bool) {};
+  return o;
+}
+
 bool is_steady(double q_in, double q_out, double peak, double tolerance) {
   if (peak <= 0.0) return false;
   if (q_in >= tolerance * peak) return std::abs(q_in - q_out) <= tolerance * q_in;

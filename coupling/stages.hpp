@@ -72,6 +72,10 @@ struct StageObserver {
   std::function<void(const Scene&, const StageCursor&, const std::vector<StageResult>& done, bool urgent)> checkpoint;
 };
 
+// Every callback set and none doing anything: what a rank that follows a run without recording it passes,
+// so that it makes the same calls (the stop checks among them) as the rank that records.
+StageObserver silent_observer();
+
 // The steady-state test of a heat stage, from the heat flowing in (Q_in) and out (Q_out) through the
 // walls [W] and the largest flow seen in the stage (peak): with a through-flow (Q_in >= tol peak),
 // |Q_in - Q_out| <= tol Q_in; without one (every isothermal wall at one temperature), Q_out <= tol peak.

@@ -6,9 +6,12 @@
 namespace tpd::coupling {
 namespace {
 volatile std::sig_atomic_t stop_flag = 0;
+bool (*shared_by)(bool) = nullptr;
 }  // namespace
 
-bool stop_requested() { return stop_flag != 0; }
+bool stop_requested() { return shared_by ? shared_by(stop_flag != 0) : stop_flag != 0; }
+bool stop_requested_here() { return stop_flag != 0; }
+void share_stop_requests(bool (*any)(bool own)) { shared_by = any; }
 void request_stop() { stop_flag = 1; }
 void clear_stop_request() { stop_flag = 0; }
 

@@ -5,7 +5,13 @@
 namespace tpd::coupling {
 
 bool stop_requested();
+bool stop_requested_here();  // this process's flag alone, never collective: what a signal handler may read
 void request_stop();        // async-signal-safe: sets a sig_atomic_t
 void clear_stop_request();  // before a new run in the same process (tests)
+
+// Ranks that run one case together (`tpd run` under mpirun) must stop at the same check: with `any` set,
+// stop_requested() returns any(this rank's flag), a collective call that is true when some rank's flag is
+// set, so every rank must then make the same calls in the same order. nullptr: this rank alone (the default).
+void share_stop_requests(bool (*any)(bool own));
 
 }  // namespace tpd::coupling

@@ -14,6 +14,7 @@ thermal::IntegratorSpec integrator_spec(const io::ConductionSpec& cs) {
   spec.rtol = cs.rtol;
   spec.atol = cs.atol;
   spec.euler_fraction = cs.euler_fraction;
+  spec.on_ranks = cs.on_ranks;
   return spec;
 }
 }  // namespace

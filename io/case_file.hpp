@@ -102,6 +102,9 @@ struct ConductionSpec {
   double atol = 1e-6;                   // [K]
   double euler_fraction = 0.5;          // [-]
   std::vector<WallTemperature> walls;   // isothermal walls; the others are insulated
+  // Not a key of the case file: set by `tpd run` under mpirun with several ranks, which share the cvode
+  // heat solve between them (app/run_ranks.hpp).
+  bool on_ranks = false;
 };
 
 // The operator split of a heat stage when the grains expand (effect expansion), physics.md section 5.

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # `tpd study` spread over MPI ranks (app/study_command.cpp): with 2 and 3 ranks (3 oversubscribed on 2 cores)
 # the study of tests/cases/column_expansion.toml runs each of its 4 runs once, on the rank k % R, and its
-# tables hold the serial study's errors and step counts to the digit; `tpd run` under 2 ranks refuses
-# (exit 2) rather than run the case twice into one folder. Skipped (77) without an MPI build or mpirun.
+# tables hold the serial study's errors and step counts to the digit; a command that does not share its
+# work (`tpd check`) refuses 2 ranks (exit 2) rather than do the same job twice. Skipped (77) without an MPI build or mpirun.
 # Usage: test_mpi_study.sh TPD SOURCE_DIR
 set -euo pipefail
 tpd=$1
@@ -39,10 +39,9 @@ for ranks in 2 3; do
 done
 
 set +e
-mpirun -np 2 "$tpd" run "$case_file" --out "$work/run" > "$work/run.log" 2>&1
+mpirun -np 2 "$tpd" check "$case_file" > "$work/check.log" 2>&1
 code=$?
 set -e
-[[ $code -ne 0 ]] || { cat "$work/run.log"; echo "tpd run on 2 ranks should refuse"; exit 1; }
-grep -q "share their work between MPI ranks" "$work/run.log" || { cat "$work/run.log"; exit 1; }
-[[ ! -e "$work/run/summary.json" ]] || { echo "tpd run on 2 ranks wrote a run"; exit 1; }
-echo "tpd run on 2 ranks: refused (exit $code)"
+[[ $code -eq 2 ]] || { cat "$work/check.log"; echo "tpd check on 2 ranks should refuse with exit 2, not $code"; exit 1; }
+grep -q "share their work between MPI ranks" "$work/check.log" || { cat "$work/check.log"; exit 1; }
+echo "tpd check on 2 ranks: refused (exit $code)"
