@@ -235,6 +235,8 @@ int follow_run(coupling::Scene& scene, const io::Case& c, LoadedRun& run, const 
     return !results.empty() && results.back().ended_by == coupling::StageEnd::interrupted ? 130 : 0;
   } catch (const coupling::Diverged&) {
     return 3;
+  } catch (const std::runtime_error&) {
+    return 1;  // a solver failure: every rank's (CVODE's and hypre's tests are global), rank 0 says it
   } catch (const std::exception& e) {
     std::cerr << "error on rank " << ranks.rank << ": " << e.what() << '\n';
     return end_alone(1, ranks);
@@ -244,10 +246,23 @@ int follow_run(coupling::Scene& scene, const io::Case& c, LoadedRun& run, const 
 int run_case_here(const RunOptions& options) {
   const RankRun ranks = join_ranks(options.alone);
   LoadedRun run;
+  std::optional<int> loaded;
   {
     // Every rank reads the same case and meets the same errors: rank 0 says them.
     const MutedStderr muted(ranks.shared() && !ranks.records());
-    if (const auto code = load_run(options, run, ranks)) return *code;
+    loaded = load_run(options, run, ranks);
+  }
+  if (ranks.shared()) {
+    // All ranks have read the case, its frames and checkpoint before rank 0 touches the folder, and they
+    // agree on whether to go on: a rank that could not read what rank 0 read (no shared file system) ends
+    // the run on every rank instead of leaving rank 0 waiting.
+    const int worst = numerics::max_over_ranks({loaded ? *loaded : -1}).front();
+    if (worst >= 0 && !loaded && ranks.records())
+      std::cerr << "error: another rank could not start the run (exit " << worst << "): every rank must see the case, "
+                << "its frames and the output folder at the same paths (a shared file system)\n";
+    if (worst >= 0) return loaded ? *loaded : worst;
+  } else if (loaded) {
+    return *loaded;
   }
   io::Case& c = run.c;
   std::optional<coupling::Scene>& system = run.scene;

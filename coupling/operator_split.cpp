@@ -268,8 +268,9 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       sort_if_due(scene);
       th.integrator->changed(thermal::Change::state);
       account();
-      if (observer.checkpoint) observer.checkpoint(scene, cursor, done, stop_requested());
-      if (stop_requested()) {
+      const bool stop = stop_requested();  // one check (collective on several ranks)
+      if (observer.checkpoint) observer.checkpoint(scene, cursor, done, stop);
+      if (stop) {
         r.ended_by = StageEnd::interrupted;
         break;
       }

@@ -130,8 +130,10 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
       }
       if (done == total) break;
       sort_if_due(scene);  // a restart point: the grains back in spatial order every sort_interval steps
-      if (observer.checkpoint) observer.checkpoint(scene, cursor, finished, stop_requested());
-      if (stop_requested()) {
+      // One stop check (a collective one on several ranks): the checkpoint is urgent exactly when the run stops.
+      const bool stop = stop_requested();
+      if (observer.checkpoint) observer.checkpoint(scene, cursor, finished, stop);
+      if (stop) {
         r.ended_by = StageEnd::interrupted;
         break;
       }

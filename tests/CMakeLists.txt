@@ -17,4 +17,4 @@ set_tests_properties(mpi_study PROPERTIES SKIP_RETURN_CODE 77 LABELS "mpi")
 # tpd run on 2 and 3 MPI ranks gives the serial run's frames; a stop on one rank stops all; resume on
 # another count of ranks; skipped (77) without MPI.
 add_test(NAME mpi_run COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/test_mpi_run.sh $<TARGET_FILE:tpd> ${PROJECT_SOURCE_DIR})
-set_tests_properties(mpi_run PROPERTIES SKIP_RETURN_CODE 77 LABELS "mpi" TIMEOUT 900)
+set_tests_properties(mpi_run PROPERTIES SKIP_RETURN_CODE 77 LABELS "mpi" TIMEOUT 1500)

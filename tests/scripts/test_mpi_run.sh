@@ -6,8 +6,9 @@
 #   1e-6 K (the cases' CVODE tolerances are 1e-8 and 1e-6), positions and radii within 1e-12 m, the same
 #   datasets and shapes; summary.json says the ranks.
 # - A case that asks for a one-rank linear solver is refused on 2 ranks (exit 2, said once, naming the key).
-# - Ctrl-C on one rank only stops every rank at the same check (exit 130, an interrupted summary and a
-#   checkpoint), and the run resumes on 3 ranks from there.
+# - SIGINT to one rank only (rank 1, then rank 0) stops every rank at the same check (exit 130, an
+#   interrupted summary and a checkpoint), and the run resumes on 3 ranks from there; SIGINT to mpirun
+#   (Ctrl-C at the terminal) stops them cleanly too.
 # Skipped (77) without an MPI build or mpirun. Usage: test_mpi_run.sh TPD SOURCE_DIR
 set -euo pipefail
 tpd=$1
@@ -17,6 +18,21 @@ if ! command -v mpirun >/dev/null; then echo "no mpirun: skipped"; exit 77; fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 work=$(mktemp -d)
 trap 'pkill -f "$work" 2>/dev/null || true; rm -rf "$work"' EXIT
+
+# wait_for_heat LOG: until the heat stage has printed progress (the ranks' signal handlers are installed
+# long before); fails the test after 60 s.
+wait_for_heat() {
+  for _ in $(seq 1 600); do grep -q "\[heat\] t =" "$1" && return 0; sleep 0.1; done
+  cat "$1"; echo "no progress of the heat stage within 60 s"; exit 1
+}
+# rank_pid PATTERN RANK: the pid of the rank process (its command line begins with $tpd) of that rank.
+rank_pid() {
+  local pid
+  for pid in $(pgrep -f "$1"); do
+    if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$2"; then echo "$pid"; return 0; fi
+  done
+  echo "no process of rank $2 matches $1" >&2; exit 1
+}
 
 # compare SERIAL_DIR RANKS_DIR RANKS: the frames and the summary of a run on RANKS ranks against the serial run.
 compare() {
@@ -61,15 +77,15 @@ set -e
 [[ ! -e "$work/ldlt" ]] || { echo "the refused run touched its folder"; exit 1; }
 echo "linear_solver = ldlt on 2 ranks: refused (exit 2), said once"
 
-# Ctrl-C on one rank: both stop at the same check. The heat stage checks every 1e-3 s, so it runs for hours.
+# SIGINT to one rank (rank 1, not the one that writes): both stop at the same check. The heat stage checks every 1e-3 s, so it runs for hours.
 long=(--set stages.1.check_interval=1e-3)
 # A stop that one rank alone saw would leave the other waiting in a collective: timeout ends that as a failure.
 timeout 120 mpirun -np 2 "$tpd" run "$src/tests/cases/column_heat.toml" "${long[@]}" --out "$work/stop" > "$work/stop.log" 2>&1 &
 launcher=$!
-for _ in $(seq 1 300); do grep -q "\[heat\] t =" "$work/stop.log" && break; sleep 0.1; done
+wait_for_heat "$work/stop.log"
 rank_pids=$(pgrep -f "^$tpd run .*$work/stop" || true)
 [[ $(echo "$rank_pids" | wc -w) == 2 ]] || { cat "$work/stop.log"; echo "expected 2 rank processes, found: $rank_pids"; exit 1; }
-kill -INT "$(echo "$rank_pids" | tail -n 1)"
+kill -INT "$(rank_pid "^$tpd run .*$work/stop" 1)"
 set +e
 wait "$launcher"
 code=$?
@@ -81,11 +97,13 @@ set -e
 stopped_at=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["simulated_time"])' "$work/stop/summary.json")
 echo "a stop on one of 2 ranks: both stopped (exit 130) at t = $stopped_at s"
 
-# ... and the run goes on on 3 ranks from its checkpoint.
+# ... and the run goes on on 3 ranks from its checkpoint; this time rank 0, the writer, gets the signal.
 timeout 120 mpirun -np 3 "$tpd" run --resume "$work/stop" > "$work/resume.log" 2>&1 &
 launcher=$!
-for _ in $(seq 1 300); do grep -q "\[heat\] t =" "$work/resume.log" && break; sleep 0.1; done
-kill -INT $(pgrep -f "^$tpd run --resume $work/stop" | head -n 1)
+wait_for_heat "$work/resume.log"
+rank_pids=$(pgrep -f "^$tpd run --resume $work/stop" || true)
+[[ $(echo "$rank_pids" | wc -w) == 3 ]] || { cat "$work/resume.log"; echo "expected 3 rank processes, found: $rank_pids"; exit 1; }
+kill -INT "$(rank_pid "^$tpd run --resume $work/stop" 0)"
 set +e
 wait "$launcher"
 code=$?
@@ -98,3 +116,19 @@ s = json.load(open(sys.argv[1]))
 assert s["ranks"] == 3 and s["interrupted"] and s["simulated_time"] > float(sys.argv[2]), (s["ranks"], s["simulated_time"])
 print(f"resumed on 3 ranks: from t = {float(sys.argv[2]):.4g} s to {s['simulated_time']:.4g} s")
 PY
+
+# Ctrl-C at the terminal goes to mpirun, which forwards SIGINT to every rank: a clean stop too (mpirun
+# itself then exits 1, whatever the ranks return).
+timeout 120 mpirun -np 2 "$tpd" run "$src/tests/cases/column_heat.toml" "${long[@]}" --out "$work/ctrl_c" > "$work/ctrl_c.log" 2>&1 &
+launcher=$!
+wait_for_heat "$work/ctrl_c.log"
+kill -INT "$(pgrep -f "^mpirun -np 2 $tpd run .*$work/ctrl_c")"
+set +e
+wait "$launcher"
+code=$?
+set -e
+[[ $code -ne 124 ]] || { cat "$work/ctrl_c.log"; echo "SIGINT to mpirun: the ranks did not stop"; exit 1; }
+/usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); assert s["interrupted"] and s["ranks"] == 2, s' \
+  "$work/ctrl_c/summary.json" || { cat "$work/ctrl_c.log"; exit 1; }
+[[ -f "$work/ctrl_c/checkpoint.h5" ]] || { echo "no checkpoint after SIGINT to mpirun"; exit 1; }
+echo "SIGINT to mpirun: both ranks stopped cleanly (mpirun exit $code)"
