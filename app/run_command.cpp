@@ -347,7 +347,7 @@ int run_case_here(const RunOptions& options) {
 // Whatever the run could not write (its last summary included) is an exit code, not an exception.
 // These are rank 0's (the one that writes): on several ranks the others are ended with it.
 int run_case(const RunOptions& options) {
-  const RankRun ranks = options.alone ? RankRun{} : RankRun{numerics::world_rank(), numerics::world_size()};
+  const RankRun ranks = ranks_of(options.alone);
   try {
     return run_case_here(options);
   } catch (const io::WriteError& e) {

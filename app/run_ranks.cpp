@@ -12,11 +12,12 @@
 
 namespace tpd::app {
 
+RankRun ranks_of(bool alone) {
+  return alone ? RankRun{} : RankRun{numerics::world_rank(), numerics::world_size()};
+}
+
 RankRun join_ranks(bool alone) {
-  RankRun run;
-  if (alone) return run;
-  run.rank = numerics::world_rank();
-  run.ranks = numerics::world_size();
+  const RankRun run = ranks_of(alone);
   if (run.shared())
     coupling::share_stop_requests([](bool own) { return numerics::max_over_ranks({own ? 1 : 0}).front() != 0; });
   return run;

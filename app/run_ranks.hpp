@@ -17,8 +17,9 @@ struct RankRun {
   bool records() const { return rank == 0; }  // the rank that writes the outputs and the progress lines
 };
 
-// This process's place in the run (rank 0 of 1 when `alone`); with several ranks, also makes stop
-// requests collective.
+// This process's place in the run: rank 0 of 1 when `alone`, else its place in MPI_COMM_WORLD.
+RankRun ranks_of(bool alone);
+// ranks_of(alone); with several ranks, also makes stop requests collective.
 RankRun join_ranks(bool alone);
 
 // With several ranks: the cvode heat solve is shared (hypre on the ranks' row blocks), so a case that

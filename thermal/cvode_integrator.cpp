@@ -101,17 +101,7 @@ class CvodeIntegrator : public ThermalIntegrator {
 
  private:
   void integrate_to(double t0, double t1) {
-    check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
-    double t = t0;
-    while (t < t1) {
-      const int flag = CVode(mem_.get(), t1, y_.get(), &t, CV_NORMAL);
-      if (flag < 0 && !error_.empty())
-        throw std::runtime_error("CVODE: CVode failed at t = " + std::to_string(t) + " s: " + error_);
-      if (flag < 0 && !cvode_message_.empty())
-        throw std::runtime_error("CVODE: CVode failed at t = " + std::to_string(t) + " s: " + cvode_message_);
-      check(flag, "CVode", t);
-      if (flag == CV_TSTOP_RETURN) break;
-    }
+    sundials::integrate_to(mem_.get(), y_.get(), t0, t1, "CVODE", error_, cvode_message_);
   }
 
   void add_current(IntegratorStats& s) const {
@@ -172,7 +162,7 @@ class CvodeIntegrator : public ThermalIntegrator {
     check(CVodeSetMaxNumSteps(m, 1000000), "CVodeSetMaxNumSteps", t0);
     // CVODE's own messages go into the exception a failure throws (or are dropped when a carry-on is
     // redone from a fresh start), not to stderr.
-    check(CVodeSetErrHandlerFn(m, &CvodeIntegrator::on_cvode_error, this), "CVodeSetErrHandlerFn", t0);
+    check(CVodeSetErrHandlerFn(m, &keep_cvode_message<CvodeIntegrator, &CvodeIntegrator::cvode_message_>, this), "CVodeSetErrHandlerFn", t0);
     switch (resolved_) {
       case LinearSolverKind::klu: {
         const auto nnz = static_cast<sunindextype>(op.laplacian().nonZeros());
@@ -295,13 +285,8 @@ class CvodeIntegrator : public ThermalIntegrator {
   bool needs_init_ = true;
   bool graph_changed_ = false;  // told of new operator values or pattern, under the carry-on policy
   std::string error_;
-  std::string cvode_message_;  // the last message of CVODE's error handler
+  std::string cvode_message_;  // the last message of CVODE's error handler (sundials::keep_cvode_message)
   long failed_carry_ons_ = 0;
-
-  static void on_cvode_error(int, const char* module, const char* function, char* message, void* user_data) {
-    auto* me = static_cast<CvodeIntegrator*>(user_data);
-    me->cvode_message_ = std::string(module) + "." + function + ": " + message;
-  }
 };
 
 }  // namespace

@@ -166,17 +166,7 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
   void integrate_to(double t0, double t1) {
     error_.clear();
     cvode_message_.clear();
-    check(CVodeSetStopTime(mem_.get(), t1), "CVodeSetStopTime", t0);
-    double t = t0;
-    while (t < t1) {
-      const int flag = CVode(mem_.get(), t1, y_.get(), &t, CV_NORMAL);
-      if (flag < 0 && !error_.empty())
-        throw std::runtime_error("CVODE on ranks: CVode failed at t = " + std::to_string(t) + " s: " + error_);
-      if (flag < 0 && !cvode_message_.empty())
-        throw std::runtime_error("CVODE on ranks: CVode failed at t = " + std::to_string(t) + " s: " + cvode_message_);
-      check(flag, "CVode", t);
-      if (flag == CV_TSTOP_RETURN) break;
-    }
+    sundials::integrate_to(mem_.get(), y_.get(), t0, t1, "CVODE on ranks", error_, cvode_message_);
   }
 
   void add_current(IntegratorStats& s) const {
@@ -221,7 +211,7 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
     check(CVodeSetMaxNumSteps(m, 1000000), "CVodeSetMaxNumSteps", t0);
     // CVODE's own messages go into the exception a failure throws (or are dropped when a carry-on is
     // redone from a fresh start), not to every rank's stderr.
-    check(CVodeSetErrHandlerFn(m, &CvodeRanksIntegrator::on_cvode_error, this), "CVodeSetErrHandlerFn", t0);
+    check(CVodeSetErrHandlerFn(m, &keep_cvode_message<CvodeRanksIntegrator, &CvodeRanksIntegrator::cvode_message_>, this), "CVodeSetErrHandlerFn", t0);
     matrix_.reset(require(SUNDenseMatrix(1, 1, ctx), "placeholder matrix"));
     linear_solver_.reset(make_direct_linear_solver<CvodeRanksIntegrator, &CvodeRanksIntegrator::solve_newton>(ctx, this));
     check(CVodeSetLinearSolver(m, linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver", t0);
@@ -322,12 +312,7 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
   bool needs_init_ = true;
   bool graph_changed_ = false;  // told of new operator values or pattern, under the carry-on policy
   long failed_carry_ons_ = 0;
-  std::string cvode_message_;  // the last message of CVODE's error handler
-
-  static void on_cvode_error(int, const char* module, const char* function, char* message, void* user_data) {
-    auto* me = static_cast<CvodeRanksIntegrator*>(user_data);
-    me->cvode_message_ = std::string(module) + "." + function + ": " + message;
-  }
+  std::string cvode_message_;  // the last message of CVODE's error handler (sundials::keep_cvode_message)
 };
 
 }  // namespace

@@ -50,6 +50,30 @@ inline void check(int flag, const char* what, double t) {
   throw std::runtime_error("CVODE: " + std::string(what) + " failed at t = " + std::to_string(t) + " s: " + text);
 }
 
+// CVODE's error handler for CVodeSetErrHandlerFn with the owner as user data: the message is kept in
+// owner->*Message for the exception a failure throws (or dropped when a carry-on is redone), not printed.
+template <class Owner, std::string Owner::*Message>
+void keep_cvode_message(int, const char* module, const char* function, char* message, void* owner) {
+  static_cast<Owner*>(owner)->*Message = std::string(module) + "." + function + ": " + message;
+}
+
+// Advances CVODE (state y) from t0 to the stop time t1. A failure throws "<who>: CVode failed at t = ... s:"
+// with our callbacks' own error if they set one, else CVODE's kept message, else the flag's name. The
+// strings are read after each CVode call, so the callbacks may write them meanwhile.
+inline void integrate_to(void* mem, N_Vector y, double t0, double t1, const char* who, const std::string& own_error,
+                         const std::string& cvode_message) {
+  check(CVodeSetStopTime(mem, t1), "CVodeSetStopTime", t0);
+  double t = t0;
+  while (t < t1) {
+    const int flag = CVode(mem, t1, y, &t, CV_NORMAL);
+    if (flag < 0 && (!own_error.empty() || !cvode_message.empty()))
+      throw std::runtime_error(std::string(who) + ": CVode failed at t = " + std::to_string(t) + " s: " +
+                               (own_error.empty() ? cvode_message : own_error));
+    check(flag, "CVode", t);
+    if (flag == CV_TSTOP_RETURN) break;
+  }
+}
+
 template <class T>
 T* require(T* handle, const char* what) {
   if (!handle) throw std::runtime_error(std::string("SUNDIALS: could not create ") + what);

@@ -13,9 +13,7 @@
 set -euo pipefail
 tpd=$1
 src=$2
-if "$tpd" --version | grep -q "without MPI"; then echo "tpd built without MPI: skipped"; exit 77; fi
-if ! command -v mpirun >/dev/null; then echo "no mpirun: skipped"; exit 77; fi
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+source "$(dirname "$0")/mpi_support.sh"
 work=$(mktemp -d)
 trap 'pkill -f "$work" 2>/dev/null || true; rm -rf "$work"' EXIT
 
@@ -32,6 +30,19 @@ rank_pid() {
     if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$2"; then echo "$pid"; return 0; fi
   done
   echo "no process of rank $2 matches $1" >&2; exit 1
+}
+
+# wait_for_exit PID: waits for that background job and sets code to its exit code (not in a command
+# substitution: a subshell cannot wait for its parent's jobs).
+wait_for_exit() {
+  code=0
+  wait "$1" || code=$?
+}
+# expect_interrupted DIR RANKS LOG: DIR holds an interrupted run's summary (on RANKS ranks) and a checkpoint.
+expect_interrupted() {
+  /usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); assert s["interrupted"] and s["ranks"] == int(sys.argv[2]), s' \
+    "$1/summary.json" "$2" || { cat "$3"; exit 1; }
+  [[ -f "$1/checkpoint.h5" ]] || { cat "$3"; echo "no checkpoint in $1 after the stop"; exit 1; }
 }
 
 # compare SERIAL_DIR RANKS_DIR RANKS: the frames and the summary of a run on RANKS ranks against the serial run.
@@ -86,14 +97,9 @@ wait_for_heat "$work/stop.log"
 rank_pids=$(pgrep -f "^$tpd run .*$work/stop" || true)
 [[ $(echo "$rank_pids" | wc -w) == 2 ]] || { cat "$work/stop.log"; echo "expected 2 rank processes, found: $rank_pids"; exit 1; }
 kill -INT "$(rank_pid "^$tpd run .*$work/stop" 1)"
-set +e
-wait "$launcher"
-code=$?
-set -e
+wait_for_exit "$launcher"
 [[ $code -eq 130 ]] || { cat "$work/stop.log"; echo "a stop on one rank: exit $code, not 130"; exit 1; }
-/usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); assert s["interrupted"] and s["ranks"] == 2, s' \
-  "$work/stop/summary.json" || { cat "$work/stop.log"; exit 1; }
-[[ -f "$work/stop/checkpoint.h5" ]] || { echo "no checkpoint after the stop"; exit 1; }
+expect_interrupted "$work/stop" 2 "$work/stop.log"
 stopped_at=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["simulated_time"])' "$work/stop/summary.json")
 echo "a stop on one of 2 ranks: both stopped (exit 130) at t = $stopped_at s"
 
@@ -104,10 +110,7 @@ wait_for_heat "$work/resume.log"
 rank_pids=$(pgrep -f "^$tpd run --resume $work/stop" || true)
 [[ $(echo "$rank_pids" | wc -w) == 3 ]] || { cat "$work/resume.log"; echo "expected 3 rank processes, found: $rank_pids"; exit 1; }
 kill -INT "$(rank_pid "^$tpd run --resume $work/stop" 0)"
-set +e
-wait "$launcher"
-code=$?
-set -e
+wait_for_exit "$launcher"
 [[ $code -eq 130 ]] || { cat "$work/resume.log"; echo "the resumed run on 3 ranks: exit $code, not 130"; exit 1; }
 grep -q "resuming at t = " "$work/resume.log" || { cat "$work/resume.log"; exit 1; }
 /usr/bin/python3 - "$work/stop/summary.json" "$stopped_at" <<'PY' || { cat "$work/resume.log"; exit 1; }
@@ -123,12 +126,7 @@ timeout 120 mpirun -np 2 "$tpd" run "$src/tests/cases/column_heat.toml" "${long[
 launcher=$!
 wait_for_heat "$work/ctrl_c.log"
 kill -INT "$(pgrep -f "^mpirun -np 2 $tpd run .*$work/ctrl_c")"
-set +e
-wait "$launcher"
-code=$?
-set -e
+wait_for_exit "$launcher"
 [[ $code -ne 124 ]] || { cat "$work/ctrl_c.log"; echo "SIGINT to mpirun: the ranks did not stop"; exit 1; }
-/usr/bin/python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); assert s["interrupted"] and s["ranks"] == 2, s' \
-  "$work/ctrl_c/summary.json" || { cat "$work/ctrl_c.log"; exit 1; }
-[[ -f "$work/ctrl_c/checkpoint.h5" ]] || { echo "no checkpoint after SIGINT to mpirun"; exit 1; }
+expect_interrupted "$work/ctrl_c" 2 "$work/ctrl_c.log"
 echo "SIGINT to mpirun: both ranks stopped cleanly (mpirun exit $code)"

@@ -7,9 +7,7 @@
 set -euo pipefail
 tpd=$1
 src=$2
-if "$tpd" --version | grep -q "without MPI"; then echo "tpd built without MPI: skipped"; exit 77; fi
-if ! command -v mpirun >/dev/null; then echo "no mpirun: skipped"; exit 77; fi
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+source "$(dirname "$0")/mpi_support.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 case_file="$src/tests/cases/column_expansion.toml"
