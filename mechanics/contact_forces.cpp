@@ -137,7 +137,8 @@ void pair_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks) {
     std::fill(force, force + n, Vec3{});
     std::fill(torque, torque + n, Vec3{});
   }
-  const std::size_t i0 = block_begin(s.neighbors, n, t, blocks), i1 = block_begin(s.neighbors, n, t + 1, blocks);
+  const std::size_t rows = s.force_rows();  // a ghost's row holds ghost pairs only: another rank's
+  const std::size_t i0 = block_begin(s.neighbors, rows, t, blocks), i1 = block_begin(s.neighbors, rows, t + 1, blocks);
   // One law for every pair (one material, the common case): its lane is read once, not per pair.
   if (s.pair_constants.single_law != PairConstants::kMixed) pair_forces_batched<Friction, true>(s, i0, i1, force, torque);
   else pair_forces_batched<Friction, false>(s, i0, i1, force, torque);
@@ -156,7 +157,8 @@ void particle_phase(MechanicsSystem& s, std::size_t t, std::size_t blocks, Vec3*
       p.torque[i] += q[i];
     }
   }
-  wall_forces<Friction>(s, i0, i1, on_wall, p.force.data(), p.torque.data());
+  const std::size_t rows = s.force_rows();  // a ghost's wall contacts are its owner's
+  wall_forces<Friction>(s, std::min(i0, rows), std::min(i1, rows), on_wall, p.force.data(), p.torque.data());
   if (s.model.dimension == 2) {
     for (std::size_t i = i0; i < i1; ++i) {
       p.force[i].z = 0.0;

@@ -57,6 +57,12 @@ struct MechanicsSystem {
   mutable ContactGraph contacts;
   mutable std::uint64_t contacts_at = ~std::uint64_t{0};  // state_revision when `contacts` was built
   int threads = 1;            // [-] threads of the force computation; results are the same bits for the same count
+  // On a rank of a bed decomposed in space (mechanics/domain_mechanics.hpp): the moving grains 0..owned-1
+  // are this rank's, owned..mobile-1 are ghosts (copies of other ranks' grains near its box, refreshed
+  // every step). The force computation evaluates only the owned grains' rows and wall contacts, so a ghost's
+  // force is incomplete and every contact force is counted by one owner. ~0: a whole bed, every row.
+  std::size_t owned = ~std::size_t{0};
+  std::size_t force_rows() const { return owned < particles.size() ? owned : particles.size(); }
 
   // Scratch of the force computation with more than one thread: the pair forces and torques of blocks
   // 1..T-1 ([N], [N m]) and every block's force on each wall ([N]); empty with one thread.

@@ -15,20 +15,21 @@ std::uint64_t NeighborList::next_stamp() {
 }
 
 bool NeighborList::update(const Particles& p) {
+  if (valid(p)) return false;
+  rebuild(p);
+  return true;
+}
+
+bool NeighborList::valid(const Particles& p) const {
   const std::size_t n = p.size();
-  if (position_at_build_.size() != n) {
-    rebuild(p);
-    return true;
-  }
+  if (position_at_build_.size() != n) return false;
   double max_dx2 = 0.0, max_dr = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 d = p.position[i] - position_at_build_[i];
     max_dx2 = std::max(max_dx2, dot(d, d));
     max_dr = std::max(max_dr, p.radius[i] - radius_at_build_[i]);
   }
-  if (2.0 * std::sqrt(max_dx2) + 2.0 * max_dr < skin_) return false;
-  rebuild(p);
-  return true;
+  return 2.0 * std::sqrt(max_dx2) + 2.0 * max_dr < skin_;
 }
 
 // A box around every finite grain in cells of edge >= 2 r_max + skin (at most 8 N + 64 of them).

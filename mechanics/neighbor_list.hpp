@@ -17,6 +17,8 @@ class NeighborList {
 
   // Rebuilds if any particle moved or grew enough to break the list; returns true if it rebuilt.
   bool update(const Particles& p);
+  // Whether the list still holds every pair that can touch: the test update() makes before it rebuilds.
+  bool valid(const Particles& p) const;
   void rebuild(const Particles& p);
   // The same pairs with their springs after the grains were permuted (grain order[k] is now grain k):
   // rows, partners and the reference state renumbered, rows sorted again; a new stamp.

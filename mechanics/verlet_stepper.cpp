@@ -102,18 +102,20 @@ void apply_local_damping(MechanicsSystem& s, double alpha) {
 
 }  // namespace
 
-void advance(MechanicsSystem& s, std::uint64_t count, const StepOptions& options) {
-  if (!s.forces_valid) {
+void advance(MechanicsSystem& s, std::uint64_t count, const StepOptions& options, StepHalo* halo) {
+  auto forces = [&] {
+    if (halo) halo->before_forces(s);
     compute_forces(s);
+    if (halo) halo->after_forces(s);
     if (options.local_damping > 0.0) apply_local_damping(s, options.local_damping);
-  }
+  };
+  if (!s.forces_valid) forces();
   if (count == 0) return;
   const double half = 0.5 * s.dt;
   kick(s, half, options.local_damping);
   drift(s);
   for (std::uint64_t k = 0; k < count; ++k) {
-    compute_forces(s);
-    if (options.local_damping > 0.0) apply_local_damping(s, options.local_damping);
+    forces();
     s.time += s.dt;
     ++s.steps;
     if (k + 1 < count) kick_kick_drift(s, half, options.local_damping);

@@ -12,7 +12,19 @@ struct StepOptions {
   double local_damping = 0.0;  // [-] Cundall alpha in [0, 1); 0 for real-time dynamics
 };
 
-// Advances the system by `count` steps of s.dt.
-void advance(MechanicsSystem& s, std::uint64_t count, const StepOptions& options = {});
+// What a step does around each force evaluation on a rank of a bed decomposed in space
+// (mechanics/domain_mechanics.hpp): before it, bring the ghosts up to date (or rebuild the decomposition);
+// after it, sum the walls' forces over the ranks. Called twice per step, never per grain.
+class StepHalo {
+ public:
+  virtual void before_forces(MechanicsSystem& s) = 0;
+  virtual void after_forces(MechanicsSystem& s) = 0;
+
+ protected:
+  ~StepHalo() = default;
+};
+
+// Advances the system by `count` steps of s.dt; halo: none for a whole bed.
+void advance(MechanicsSystem& s, std::uint64_t count, const StepOptions& options = {}, StepHalo* halo = nullptr);
 
 }  // namespace tpd::mechanics

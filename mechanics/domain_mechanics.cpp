@@ -1,0 +1,467 @@
+// The spatial decomposition of the mechanics (mechanics/domain_mechanics.hpp). Local layout of a rank's
+// particles: owned moving grains [0, owned), ghosts [owned, mobile) grouped by the rank that owns them,
+// then every glued grain. Per step: one message of ghost state (x, v, w, r: 80 B per ghost) to and from each
+// rank whose box lies within reach, an MPI_Allreduce of the rebuild test (one int), and an MPI_Allgather of
+// the walls' forces (24 B per wall); at a rebuild, two MPI_Alltoallv (migrants with their springs, ghosts).
+#include "mechanics/domain_mechanics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <type_traits>
+#include <unordered_map>
+
+#include "mechanics/contact_forces.hpp"
+#include "numerics/mpi_session.hpp"
+
+#ifdef TPD_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace tpd::mechanics {
+namespace {
+
+using Grain = DomainMechanics::Grain;
+using Spring = DomainMechanics::Spring;
+
+// The per-step state of a ghost.
+struct GhostState {
+  Vec3 position, velocity, angular_velocity;  // [m], [m/s], [rad/s]
+  double radius;                              // [m]
+};
+
+template <class T>
+using PerRank = std::vector<std::vector<T>>;
+
+// out[q] of every rank to rank q; returns what each rank sent to this one, in rank order.
+template <class T>
+PerRank<T> all_to_all(const PerRank<T>& out) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const int ranks = static_cast<int>(out.size());
+  if (ranks == 1) return out;
+  PerRank<T> in(out.size());
+#ifdef TPD_HAVE_MPI
+  std::vector<int> send_count(out.size()), recv_count(out.size()), send_at(out.size()), recv_at(out.size());
+  for (std::size_t q = 0; q < out.size(); ++q) send_count[q] = static_cast<int>(out[q].size() * sizeof(T));
+  MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::vector<char> send, recv;
+  int s = 0, r = 0;
+  for (std::size_t q = 0; q < out.size(); ++q) send_at[q] = s, s += send_count[q], recv_at[q] = r, r += recv_count[q];
+  send.resize(static_cast<std::size_t>(s));
+  recv.resize(static_cast<std::size_t>(r));
+  for (std::size_t q = 0; q < out.size(); ++q)
+    if (!out[q].empty()) std::memcpy(send.data() + send_at[q], out[q].data(), static_cast<std::size_t>(send_count[q]));
+  MPI_Alltoallv(send.data(), send_count.data(), send_at.data(), MPI_BYTE, recv.data(), recv_count.data(), recv_at.data(),
+                MPI_BYTE, MPI_COMM_WORLD);
+  for (std::size_t q = 0; q < out.size(); ++q) {
+    in[q].resize(static_cast<std::size_t>(recv_count[q]) / sizeof(T));
+    if (!in[q].empty()) std::memcpy(in[q].data(), recv.data() + recv_at[q], static_cast<std::size_t>(recv_count[q]));
+  }
+#endif
+  return in;
+}
+
+// Every rank's `mine`, in rank order, on every rank.
+template <class T>
+PerRank<T> all_gather(const std::vector<T>& mine, int ranks) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (ranks == 1) return PerRank<T>{mine};
+  PerRank<T> all(static_cast<std::size_t>(ranks));
+#ifdef TPD_HAVE_MPI
+  const int bytes = static_cast<int>(mine.size() * sizeof(T));
+  std::vector<int> count(all.size()), at(all.size());
+  MPI_Allgather(&bytes, 1, MPI_INT, count.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  int total = 0;
+  for (std::size_t q = 0; q < all.size(); ++q) at[q] = total, total += count[q];
+  std::vector<char> buffer(static_cast<std::size_t>(total));
+  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, buffer.data(), count.data(), at.data(), MPI_BYTE, MPI_COMM_WORLD);
+  for (std::size_t q = 0; q < all.size(); ++q) {
+    all[q].resize(static_cast<std::size_t>(count[q]) / sizeof(T));
+    if (!all[q].empty()) std::memcpy(all[q].data(), buffer.data() + at[q], static_cast<std::size_t>(count[q]));
+  }
+#endif
+  return all;
+}
+
+bool any_rank(bool mine, int ranks) {
+  if (ranks == 1) return mine;
+  int flag = mine ? 1 : 0, any = 0;
+#ifdef TPD_HAVE_MPI
+  MPI_Allreduce(&flag, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+#endif
+  return any != 0;
+}
+
+double max_rank(double mine, int ranks) {
+  if (ranks == 1) return mine;
+  double most = mine;
+#ifdef TPD_HAVE_MPI
+  MPI_Allreduce(&mine, &most, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+#endif
+  return most;
+}
+
+std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
+  return a < b ? (std::uint64_t{a} << 32) | b : (std::uint64_t{b} << 32) | a;
+}
+std::uint64_t wall_key(std::size_t w, std::uint32_t id) { return (std::uint64_t{w} << 32) | id; }
+bool nonzero(const Vec3& h) { return h.x != 0.0 || h.y != 0.0 || h.z != 0.0; }
+
+Grain grain_of(const Particles& p, std::size_t i) {
+  return Grain{p.position[i],    p.velocity[i],  p.angular_velocity[i], p.radius[i], p.reference_radius[i],
+               p.mass[i],        p.inv_mass[i],  p.inv_inertia[i],      p.id[i],     p.material[i]};
+}
+
+void push(Particles& p, const Grain& g) {
+  p.position.push_back(g.position);
+  p.velocity.push_back(g.velocity);
+  p.angular_velocity.push_back(g.angular_velocity);
+  p.force.push_back(Vec3{});
+  p.torque.push_back(Vec3{});
+  p.radius.push_back(g.radius);
+  p.reference_radius.push_back(g.reference_radius);
+  p.mass.push_back(g.mass);
+  p.inv_mass.push_back(g.inv_mass);
+  p.inv_inertia.push_back(g.inv_inertia);
+  p.material.push_back(g.material);
+  p.id.push_back(g.id);
+}
+
+// A spring table: the first value of each key wins (the caller's order decides, the same on every rank).
+std::unordered_map<std::uint64_t, Vec3> table_of(const std::vector<Spring>& springs) {
+  std::unordered_map<std::uint64_t, Vec3> t;
+  t.reserve(springs.size());
+  for (const Spring& s : springs) t.emplace(s.key, s.spring);
+  return t;
+}
+
+// Rebuilds s's neighbour list and wall candidates and gives every listed pair of the rows [0, rows) and
+// every wall contact of those grains its spring from the tables (zero where there is none).
+void install_springs(MechanicsSystem& s, std::size_t rows, const std::vector<Spring>& pairs,
+                     const std::vector<Spring>& walls) {
+  Particles& p = s.particles;
+  s.neighbors.rebuild(p);
+  s.wall_neighbors.build(p, s.walls, s.neighbors.skin(), s.neighbors.stamp());
+  if (!s.model.friction) return;
+  const auto pair_table = table_of(pairs);
+  NeighborList& nl = s.neighbors;
+  std::fill(nl.history.begin(), nl.history.end(), Vec3{});
+  if (!pair_table.empty())
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+        const std::uint32_t a = p.id[i], b = p.id[nl.partner[k]];
+        const auto it = pair_table.find(pair_key(a, b));
+        if (it != pair_table.end()) nl.history[k] = a < b ? it->second : -it->second;
+      }
+  const std::size_t n = p.size();
+  s.wall_history.assign(s.walls.count() * n, Vec3{});
+  if (walls.empty()) return;
+  std::unordered_map<std::uint32_t, std::uint32_t> slot;  // id -> slot of the rows' grains
+  slot.reserve(rows);
+  for (std::size_t i = 0; i < rows; ++i) slot.emplace(p.id[i], static_cast<std::uint32_t>(i));
+  for (const Spring& w : walls) {
+    const auto it = slot.find(static_cast<std::uint32_t>(w.key & 0xffffffffu));
+    if (it != slot.end()) s.wall_history[(w.key >> 32) * n + it->second] = w.spring;
+  }
+}
+
+}  // namespace
+
+DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions options)
+    : options_(options), local_(whole) {
+  if (numerics::launched_by_mpirun() || numerics::world_size() > 1) numerics::ensure_mpi();
+  rank_ = numerics::world_rank();
+  ranks_ = numerics::world_size();
+  const Particles& p = whole.particles;
+  // The glued grains: the same on every rank, after the moving ones.
+  for (std::size_t i = p.mobile; i < p.size(); ++i) push(glued_, grain_of(p, i));
+  glued_.glued_wall = p.glued_wall;
+  // The first cuts, from every moving grain (every rank holds the same whole bed).
+  std::vector<Vec3> x(p.position.begin(), p.position.begin() + static_cast<long>(p.mobile));
+  bisection_ = Bisection(x, ranks_, whole.model.dimension);
+  std::vector<Grain> mine;
+  for (std::size_t i = 0; i < p.mobile; ++i)
+    if (bisection_.owner(p.position[i]) == rank_) mine.push_back(grain_of(p, i));
+  // The whole's springs of the grains this rank owns (it has them all: no migration this time).
+  std::vector<Spring> springs, wall_springs;
+  if (whole.model.friction) {
+    const NeighborList& nl = whole.neighbors;
+    if (nl.offset.size() == p.size() + 1 && nl.history.size() == nl.partner.size())
+      for (std::size_t i = 0; i < p.mobile; ++i)
+        for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+          const std::uint32_t j = nl.partner[k];
+          if (!nonzero(nl.history[k])) continue;
+          const bool mine_i = bisection_.owner(p.position[i]) == rank_;
+          const bool mine_j = j < p.mobile && bisection_.owner(p.position[j]) == rank_;
+          if (!mine_i && !mine_j) continue;
+          const std::uint32_t a = p.id[i], b = p.id[j];
+          springs.push_back({pair_key(a, b), a < b ? nl.history[k] : -nl.history[k]});
+        }
+    if (whole.wall_history.size() == whole.walls.count() * p.size())
+      for (std::size_t w = 0; w < whole.walls.count(); ++w)
+        for (std::size_t i = 0; i < p.mobile; ++i)
+          if (nonzero(whole.wall_history[w * p.size() + i]) && bisection_.owner(p.position[i]) == rank_)
+            wall_springs.push_back({wall_key(w, p.id[i]), whole.wall_history[w * p.size() + i]});
+  }
+  local_.sort_interval = 0;  // a rank's grains keep the order they arrive in
+  redistribute(std::move(mine), std::move(springs), std::move(wall_springs), true);
+  // The whole's forces, when it has them (the last evaluation's, as its stepper left them: damped or not),
+  // so that the first half-kick is the one the whole bed would make.
+  local_.forces_valid = whole.forces_valid;
+  if (whole.forces_valid) {
+    std::vector<std::uint32_t> slot(p.size());  // id -> the whole's slot
+    for (std::size_t i = 0; i < p.size(); ++i) slot.at(p.id[i]) = static_cast<std::uint32_t>(i);
+    Particles& lp = local_.particles;
+    for (std::size_t i = 0; i < local_.owned; ++i) {
+      lp.force[i] = p.force[slot.at(lp.id[i])];
+      lp.torque[i] = p.torque[slot.at(lp.id[i])];
+    }
+    for (std::size_t w = 0; w < whole.walls.count(); ++w) local_.walls.force(w) = whole.walls.force(w);
+  }
+}
+
+std::vector<Grain> DomainMechanics::owned_grains() const {
+  std::vector<Grain> mine;
+  mine.reserve(local_.owned);
+  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back(grain_of(local_.particles, i));
+  return mine;
+}
+
+void DomainMechanics::owned_springs(std::vector<Spring>& pairs, std::vector<Spring>& walls) const {
+  pairs.clear();
+  walls.clear();
+  if (!local_.model.friction) return;
+  const Particles& p = local_.particles;
+  const NeighborList& nl = local_.neighbors;
+  for (std::size_t i = 0; i < local_.owned; ++i)
+    for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
+      if (nonzero(nl.history[k])) {
+        const std::uint32_t a = p.id[i], b = p.id[nl.partner[k]];
+        pairs.push_back({pair_key(a, b), a < b ? nl.history[k] : -nl.history[k]});
+      }
+  const std::size_t n = p.size();
+  for (std::size_t w = 0; w < local_.walls.count(); ++w)
+    for (std::size_t i = 0; i < local_.owned; ++i)
+      if (nonzero(local_.wall_history[w * n + i])) walls.push_back({wall_key(w, p.id[i]), local_.wall_history[w * n + i]});
+}
+
+void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> springs, std::vector<Spring> wall_springs,
+                                   bool first) {
+  const std::size_t R = static_cast<std::size_t>(ranks_);
+  ++stats_.rebuilds;
+  // New cuts when the load has drifted too far from even (the first cuts are new).
+  if (!first) {
+    const PerRank<std::size_t> counts = all_gather(std::vector<std::size_t>{mine.size()}, ranks_);
+    std::vector<std::size_t> c;
+    for (const auto& v : counts) c.push_back(v[0]);
+    if (imbalance(c) > options_.rebalance_threshold) {
+      std::vector<Vec3> x;
+      for (const Grain& g : mine) x.push_back(g.position);
+      std::vector<Vec3> all;
+      for (const auto& part : all_gather(x, ranks_)) all.insert(all.end(), part.begin(), part.end());
+      bisection_ = Bisection(all, ranks_, local_.model.dimension);
+      ++stats_.rebalances;
+    }
+  }
+  // Migration: each grain to the rank whose box it is in, with every spring it has a share in.
+  PerRank<Grain> out(R);
+  PerRank<Spring> out_springs(R), out_walls(R);
+  std::vector<Grain> stay;
+  std::unordered_map<std::uint32_t, int> leaving;  // id -> new rank
+  for (const Grain& g : mine) {
+    const int q = bisection_.owner(g.position);
+    if (q == rank_) {
+      stay.push_back(g);
+    } else {
+      out[static_cast<std::size_t>(q)].push_back(g);
+      leaving.emplace(g.id, q);
+    }
+  }
+  stats_.migrated += leaving.size();
+  if (!leaving.empty()) {
+    for (const Spring& s : springs) {
+      const auto a = leaving.find(static_cast<std::uint32_t>(s.key >> 32));
+      const auto b = leaving.find(static_cast<std::uint32_t>(s.key & 0xffffffffu));
+      if (a != leaving.end()) out_springs[static_cast<std::size_t>(a->second)].push_back(s);
+      if (b != leaving.end() && (a == leaving.end() || a->second != b->second))
+        out_springs[static_cast<std::size_t>(b->second)].push_back(s);
+    }
+    for (const Spring& s : wall_springs) {
+      const auto a = leaving.find(static_cast<std::uint32_t>(s.key & 0xffffffffu));
+      if (a != leaving.end()) out_walls[static_cast<std::size_t>(a->second)].push_back(s);
+    }
+  }
+  if (!first) {  // the first distribution has nobody to move
+    for (auto& part : all_to_all(out)) stay.insert(stay.end(), part.begin(), part.end());
+    for (auto& part : all_to_all(out_springs)) springs.insert(springs.end(), part.begin(), part.end());
+    for (auto& part : all_to_all(out_walls)) wall_springs.insert(wall_springs.end(), part.begin(), part.end());
+  }
+  // Ghosts: the grains within reach of another rank's box go to it, now in full, then per step their state.
+  double r_max = 0.0;
+  for (const Grain& g : stay) r_max = std::max(r_max, g.radius);
+  reach_ = 2.0 * max_rank(r_max, ranks_) + local_.neighbors.skin();
+  send_.assign(R, {});
+  PerRank<Grain> ghosts_out(R);
+  for (std::size_t q = 0; q < R; ++q) {
+    if (static_cast<int>(q) == rank_) continue;
+    const Box& box = bisection_.box(static_cast<int>(q));
+    for (std::uint32_t i = 0; i < stay.size(); ++i)
+      if (box.distance2(stay[i].position) < reach_ * reach_) {
+        send_[q].push_back(i);
+        ghosts_out[q].push_back(stay[i]);
+      }
+  }
+  const PerRank<Grain> ghosts_in = all_to_all(ghosts_out);
+  // The rank's particles: owned, ghosts by owner, glued.
+  Particles p;
+  for (const Grain& g : stay) push(p, g);
+  ghost_begin_.assign(R, 0);
+  ghost_count_.assign(R, 0);
+  for (std::size_t q = 0; q < R; ++q) {
+    ghost_begin_[q] = p.size();
+    ghost_count_[q] = ghosts_in[q].size();
+    for (const Grain& g : ghosts_in[q]) push(p, g);
+  }
+  p.mobile = p.size();
+  for (std::size_t i = 0; i < glued_.size(); ++i) push(p, grain_of(glued_, i));
+  p.glued_wall = glued_.glued_wall;
+  local_.particles = std::move(p);
+  local_.owned = stay.size();
+  install_springs(local_, local_.owned, springs, wall_springs);
+  local_.forces_started = false;
+  ++local_.state_revision;
+  // The figures of this decomposition.
+  stats_.owned = local_.owned;
+  stats_.ghosts = local_.particles.mobile - local_.owned;
+  stats_.halo_messages = 0;
+  stats_.halo_bytes = 0;
+  for (std::size_t q = 0; q < R; ++q)
+    if (!send_[q].empty()) ++stats_.halo_messages, stats_.halo_bytes += send_[q].size() * sizeof(GhostState);
+  std::vector<std::size_t> c;
+  for (const auto& v : all_gather(std::vector<std::size_t>{local_.owned}, ranks_)) c.push_back(v[0]);
+  stats_.imbalance = imbalance(c);
+}
+
+void DomainMechanics::exchange_ghost_state() {
+  if (ranks_ == 1) return;
+#ifdef TPD_HAVE_MPI
+  const std::size_t R = static_cast<std::size_t>(ranks_);
+  Particles& p = local_.particles;
+  std::vector<std::vector<GhostState>> out(R), in(R);
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * R);
+  for (std::size_t q = 0; q < R; ++q) {
+    if (ghost_count_[q] == 0) continue;
+    in[q].resize(ghost_count_[q]);
+    requests.emplace_back();
+    MPI_Irecv(in[q].data(), static_cast<int>(in[q].size() * sizeof(GhostState)), MPI_BYTE, static_cast<int>(q), 7,
+              MPI_COMM_WORLD, &requests.back());
+  }
+  for (std::size_t q = 0; q < R; ++q) {
+    if (send_[q].empty()) continue;
+    out[q].reserve(send_[q].size());
+    for (std::uint32_t i : send_[q]) out[q].push_back({p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i]});
+    requests.emplace_back();
+    MPI_Isend(out[q].data(), static_cast<int>(out[q].size() * sizeof(GhostState)), MPI_BYTE, static_cast<int>(q), 7,
+              MPI_COMM_WORLD, &requests.back());
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  for (std::size_t q = 0; q < R; ++q)
+    for (std::size_t k = 0; k < in[q].size(); ++k) {
+      const std::size_t i = ghost_begin_[q] + k;
+      p.position[i] = in[q][k].position;
+      p.velocity[i] = in[q][k].velocity;
+      p.angular_velocity[i] = in[q][k].angular_velocity;
+      p.radius[i] = in[q][k].radius;
+    }
+#endif
+}
+
+void DomainMechanics::before_forces(MechanicsSystem& s) {
+  // The serial run's rebuild test over every grain: the largest displacement is every rank's largest.
+  const bool stale = !s.neighbors.valid(s.particles) ||
+                     !s.wall_neighbors.valid(s.particles, s.walls, s.neighbors.skin(), s.neighbors.stamp());
+  if (!any_rank(stale, ranks_)) {
+    exchange_ghost_state();
+    return;
+  }
+  std::vector<Spring> springs, wall_springs;
+  owned_springs(springs, wall_springs);
+  redistribute(owned_grains(), std::move(springs), std::move(wall_springs), false);
+}
+
+void DomainMechanics::after_forces(MechanicsSystem& s) {
+  const std::size_t W = s.walls.count();
+  if (ranks_ == 1 || W == 0) return;
+  std::vector<Vec3> mine(W);
+  for (std::size_t w = 0; w < W; ++w) mine[w] = s.walls.force(w);
+  const PerRank<Vec3> all = all_gather(mine, ranks_);
+  for (std::size_t w = 0; w < W; ++w) {
+    Vec3 sum{};
+    for (const auto& part : all) sum += part[w];  // rank order: the same sum on every rank
+    s.walls.force(w) = sum;
+  }
+}
+
+void DomainMechanics::advance(std::uint64_t count, const StepOptions& options) {
+  mechanics::advance(local_, count, options, this);
+}
+
+void DomainMechanics::gather(MechanicsSystem& whole) const {
+  struct State {
+    Grain grain;
+    Vec3 force, torque;  // [N], [N m]
+  };
+  Particles& p = whole.particles;
+  if (p.size() - p.mobile != glued_.size())
+    throw std::logic_error("DomainMechanics::gather: not the system it was made from");
+  std::vector<State> mine;
+  const Particles& lp = local_.particles;
+  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({grain_of(lp, i), lp.force[i], lp.torque[i]});
+  std::vector<Spring> springs, wall_springs;
+  owned_springs(springs, wall_springs);
+  // A glued grain's force and torque: every rank's share, summed in rank order.
+  std::vector<Vec3> glued_load(lp.force.begin() + static_cast<long>(lp.mobile), lp.force.end());
+  glued_load.insert(glued_load.end(), lp.torque.begin() + static_cast<long>(lp.mobile), lp.torque.end());
+  std::vector<std::uint32_t> slot(p.size(), ~std::uint32_t{0});  // id -> the whole's slot
+  for (std::size_t i = 0; i < p.size(); ++i) slot.at(p.id[i]) = static_cast<std::uint32_t>(i);
+  std::size_t received = 0;
+  for (const auto& part : all_gather(mine, ranks_))
+    for (const State& st : part) {
+      const std::uint32_t i = slot.at(st.grain.id);
+      p.position[i] = st.grain.position;
+      p.velocity[i] = st.grain.velocity;
+      p.angular_velocity[i] = st.grain.angular_velocity;
+      p.radius[i] = st.grain.radius;
+      p.inv_inertia[i] = st.grain.inv_inertia;
+      p.force[i] = st.force;
+      p.torque[i] = st.torque;
+      ++received;
+    }
+  if (received != p.mobile) throw std::logic_error("DomainMechanics::gather: the ranks hold " + std::to_string(received) +
+                                                   " moving grains, the whole bed " + std::to_string(p.mobile));
+  for (std::size_t g = p.mobile; g < p.size(); ++g) p.force[g] = Vec3{}, p.torque[g] = Vec3{};
+  const std::size_t glued = lp.size() - lp.mobile;
+  for (const auto& part : all_gather(glued_load, ranks_))
+    for (std::size_t g = 0; g < glued; ++g) {
+      const std::uint32_t i = slot.at(lp.id[lp.mobile + g]);
+      p.force[i] += part[g];
+      p.torque[i] += part[glued + g];
+    }
+  std::vector<Spring> all_springs, all_walls;
+  for (const auto& part : all_gather(springs, ranks_)) all_springs.insert(all_springs.end(), part.begin(), part.end());
+  for (const auto& part : all_gather(wall_springs, ranks_)) all_walls.insert(all_walls.end(), part.begin(), part.end());
+  whole.walls = local_.walls;
+  whole.time = local_.time;
+  whole.steps = local_.steps;
+  install_springs(whole, p.size(), all_springs, all_walls);
+  refresh_contact_lists(whole);  // the pair constants of the new list
+  whole.forces_valid = local_.forces_valid;
+  whole.forces_started = false;
+  ++whole.state_revision;
+}
+
+DomainStats DomainMechanics::stats() const { return stats_; }
+
+}  // namespace tpd::mechanics

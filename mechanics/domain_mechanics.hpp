@@ -1,0 +1,92 @@
+// One MPI rank's part of a bed decomposed in space (mechanics/bisection.hpp): the moving grains it owns,
+// ghosts (copies of the other ranks' grains within 2 r_max + skin of its box, refreshed every step), every
+// glued grain, and the walls. Velocity Verlet (mechanics/verlet_stepper.hpp) advances the owned grains; each
+// contact force is evaluated by the owner of its grain (twice for a pair across a cut, once per side),
+// the walls' forces are summed over the ranks in rank order, so every rank moves them alike. At each
+// neighbour-list rebuild (a collective decision: the serial test over every grain) grains migrate to the
+// box they are in, with their tangential springs (grain and wall), and the ghosts are chosen again; the
+// cuts are made again when the most loaded rank holds more than `rebalance_threshold` times the mean.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mechanics/bisection.hpp"
+#include "mechanics/mechanics_system.hpp"
+#include "mechanics/verlet_stepper.hpp"
+
+namespace tpd::mechanics {
+
+struct DomainOptions {
+  double rebalance_threshold = 1.1;  // [-] max / mean owned grains above which a rebuild cuts again
+};
+
+// What one rank did and holds: the figures the benchmark and docs/scaling.md's model use.
+struct DomainStats {
+  std::size_t owned = 0, ghosts = 0;  // this rank's grains now
+  std::size_t rebuilds = 0;           // decomposition rebuilds (one per neighbour-list rebuild)
+  std::size_t migrated = 0;           // grains this rank handed to another
+  std::size_t rebalances = 0;         // new cuts after the first
+  std::size_t halo_messages = 0;      // ghost-state messages this rank sends per step
+  std::size_t halo_bytes = 0;         // [B] ghost state this rank sends per step
+  double imbalance = 1.0;             // [-] max / mean owned grains over the ranks, at the last rebuild
+};
+
+class DomainMechanics final : public StepHalo {
+ public:
+  // Collective over MPI_COMM_WORLD (one rank without MPI): every rank passes the same whole system (they
+  // all read the same case) and keeps its own part of it.
+  explicit DomainMechanics(const MechanicsSystem& whole, DomainOptions options = {});
+
+  // `count` steps of the rank's part; collective.
+  void advance(std::uint64_t count, const StepOptions& options = {});
+  // Writes the state of every rank's grains, their springs, the walls and the clock into `whole` (the
+  // system this one was made from, or a copy of it) on every rank; collective. The whole's lists are
+  // rebuilt, its forces are the ranks' (valid).
+  void gather(MechanicsSystem& whole) const;
+
+  const MechanicsSystem& local() const { return local_; }
+  int rank() const { return rank_; }
+  int ranks() const { return ranks_; }
+  const Bisection& cuts() const { return bisection_; }
+  DomainStats stats() const;
+
+  void before_forces(MechanicsSystem& s) override;
+  void after_forces(MechanicsSystem& s) override;
+
+  // A grain as it travels between ranks.
+  struct Grain {
+    Vec3 position;          // [m]
+    Vec3 velocity;          // [m/s]
+    Vec3 angular_velocity;  // [rad/s]
+    double radius, reference_radius;  // [m]
+    double mass, inv_mass, inv_inertia;  // [kg], [1/kg], [1/(kg m^2)]
+    std::uint32_t id;
+    std::uint16_t material;
+  };
+  // A tangential spring [m] keyed by its grains' ids (lower << 32 | higher), as the lower id's row holds it;
+  // a wall spring keyed by wall << 32 | grain id.
+  struct Spring {
+    std::uint64_t key;
+    Vec3 spring;  // [m]
+  };
+
+ private:
+  void redistribute(std::vector<Grain> mine, std::vector<Spring> springs, std::vector<Spring> wall_springs,
+                    bool first);
+  void exchange_ghost_state();
+  std::vector<Grain> owned_grains() const;
+  void owned_springs(std::vector<Spring>& pairs, std::vector<Spring>& walls) const;
+
+  DomainOptions options_;
+  int rank_ = 0, ranks_ = 1;
+  MechanicsSystem local_;
+  Particles glued_;  // every glued grain (they never move), copied after the owned and ghost grains
+  Bisection bisection_;
+  double reach_ = 0.0;  // [m] 2 r_max + skin: who is a ghost
+  std::vector<std::vector<std::uint32_t>> send_;  // per rank: the owned grains whose state it receives
+  std::vector<std::size_t> ghost_begin_, ghost_count_;  // per rank: the slots of its grains among the ghosts
+  DomainStats stats_;
+};
+
+}  // namespace tpd::mechanics

@@ -1,0 +1,193 @@
+// The mechanics decomposed in space over MPI ranks (mechanics/domain_mechanics.hpp), run by ctest on 1, 2,
+// 3 and 4 ranks (mpirun; 3 and 4 oversubscribed on 2 cores). Beds: the lattices of
+// tests/cases/cycling_3d_glass_small.toml (3D, a cylinder and a floor), its rough-walled twin (glued
+// grains), both collapsing under 200 g, and settle_2d_steel_small.toml (2D, four planes, the top one driven
+// by a 100 N load; the lattice made tall, so the cuts are across the fall) under 2000 g: grains cross the
+// cuts, lists are rebuilt, springs travel. After 1500 steps (the 2D bed: 2500) the gathered state matches
+// the serial stepper's: on one rank bit for bit; on several the forces and torques within 1e-10 of the
+// largest, positions within 1e-12 m, the walls' forces within 1e-10 relative, and 200 further steps of the
+// gathered bed still agree. The same bed driven sideways along its floor (grains slide across the cut in
+// contact, with grain and wall springs): there the differences, round-off at first, grow about 30-fold per
+// 250 steps (measured: 6e-11 to 6e-10 of the largest force after 1500 steps on 2-4 ranks), so it is held
+// to 1e-7; dropping the springs that travel with the migrants makes it 3e-2 to 2e-1.
+// Also: the bisection's boxes tile space and split a bed evenly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "coupling/scene.hpp"
+#include "mechanics/bisection.hpp"
+#include "mechanics/domain_mechanics.hpp"
+#include "mechanics/verlet_stepper.hpp"
+#include "numerics/mpi_session.hpp"
+
+#ifdef TPD_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace tpd::test {
+namespace {
+
+using mechanics::MechanicsSystem;
+using mechanics::Vec3;
+
+struct Bed {
+  std::string name, case_file;
+  std::vector<std::string> sets;  // --set overrides: a strong gravity
+  bool load_top = false;  // the 2D bed's top wall: pressed onto the bed by a load
+  std::uint64_t fall_steps = 3000;  // [steps] of the collapse before the comparison starts
+  std::uint64_t steps = 1500;       // [steps] compared
+  // [-] forces and torques, relative to the largest; positions [m]: what round-off (the sums' order) may grow to
+  double force_tolerance = 1e-10, position_tolerance = 1e-12;
+};
+
+MechanicsSystem fallen_bed(const Bed& bed) {
+  const io::Case c = io::load_case(std::string(TPD_SOURCE_DIR) + "/tests/cases/" + bed.case_file, bed.sets);
+  MechanicsSystem s = coupling::build_scene(c).mechanics;
+  mechanics::advance(s, bed.fall_steps, mechanics::StepOptions{0.3});
+  if (bed.load_top) {
+    mechanics::PlaneWall& top = s.walls.planes.back();
+    double highest = -1e300;
+    for (std::size_t i = 0; i < s.particles.mobile; ++i)
+      highest = std::max(highest, s.particles.position[i].y + s.particles.radius[i]);
+    top.point.y = highest + 1e-5;
+    top.motion = mechanics::WallMotion::load;
+    top.load = 100.0;
+    top.mass = 0.012;
+    s.forces_valid = false;
+  }
+  return s;
+}
+
+double largest(const std::vector<Vec3>& v) {
+  double m = 0.0;
+  for (const Vec3& a : v) m = std::max({m, std::abs(a.x), std::abs(a.y), std::abs(a.z)});
+  return m;
+}
+
+double largest_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max({m, std::abs(a[i].x - b[i].x), std::abs(a[i].y - b[i].y), std::abs(a[i].z - b[i].z)});
+  return m;
+}
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].z != b[i].z) return false;
+  return a.size() == b.size();
+}
+
+std::size_t sum_over_ranks(std::size_t mine) {
+#ifdef TPD_HAVE_MPI
+  if (numerics::world_size() > 1) {
+    unsigned long v = mine, sum = 0;
+    MPI_Allreduce(&v, &sum, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
+    return sum;
+  }
+#endif
+  return mine;
+}
+
+class DomainMechanics : public ::testing::TestWithParam<Bed> {
+ protected:
+  void SetUp() override {
+    if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
+  }
+};
+
+TEST_P(DomainMechanics, GivesTheSerialStepperState) {
+  const MechanicsSystem start = fallen_bed(GetParam());
+  const std::uint64_t steps = GetParam().steps;
+  MechanicsSystem serial = start;
+  mechanics::advance(serial, steps);
+  mechanics::DomainMechanics domain(start);
+  domain.advance(steps);
+  MechanicsSystem gathered = start;
+  domain.gather(gathered);
+  const mechanics::Particles &p = gathered.particles, &q = serial.particles;
+  ASSERT_EQ(gathered.steps, serial.steps);
+  const int ranks = domain.ranks();
+  const mechanics::DomainStats st = domain.stats();
+  const std::size_t migrated = sum_over_ranks(st.migrated);
+  EXPECT_EQ(sum_over_ranks(st.owned), p.mobile);
+  EXPECT_GT(st.rebuilds, 2u);  // the collapse rebuilds the lists
+  if (ranks > 1) {
+    EXPECT_GT(migrated, 0u);  // grains crossed the cuts, with their springs
+    EXPECT_GT(st.ghosts, 0u);
+  }
+  if (ranks == 1) {
+    EXPECT_TRUE(same_bits(p.position, q.position));
+    EXPECT_TRUE(same_bits(p.velocity, q.velocity));
+    EXPECT_TRUE(same_bits(p.force, q.force));
+    EXPECT_TRUE(same_bits(p.torque, q.torque));
+  }
+  const double f_scale = largest(q.force), t_scale = largest(q.torque);
+  if (numerics::world_rank() == 0)
+    std::printf("%d ranks: |dF| %.2e of max |F|, |dT| %.2e of max |T|, |dx| %.2e m; rank 0: %zu owned, %zu ghosts, %zu "
+                "rebuilds; %zu migrations over the ranks\n",
+                ranks, largest_difference(p.force, q.force) / f_scale,
+                t_scale > 0.0 ? largest_difference(p.torque, q.torque) / t_scale : 0.0,
+                largest_difference(p.position, q.position), st.owned, st.ghosts, st.rebuilds, migrated);
+  const double tol = GetParam().force_tolerance;
+  EXPECT_LE(largest_difference(p.force, q.force), tol * f_scale) << f_scale;
+  EXPECT_LE(largest_difference(p.torque, q.torque), tol * t_scale) << t_scale;
+  EXPECT_LE(largest_difference(p.position, q.position), GetParam().position_tolerance);
+  EXPECT_LE(largest_difference(p.angular_velocity, q.angular_velocity), tol * std::max(1.0, largest(q.angular_velocity)));
+  for (std::size_t w = 0; w < serial.walls.count(); ++w) {
+    const Vec3 a = gathered.walls.force(w), b = serial.walls.force(w);
+    EXPECT_LE(norm(a - b), tol * std::max(norm(b), 1e-12)) << serial.walls.name(w);
+  }
+  for (std::size_t w = 0; w < serial.walls.planes.size(); ++w)
+    EXPECT_NEAR(gathered.walls.planes[w].point.y, serial.walls.planes[w].point.y, 1e-13) << serial.walls.name(w);
+  // The springs came back whole: the next steps of the gathered bed follow the serial ones.
+  mechanics::advance(serial, 200);
+  mechanics::advance(gathered, 200);
+  EXPECT_LE(largest_difference(p.force, q.force), tol * largest(q.force));
+  if (ranks == 1) {
+    EXPECT_TRUE(same_bits(p.force, q.force));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Beds, DomainMechanics,
+                         ::testing::Values(Bed{"glass_3d", "cycling_3d_glass_small.toml", {"gravity.acceleration=[0.0, 0.0, -2000.0]"}},
+                                           Bed{"rough_3d", "cycling_3d_glass_rough_small.toml", {"gravity.acceleration=[0.0, 0.0, -2000.0]"}},
+                                           Bed{"steel_2d_loaded", "settle_2d_steel_small.toml",
+                                               {"gravity.acceleration=[0.0, -20000.0, 0.0]", "particles.lattice.region_max=[0.02, 0.1, 0.0]"}, true, 0, 2500},
+                                           Bed{"steel_2d_sliding", "settle_2d_steel_small.toml", {"gravity.acceleration=[-20000.0, -20000.0, 0.0]"}, false, 1500, 1500, 1e-7, 1e-10}),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(Bisection, BoxesTileSpaceAndSplitEvenly) {
+  std::vector<Vec3> x;
+  for (int i = 0; i < 1000; ++i) x.push_back({std::fmod(i * 0.6180339887, 1.0), std::fmod(i * 0.7548776662, 1.0) * 3.0,
+                                             std::fmod(i * 0.5698402910, 1.0) * 0.5});
+  for (int ranks : {1, 2, 3, 4, 7}) {
+    const mechanics::Bisection b(x, ranks, 3);
+    ASSERT_EQ(b.ranks(), ranks);
+    std::vector<std::size_t> count(static_cast<std::size_t>(ranks));
+    for (const Vec3& p : x) {
+      const int r = b.owner(p);
+      ++count[static_cast<std::size_t>(r)];
+      EXPECT_EQ(b.box(r).distance2(p), 0.0);  // in its owner's box
+    }
+    // Any point, inside the bed or far outside, lies in its owner's box.
+    for (int i = 0; i < 200; ++i) {
+      const Vec3 p{std::fmod(i * 0.37, 1.0) * 10.0 - 5.0, std::fmod(i * 0.91, 1.0) * 20.0 - 10.0, std::fmod(i * 0.13, 1.0) - 0.5};
+      EXPECT_EQ(b.box(b.owner(p)).distance2(p), 0.0);
+    }
+    for (std::size_t c : count) EXPECT_NEAR(static_cast<double>(c), 1000.0 / ranks, 1.0) << ranks;
+    EXPECT_LT(mechanics::imbalance(count), 1.01);
+  }
+  // The first cut of a bed three times as tall as wide is across y.
+  const mechanics::Bisection two(x, 2, 3);
+  EXPECT_LT(two.box(0).hi.y, 2.0);
+  EXPECT_GT(two.box(0).hi.y, 1.0);
+  // 2D: never across z.
+  const mechanics::Bisection flat(x, 4, 2);
+  for (int r = 0; r < 4; ++r) EXPECT_LT(flat.box(r).lo.z, -1e100);
+}
+
+}  // namespace
+}  // namespace tpd::test
