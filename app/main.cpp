@@ -13,6 +13,7 @@
 #include "app/study_command.hpp"
 #include "app/version.hpp"
 #include "bench/heat_ranks_bench.hpp"
+#include "bench/mechanics_ranks_bench.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/thermal_bench.hpp"
 #include "io/case_error.hpp"
@@ -36,9 +37,12 @@ struct Commands {
   std::size_t bench_tiled_steps = 200;  // bench mechanics --steps (with --bed)
   std::size_t scene_particles = 4000, scene_steps = 5000;  // bench scene
   CLI::App *run = nullptr, *check = nullptr, *analyze = nullptr, *fit = nullptr, *study = nullptr;
-  CLI::App *bench_mechanics = nullptr, *bench_scene = nullptr, *bench_thermal = nullptr, *bench_heat_ranks = nullptr;
+  CLI::App *bench_mechanics = nullptr, *bench_scene = nullptr, *bench_thermal = nullptr, *bench_heat_ranks = nullptr,
+           *bench_mechanics_ranks = nullptr;
   std::size_t heat_ranks_size = 100000;  // bench heat-ranks
   std::vector<double> heat_ranks_rtols = {1e-4, 1e-6};
+  std::vector<std::size_t> mechanics_ranks_sizes = {100000};  // bench mechanics-ranks
+  std::size_t mechanics_ranks_steps = 500;
 };
 
 void add_run_commands(CLI::App& app, Commands& c) {
@@ -114,6 +118,10 @@ void add_bench_commands(CLI::App& app, Commands& c) {
       "heat-ranks", "the heat solve on MPI ranks (mpirun -np R tpd bench heat-ranks) against the serial solvers");
   c.bench_heat_ranks->add_option("--size", c.heat_ranks_size, "grains of the settled bed");
   c.bench_heat_ranks->add_option("--rtols", c.heat_ranks_rtols, "CVODE relative tolerances")->delimiter(',');
+  c.bench_mechanics_ranks = bench->add_subcommand(
+      "mechanics-ranks", "the mechanics decomposed over MPI ranks (mpirun -np R tpd bench mechanics-ranks)");
+  c.bench_mechanics_ranks->add_option("--sizes", c.mechanics_ranks_sizes, "grains of the settled beds")->delimiter(',');
+  c.bench_mechanics_ranks->add_option("--steps", c.mechanics_ranks_steps, "steps per timing")->check(CLI::Range(1, 100000000));
   c.bench_thermal = bench->add_subcommand("thermal", "work-precision of the thermal integrators");
   c.bench_thermal->add_option("--sizes", c.thermal_options.sizes, "settled-bed sizes")->delimiter(',');
   c.bench_thermal->add_option("--stiff-sizes", c.thermal_options.stiff_sizes, "coarse grains of the stiff beds")->delimiter(',');
@@ -137,11 +145,11 @@ int check_ranks(const Commands& c) {
     return 2;
   }
   tpd::numerics::ensure_mpi();
-  if (tpd::numerics::world_size() == 1 || *c.run || *c.study || *c.bench_heat_ranks) return -1;
+  if (tpd::numerics::world_size() == 1 || *c.run || *c.study || *c.bench_heat_ranks || *c.bench_mechanics_ranks) return -1;
   if (tpd::numerics::world_rank() == 0)
-    std::cerr << "tpd: only `tpd run` (the heat solve shared), `tpd study` (one run per rank at a time) and `tpd bench "
-              << "heat-ranks` share their work between MPI ranks; this command runs on one rank: start it without "
-              << "mpirun, or with -np 1\n";
+    std::cerr << "tpd: only `tpd run` (the heat solve shared), `tpd study` (one run per rank at a time), `tpd bench "
+              << "heat-ranks` and `tpd bench mechanics-ranks` share their work between MPI ranks; this command runs on "
+              << "one rank: start it without mpirun, or with -np 1\n";
   return 2;
 }
 
@@ -176,6 +184,7 @@ int dispatch(Commands& c) {
   if (*c.bench_mechanics) return tpd::bench::run_mechanics_bench(c.sizes, c.target, c.bench_threads, c.bench_bed, c.bench_order, c.bench_tiled_steps);
   if (*c.bench_thermal) return tpd::bench::run_thermal_bench(c.thermal_options);
   if (*c.bench_heat_ranks) return tpd::bench::run_heat_ranks_bench(c.heat_ranks_size, c.heat_ranks_rtols);
+  if (*c.bench_mechanics_ranks) return tpd::bench::run_mechanics_ranks_bench(c.mechanics_ranks_sizes, c.mechanics_ranks_steps);
   if (*c.bench_scene) return tpd::bench::run_scene_bench(c.scene_particles, c.scene_steps);
   return 2;
 }

@@ -6,6 +6,7 @@
 #include "mechanics/domain_mechanics.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -378,22 +379,32 @@ void DomainMechanics::exchange_ghost_state() {
 #endif
 }
 
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
 void DomainMechanics::before_forces(MechanicsSystem& s) {
+  const auto t0 = std::chrono::steady_clock::now();
   // The serial run's rebuild test over every grain: the largest displacement is every rank's largest.
   const bool stale = !s.neighbors.valid(s.particles) ||
                      !s.wall_neighbors.valid(s.particles, s.walls, s.neighbors.skin(), s.neighbors.stamp());
   if (!any_rank(stale, ranks_)) {
     exchange_ghost_state();
+    stats_.exchange_seconds += seconds_since(t0);
     return;
   }
   std::vector<Spring> springs, wall_springs;
   owned_springs(springs, wall_springs);
   redistribute(owned_grains(), std::move(springs), std::move(wall_springs), false);
+  stats_.rebuild_seconds += seconds_since(t0);
 }
 
 void DomainMechanics::after_forces(MechanicsSystem& s) {
   const std::size_t W = s.walls.count();
   if (ranks_ == 1 || W == 0) return;
+  const auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec3> mine(W);
   for (std::size_t w = 0; w < W; ++w) mine[w] = s.walls.force(w);
   const PerRank<Vec3> all = all_gather(mine, ranks_);
@@ -402,6 +413,7 @@ void DomainMechanics::after_forces(MechanicsSystem& s) {
     for (const auto& part : all) sum += part[w];  // rank order: the same sum on every rank
     s.walls.force(w) = sum;
   }
+  stats_.exchange_seconds += seconds_since(t0);
 }
 
 void DomainMechanics::advance(std::uint64_t count, const StepOptions& options) {

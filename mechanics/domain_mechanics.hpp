@@ -30,6 +30,8 @@ struct DomainStats {
   std::size_t halo_messages = 0;      // ghost-state messages this rank sends per step
   std::size_t halo_bytes = 0;         // [B] ghost state this rank sends per step
   double imbalance = 1.0;             // [-] max / mean owned grains over the ranks, at the last rebuild
+  double exchange_seconds = 0.0;      // [s] in the ghost exchange and the walls' sum (waits included)
+  double rebuild_seconds = 0.0;       // [s] in the rebuilds: migration, new ghosts, lists, springs
 };
 
 class DomainMechanics final : public StepHalo {

@@ -9,7 +9,7 @@
 // gathered bed still agree. The same bed driven sideways along its floor (grains slide across the cut in
 // contact, with grain and wall springs): there the differences, round-off at first, grow about 30-fold per
 // 250 steps (measured: 6e-11 to 6e-10 of the largest force after 1500 steps on 2-4 ranks), so it is held
-// to 1e-7; dropping the springs that travel with the migrants makes it 3e-2 to 2e-1.
+// to 1e-7; dropping the springs that travel with the migrants makes it 3e-2 to 2e-1 on 3 and 4 ranks.
 // Also: the bisection's boxes tile space and split a bed evenly.
 #include <gtest/gtest.h>
 

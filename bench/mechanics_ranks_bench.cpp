@@ -1,0 +1,100 @@
+// The mechanics on MPI ranks (bench/mechanics_ranks_bench.hpp). Every rank builds the same settled bed, then
+// each keeps its part; times are taken between barriers, so a rank's time is the slowest rank's.
+#include "bench/mechanics_ranks_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "bench/settled_bed.hpp"
+#include "mechanics/domain_mechanics.hpp"
+#include "mechanics/verlet_stepper.hpp"
+#include "numerics/mpi_session.hpp"
+
+#ifdef TPD_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace tpd::bench {
+namespace {
+
+void barrier() {
+#ifdef TPD_HAVE_MPI
+  if (numerics::world_size() > 1) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+// The largest of the ranks' values.
+double most(double mine) {
+#ifdef TPD_HAVE_MPI
+  if (numerics::world_size() > 1) {
+    double m = mine;
+    MPI_Allreduce(&mine, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return m;
+  }
+#endif
+  return mine;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t steps) {
+  if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
+  const int rank = numerics::world_rank(), ranks = numerics::world_size();
+  if (rank == 0) {
+    std::printf("# mechanics on %d rank%s: settled hcp glass bed (contact, friction, gravity), %zu steps of 1e-7 s per timing\n",
+                ranks, ranks == 1 ? "" : "s", steps);
+    std::printf("| method | ranks | N | wall [s] | particle-steps/s | ghosts (max rank) | halo msgs/step | halo kB/step (max rank) "
+                "| exchange [s] | rebuilds | rebuild [s] | migrated | imbalance |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::fflush(stdout);
+  }
+  for (std::size_t n : sizes) {
+    const mechanics::MechanicsSystem bed = settled_glass_bed(n);
+    if (ranks == 1) {  // the serial stepper on the same bed: the decomposition's own cost on one rank
+      mechanics::MechanicsSystem s = bed;
+      const auto t0 = std::chrono::steady_clock::now();
+      mechanics::advance(s, steps);
+      const double t = seconds_since(t0);
+      std::printf("| serial stepper | 1 | %zu | %.3f | %.3e | 0 | 0 | 0 | 0 | %zu | - | 0 | 1 |\n", n, t,
+                  static_cast<double>(n) * static_cast<double>(steps) / t, s.neighbors.rebuilds() - bed.neighbors.rebuilds());
+      std::fflush(stdout);
+    }
+    barrier();
+    const auto t_build = std::chrono::steady_clock::now();
+    mechanics::DomainMechanics domain(bed);
+    const double build = most(seconds_since(t_build));
+    barrier();
+    const auto t0 = std::chrono::steady_clock::now();
+    domain.advance(steps);
+    barrier();
+    const double t = seconds_since(t0);
+    const mechanics::DomainStats st = domain.stats();
+    const double ghosts = most(static_cast<double>(st.ghosts));
+    const double messages = most(static_cast<double>(st.halo_messages));
+    const double kb = most(static_cast<double>(st.halo_bytes) / 1e3);
+    const double exchange = most(st.exchange_seconds), rebuild = most(st.rebuild_seconds);
+    const double migrated = most(static_cast<double>(st.migrated));
+    // What `tpd run` pays at each check of a mechanics stage (every 100 steps): the whole bed on every rank.
+    mechanics::MechanicsSystem whole = bed;
+    barrier();
+    const auto t_gather = std::chrono::steady_clock::now();
+    domain.gather(whole);
+    barrier();
+    const double gather = seconds_since(t_gather);
+    if (rank == 0) {
+      std::printf("| decomposed | %d | %zu | %.3f | %.3e | %.0f | %.0f | %.1f | %.3f | %zu | %.3f | %.0f | %.3f |\n", ranks, n, t,
+                  static_cast<double>(n) * static_cast<double>(steps) / t, ghosts, messages, kb, exchange, st.rebuilds - 1,
+                  rebuild, migrated, st.imbalance);
+      std::printf("#   (decomposing the bed took %.3f s; gathering the whole bed onto every rank, as `tpd run` does at each "
+                  "check, %.3f s)\n", build, gather);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+}  // namespace tpd::bench

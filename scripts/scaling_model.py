@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""The time-per-macro-step model of docs/scaling.md: tpd's decomposed mechanics and shared heat solve at
+N grains on R ranks, from the per-grain costs measured here (scripts/bench-mechanics-ranks,
+scripts/bench-heat-ranks) and stated cluster figures. Prints the table docs/scaling.md quotes.
+Usage: scripts/scaling_model.py [--dem-ns 73] [--heat-ns 460] [--latency-us 2] [--bandwidth-gbs 2]"""
+import argparse
+import math
+
+p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+p.add_argument("--dem-ns", type=float, default=73.0, help="[ns] per grain per DEM step, one core (measured: 1e5 bed, 1 rank)")
+p.add_argument("--heat-ns", type=float, default=460.0, help="[ns] per grain per CVODE step incl. AMG setups (1e5 bed, rtol 1e-6)")
+p.add_argument("--latency-us", type=float, default=2.0, help="[us] per message (a typical InfiniBand cluster)")
+p.add_argument("--bandwidth-gbs", type=float, default=2.0, help="[GB/s] per rank, off the node")
+p.add_argument("--dem-steps", type=int, default=1000, help="DEM steps (force evaluations) per macro-step")
+p.add_argument("--cvode-steps", type=int, default=5, help="CVODE steps per macro-step")
+p.add_argument("--walls", type=int, default=5)
+a = p.parse_args()
+alpha, beta = a.latency_us * 1e-6, a.bandwidth_gbs * 1e9
+rho = 1.41  # [1/d^3] grain centres per d^3 at packing fraction 0.74 (the hcp bench bed)
+# [d] the ghost layer's effective thickness: 2 r + skin is 1.1 d, but the bench's one cut (a 47 d x 32 d face)
+# gave 3164 ghosts per rank where 1.1 d of hcp would hold 2330: calibrated to the measurement.
+reach = 1.5
+
+
+def ghosts(n):
+    # A cube of n grains: six faces of thickness `reach` (edges and corners: the cube of side L + 2 reach).
+    side = (n / rho) ** (1.0 / 3.0)
+    return rho * ((side + 2 * reach) ** 3 - side ** 3)
+
+
+def dem_step(n, ranks):
+    g = ghosts(n)
+    compute = a.dem_ns * 1e-9 * (n + 0.5 * g)  # the pairs across a cut are evaluated on both sides
+    halo = 26 * alpha + 80.0 * g / beta  # 80 B per ghost (x, v, w, r) to up to 26 neighbours
+    reductions = 2 * alpha * math.log2(ranks) + alpha * math.log2(ranks) + ranks * 24.0 * a.walls / beta
+    return compute, halo, reductions
+
+
+def cvode_step(n, ranks):
+    compute = a.heat_ns * 1e-9 * n
+    iterations = 5.0  # PCG iterations per CVODE step (1225 / 244 measured), each with a halo and 2 dot products
+    halo = (iterations + 1.5) * (26 * alpha + 8.0 * ghosts(n) / beta)
+    reductions = (2 * iterations + 3) * 2 * alpha * math.log2(ranks)
+    amg_coarse = 54.0 / 244.0 * 20 * alpha * math.log2(ranks) ** 2  # AMG setup's coarse levels: latency-bound
+    return compute, halo, reductions + amg_coarse
+
+
+print(f"| N | ranks | grains/rank | ghosts/rank | DEM step [ms] (compute / halo / reductions) | CVODE step [ms] | macro-step [s] "
+      f"({a.dem_steps} DEM + {a.cvode_steps} CVODE steps) | parallel efficiency |")
+print("|---|---|---|---|---|---|---|---|")
+for N in (1e7, 1e8):
+    for R in (64, 256, 1024):
+        n = N / R
+        dc, dh, dr = dem_step(n, R)
+        hc, hh, hr = cvode_step(n, R)
+        macro = a.dem_steps * (dc + dh + dr) + a.cvode_steps * (hc + hh + hr)
+        ideal = a.dem_steps * a.dem_ns * 1e-9 * N / R + a.cvode_steps * a.heat_ns * 1e-9 * N / R
+        print(f"| {N:.0e} | {R} | {n:.3g} | {ghosts(n):.3g} | {1e3*(dc+dh+dr):.3g} ({1e3*dc:.3g} / {1e3*dh:.2g} / {1e3*dr:.2g}) | "
+              f"{1e3*(hc+hh+hr):.3g} | {macro:.3g} | {ideal/macro:.2f} |")
