@@ -185,6 +185,7 @@ std::optional<int> load_run(const RunOptions& options, LoadedRun& run, const Ran
                           "started from is not the same, so the resumed run would not continue it. Put the file back, "
                           "or start the run again (tpd run " + case_file + " --force)");
     system.emplace(coupling::build_scene(c));
+    system->decomposed = ranks.shared();  // several ranks: the mechanics stages decomposed in space
     if (resuming) {
       // Everything the resumed run takes from the checkpoint is checked here, before anything is written.
       coupling::restore_scene(*system, resumed);

@@ -59,6 +59,10 @@ struct Scene {
   mechanics::MechanicsSystem mechanics;
   std::optional<thermal::ThermalState> thermal;      // exactly when effect conduction is on
   std::optional<CouplingState> coupling;  // the operator split of [coupling]: exactly when effect expansion is on
+  // A run on several MPI ranks (app/run_ranks.hpp): its mechanics stages advance the bed decomposed in space
+  // (mechanics/domain_mechanics.hpp), each rank its part (coupling/stages.cpp says when the whole is
+  // gathered); every other part of the run holds and advances the whole bed on every rank.
+  bool decomposed = false;
 };
 
 // The mechanics of case c with the force model of its schedule.

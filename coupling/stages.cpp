@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "coupling/health_check.hpp"
 #include "coupling/stop_request.hpp"
 #include "coupling/operator_split.hpp"
 #include "coupling/scene_order.hpp"
+#include "mechanics/domain_mechanics.hpp"
 #include "mechanics/observables.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
@@ -57,6 +59,7 @@ StageObserver silent_observer() {
   o.sample = o.frame = [](const Scene&) {};
   o.progress = [](const Scene&, const io::StageSpec&, double) {};
   o.checkpoint = [](const Scene&, const StageCursor&, const std::vector<StageResult>&, bool) {};
+  o.checkpoint_due = [] { return false; };
   return o;
 }
 
@@ -111,12 +114,27 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
   std::uint64_t& done = cursor.done;
   int& quiet_checks = cursor.quiet_checks;  // consecutive checks with E_k below the tolerance
   r.ended_by = stage.type == io::StageSpec::Type::settle ? StageEnd::time_limit : StageEnd::duration;
+  // On several ranks each advances its part of the bed. The whole bed is gathered for the samples, the
+  // frames, a checkpoint and the stage's end; at the other checks only the clock and the grains' motion,
+  // which the kinetic-energy test and the progress line read (a whole gather costs some 100 steps at 1e5).
+  std::optional<mechanics::DomainMechanics> domain;
+  if (scene.decomposed && s.model.contact && done < total) domain.emplace(s);
   while (done < total) {
-    const std::uint64_t global = s.steps;
+    const std::uint64_t global = domain ? domain->local().steps : s.steps;
     std::uint64_t chunk = std::min<std::uint64_t>(total - done, check_every - global % check_every);
     chunk = std::min(chunk, sample_every - global % sample_every);
     chunk = std::min(chunk, frame_every - global % frame_every);
-    advance(s, chunk, options);
+    bool whole = true;  // s holds the whole state of the bed
+    if (domain) {
+      domain->advance(chunk, options);
+      const std::uint64_t now = global + chunk;
+      const bool recorded = (now % sample_every == 0 && observer.sample) || (now % frame_every == 0 && observer.frame);
+      whole = recorded || done + chunk == total;
+      if (whole) domain->gather(s);
+      else if (now % check_every == 0) domain->gather_motion(s);
+    } else {
+      advance(s, chunk, options);
+    }
     done += chunk;
     if (s.steps % sample_every == 0 && observer.sample) observer.sample(scene);
     if (s.steps % frame_every == 0 && observer.frame) observer.frame(scene);
@@ -125,14 +143,22 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
       // Two checks in a row, so that an oscillation's turning point (E_k = 0 for an instant) does not count.
       quiet_checks = kinetic_energy(s) < stage.ke_tolerance ? quiet_checks + 1 : 0;
       if (stage.type == io::StageSpec::Type::settle && done >= min_steps && quiet_checks >= 2) {
+        if (!whole) domain->gather(s);
         r.ended_by = StageEnd::ke_tolerance;
         break;
       }
       if (done == total) break;
-      sort_if_due(scene);  // a restart point: the grains back in spatial order every sort_interval steps
+      if (!domain) sort_if_due(scene);  // a restart point: the grains back in spatial order every sort_interval steps
       // One stop check (a collective one on several ranks): the checkpoint is urgent exactly when the run stops.
       const bool stop = stop_requested();
-      if (observer.checkpoint) observer.checkpoint(scene, cursor, finished, stop);
+      if (domain) {
+        // A checkpoint holds the whole bed: gathered only when one is written.
+        const bool due = stop || on_any_rank(observer.checkpoint_due && observer.checkpoint_due());
+        if (due && !whole) domain->gather(s);
+        if (due && observer.checkpoint) observer.checkpoint(scene, cursor, finished, true);
+      } else if (observer.checkpoint) {
+        observer.checkpoint(scene, cursor, finished, stop);
+      }
       if (stop) {
         r.ended_by = StageEnd::interrupted;
         break;

@@ -70,6 +70,10 @@ struct StageObserver {
   // mechanics stage (`urgent` when the run is about to stop there), and every stage's end. `done`: the
   // stages finished so far.
   std::function<void(const Scene&, const StageCursor&, const std::vector<StageResult>& done, bool urgent)> checkpoint;
+  // Whether `checkpoint` would write at a check of a mechanics stage that is not a stop (its wall-clock
+  // throttle). A decomposed mechanics stage (Scene::decomposed) asks it at every check, gathers the whole
+  // bed only when some rank says yes, and then calls `checkpoint` with urgent = true. Unset: never.
+  std::function<bool()> checkpoint_due;
 };
 
 // Every callback set and none doing anything: what a rank that follows a run without recording it passes,

@@ -13,5 +13,7 @@ void clear_stop_request();  // before a new run in the same process (tests)
 // stop_requested() returns any(this rank's flag), a collective call that is true when some rank's flag is
 // set, so every rank must then make the same calls in the same order. nullptr: this rank alone (the default).
 void share_stop_requests(bool (*any)(bool own));
+// Whether `own` is true on some rank of a shared run (that same collective call), or `own` alone.
+bool on_any_rank(bool own);
 
 }  // namespace tpd::coupling

@@ -474,6 +474,33 @@ void DomainMechanics::gather(MechanicsSystem& whole) const {
   ++whole.state_revision;
 }
 
+void DomainMechanics::gather_motion(MechanicsSystem& whole) const {
+  struct Motion {
+    Vec3 position, velocity, angular_velocity;  // [m], [m/s], [rad/s]
+    std::uint32_t id;
+  };
+  Particles& p = whole.particles;
+  const Particles& lp = local_.particles;
+  std::vector<Motion> mine;
+  mine.reserve(local_.owned);
+  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({lp.position[i], lp.velocity[i], lp.angular_velocity[i], lp.id[i]});
+  std::vector<std::uint32_t> slot(p.size(), ~std::uint32_t{0});  // id -> the whole's slot
+  for (std::size_t i = 0; i < p.size(); ++i) slot.at(p.id[i]) = static_cast<std::uint32_t>(i);
+  for (const auto& part : all_gather(mine, ranks_))
+    for (const Motion& m : part) {
+      const std::uint32_t i = slot.at(m.id);
+      p.position[i] = m.position;
+      p.velocity[i] = m.velocity;
+      p.angular_velocity[i] = m.angular_velocity;
+    }
+  whole.walls = local_.walls;
+  whole.time = local_.time;
+  whole.steps = local_.steps;
+  whole.forces_valid = false;
+  whole.forces_started = false;
+  ++whole.state_revision;
+}
+
 DomainStats DomainMechanics::stats() const { return stats_; }
 
 }  // namespace tpd::mechanics

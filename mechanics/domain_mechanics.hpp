@@ -46,6 +46,10 @@ class DomainMechanics final : public StepHalo {
   // system this one was made from, or a copy of it) on every rank; collective. The whole's lists are
   // rebuilt, its forces are the ranks' (valid).
   void gather(MechanicsSystem& whole) const;
+  // Only the grains' positions, velocities and spins, the walls and the clock (what the kinetic energy and
+  // a progress line read), at a tenth of gather's cost; the whole's forces and lists are then stale
+  // (forces_valid = false) until the next gather. Collective.
+  void gather_motion(MechanicsSystem& whole) const;
 
   const MechanicsSystem& local() const { return local_; }
   int rank() const { return rank_; }

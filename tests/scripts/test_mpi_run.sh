@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# `tpd run` on MPI ranks (app/run_ranks.hpp): the mechanics on every rank, the cvode heat solve shared
-# (hypre on the ranks' row blocks), the outputs from rank 0.
+# `tpd run` on MPI ranks (app/run_ranks.hpp): the mechanics stages decomposed in space, the rest of the
+# mechanics on every rank, the cvode heat solve shared (hypre on the ranks' row blocks), the outputs from rank 0.
 # - tests/cases/column_heat.toml (contact + conduction) and column_expansion.toml (expansion, quasi-static
 #   relaxations) on 2 and 3 ranks (3 oversubscribed) give the serial run's frames: temperatures within
 #   1e-6 K (the cases' CVODE tolerances are 1e-8 and 1e-6), positions and radii within 1e-12 m, the same
-#   datasets and shapes; summary.json says the ranks.
+#   datasets and shapes; summary.json says the ranks. So does settle_2d_steel_small.toml shortened to a
+#   settle and a pressing stage (mechanics stages, decomposed over the ranks).
 # - A case that asks for a one-rank linear solver is refused on 2 ranks (exit 2, said once, naming the key).
 # - SIGINT to one rank only (rank 1, then rank 0) stops every rank at the same check (exit 130, an
 #   interrupted summary and a checkpoint), and the run resumes on 3 ranks from there; SIGINT to mpirun
@@ -58,6 +59,8 @@ for k in names(a):
         assert a[k].shape == b[k].shape, (k, a[k].shape, b[k].shape)
 tol = {"temperature": 1e-6, "position": 1e-12, "radius": 1e-12}
 for k, t in tol.items():
+    if k not in a:  # a run without conduction has no temperatures
+        continue
     d = float(np.max(np.abs(a[k][()] - b[k][()])))
     assert d <= t, f"{k}: {d:.3g} apart, more than {t:g}"
     print(f"  {k}: {d:.2g} apart (<= {t:g})")
@@ -66,11 +69,16 @@ assert s["ranks"] == ranks and s["status"] == "done", (s.get("ranks"), s.get("st
 PY
 }
 
-for name in column_heat column_expansion; do
+# settle_2d_steel_small shortened: a settle stage and a pressing stage under a load, decomposed in space.
+short_settle=(--set stages.0.max_time=0.01 --set stages.0.min_time=0.01 --set stages.1.max_time=0.0005
+              --set stages.1.min_time=0.0005)
+for name in column_heat column_expansion settle_2d_steel_small; do
   case_file="$src/tests/cases/$name.toml"
-  "$tpd" run "$case_file" --out "$work/$name-1" --quiet > "$work/$name-1.log" 2>&1 || { cat "$work/$name-1.log"; exit 1; }
+  sets=()
+  [[ $name == settle_2d_steel_small ]] && sets=("${short_settle[@]}")
+  "$tpd" run "$case_file" --out "$work/$name-1" --quiet "${sets[@]}" > "$work/$name-1.log" 2>&1 || { cat "$work/$name-1.log"; exit 1; }
   for ranks in 2 3; do
-    timeout 300 mpirun -np "$ranks" "$tpd" run "$case_file" --out "$work/$name-$ranks" > "$work/$name-$ranks.log" 2>&1 ||
+    timeout 300 mpirun -np "$ranks" "$tpd" run "$case_file" --out "$work/$name-$ranks" "${sets[@]}" > "$work/$name-$ranks.log" 2>&1 ||
       { cat "$work/$name-$ranks.log"; echo "$name on $ranks ranks failed"; exit 1; }
     grep -q "on $ranks MPI ranks" "$work/$name-$ranks.log" || { cat "$work/$name-$ranks.log"; exit 1; }
     echo "$name on $ranks ranks against one:"

@@ -19,6 +19,8 @@
 #include <string>
 
 #include "coupling/scene.hpp"
+#include "coupling/stages.hpp"
+#include "coupling/stop_request.hpp"
 #include "mechanics/bisection.hpp"
 #include "mechanics/domain_mechanics.hpp"
 #include "mechanics/verlet_stepper.hpp"
@@ -158,6 +160,78 @@ INSTANTIATE_TEST_SUITE_P(Beds, DomainMechanics,
                                                {"gravity.acceleration=[0.0, -20000.0, 0.0]", "particles.lattice.region_max=[0.02, 0.1, 0.0]"}, true, 0, 2500},
                                            Bed{"steel_2d_sliding", "settle_2d_steel_small.toml", {"gravity.acceleration=[-20000.0, -20000.0, 0.0]"}, false, 1500, 1500, 1e-7, 1e-10}),
                          [](const auto& info) { return info.param.name; });
+
+// The stage loop of a run on ranks (Scene::decomposed): a settle stage and a pressing stage of the 2D bed,
+// decomposed, give the serial run's samples, frames and checkpoints (the whole bed gathered for each), the
+// same stage ends and steps; a stop asked for at the same sample in both stops both at the same check with
+// the same state. What the observers saw, at each step count, compared within 1e-12 m and 1e-9 N.
+struct Seen {
+  std::vector<std::pair<std::uint64_t, std::vector<Vec3>>> samples, frames, checkpoints;
+  std::vector<coupling::StageResult> results;
+};
+
+Seen run_observed(bool decomposed, int stop_at_sample) {
+  const io::Case c = io::load_case(std::string(TPD_SOURCE_DIR) + "/tests/cases/settle_2d_steel_small.toml",
+                                   {"stages.0.max_time=0.01", "stages.0.min_time=0.01", "stages.1.max_time=0.0005",
+                                    "stages.1.min_time=0.0005", "output.frame_interval=0.002", "output.series_interval=0.0005"});
+  coupling::Scene scene = coupling::build_scene(c);
+  scene.decomposed = decomposed;
+  Seen seen;
+  // The positions [m], then the forces [N] times 1e-3 m/N: the 1e-12 bound is 1e-9 N on a force (a checkpoint
+  // or frame made from a stale whole would hold the forces of an earlier step).
+  auto state = [](const coupling::Scene& sc) {
+    std::vector<Vec3> v = sc.mechanics.particles.position;
+    for (const Vec3& f : sc.mechanics.particles.force) v.push_back(1e-3 * f);
+    return std::pair{sc.mechanics.steps, v};
+  };
+  coupling::StageObserver o = coupling::silent_observer();
+  o.sample = [&](const coupling::Scene& sc) {
+    seen.samples.push_back(state(sc));
+    if (static_cast<int>(seen.samples.size()) == stop_at_sample) coupling::request_stop();
+  };
+  o.frame = [&](const coupling::Scene& sc) { seen.frames.push_back(state(sc)); };
+  o.checkpoint = [&](const coupling::Scene& sc, const coupling::StageCursor&, const std::vector<coupling::StageResult>&, bool) {
+    seen.checkpoints.push_back(state(sc));
+  };
+  int asked = 0;
+  o.checkpoint_due = [&] { return ++asked % 7 == 0; };  // every 7th check: the same on every rank
+  seen.results = coupling::run_stages(scene, c, o);
+  coupling::clear_stop_request();
+  return seen;
+}
+
+// Every state in `part` is the state `all` holds at the same step count, within 1e-12 m.
+void expect_seen_in(const std::vector<std::pair<std::uint64_t, std::vector<Vec3>>>& part,
+                    const std::vector<std::pair<std::uint64_t, std::vector<Vec3>>>& all, const char* what) {
+  for (const auto& [steps, x] : part) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const auto& e) { return e.first == steps; });
+    ASSERT_NE(it, all.end()) << what << " at step " << steps << " has no serial counterpart";
+    EXPECT_LE(largest_difference(x, it->second), 1e-12) << what << " at step " << steps;
+  }
+}
+
+TEST(DomainStages, ADecomposedRunSeesTheSerialRunsStates) {
+  if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
+  for (int stop_at : {0, 9}) {
+    const Seen serial = run_observed(false, stop_at), ranks = run_observed(true, stop_at);
+    ASSERT_EQ(serial.results.size(), ranks.results.size()) << stop_at;
+    for (std::size_t k = 0; k < serial.results.size(); ++k) {
+      EXPECT_EQ(serial.results[k].ended_by, ranks.results[k].ended_by) << k;
+      EXPECT_EQ(serial.results[k].steps, ranks.results[k].steps) << k;
+    }
+    EXPECT_EQ(serial.samples.size(), ranks.samples.size());
+    EXPECT_EQ(serial.frames.size(), ranks.frames.size());
+    expect_seen_in(ranks.samples, serial.samples, "a sample");
+    expect_seen_in(ranks.frames, serial.frames, "a frame");
+    // The serial loop offers a checkpoint at every check, the decomposed one when it is due (or at a stop).
+    EXPECT_GE(ranks.checkpoints.size(), stop_at ? 1u : 2u);
+    expect_seen_in(ranks.checkpoints, serial.checkpoints, "a checkpoint");
+    if (stop_at) {
+      EXPECT_EQ(ranks.results.back().ended_by, coupling::StageEnd::interrupted);
+      EXPECT_EQ(ranks.checkpoints.back().first, serial.checkpoints.back().first);
+    }
+  }
+}
 
 TEST(Bisection, BoxesTileSpaceAndSplitEvenly) {
   std::vector<Vec3> x;
