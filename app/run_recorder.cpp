@@ -192,6 +192,9 @@ coupling::StageObserver RunRecorder::observer() {
   };
   o.checkpoint = [this](const coupling::Scene& sc, const coupling::StageCursor& cursor,
                         const std::vector<coupling::StageResult>& done, bool urgent) { checkpoint(sc, cursor, done, urgent); };
+  o.progress_due = [this](){
+    return !options_.quiet && Clock::now() - last_print_ >= std::chrono::seconds(1);
+  };
   o.checkpoint_due = [this] {
     return std::chrono::duration<double>(Clock::now() - last_checkpoint_).count() >= options_.checkpoint_seconds;
   };

@@ -85,12 +85,17 @@ int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t
     domain.gather(whole);
     barrier();
     const double gather = seconds_since(t_gather);
+    const auto t_motion = std::chrono::steady_clock::now();
+    domain.gather_motion(whole);
+    barrier();
+    const double motion = seconds_since(t_motion);
     if (rank == 0) {
       std::printf("| decomposed | %d | %zu | %.3f | %.3e | %.0f | %.0f | %.1f | %.3f | %zu | %.3f | %.0f | %.3f |\n", ranks, n, t,
                   static_cast<double>(n) * static_cast<double>(steps) / t, ghosts, messages, kb, exchange, st.rebuilds - 1,
                   rebuild, migrated, st.imbalance);
-      std::printf("#   (decomposing the bed took %.3f s; gathering the whole bed onto every rank, as `tpd run` does at each "
-                  "check, %.3f s)\n", build, gather);
+      std::printf("#   (decomposing the bed took %.3f s; gathering the whole bed onto every rank, as `tpd run` does for a "
+                  "frame, a sample or a checkpoint, %.3f s; its motion alone, as at the other checks, %.3f s)\n",
+                  build, gather, motion);
       std::fflush(stdout);
     }
   }

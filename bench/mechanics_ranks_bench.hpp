@@ -3,7 +3,7 @@
 // wall time of `steps` steps between barriers, particle-steps per second, and what the halo costs: ghosts,
 // messages and bytes per step, time in the exchange and in the rebuilds. On one rank it also times the
 // serial stepper on the same bed, so the decomposition's own overhead shows; and the time of one gather of
-// the whole bed onto every rank (what `tpd run` does at each check of a mechanics stage).
+// the whole bed onto every rank (what `tpd run` does for a frame, a sample or a checkpoint) and of its motion alone.
 #pragma once
 #include <cstddef>
 #include <vector>

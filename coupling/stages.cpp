@@ -59,7 +59,7 @@ StageObserver silent_observer() {
   o.sample = o.frame = [](const Scene&) {};
   o.progress = [](const Scene&, const io::StageSpec&, double) {};
   o.checkpoint = [](const Scene&, const StageCursor&, const std::vector<StageResult>&, bool) {};
-  o.checkpoint_due = [] { return false; };
+  o.checkpoint_due = o.progress_due = [] { return false; };
   return o;
 }
 
@@ -115,12 +115,13 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
   int& quiet_checks = cursor.quiet_checks;  // consecutive checks with E_k below the tolerance
   r.ended_by = stage.type == io::StageSpec::Type::settle ? StageEnd::time_limit : StageEnd::duration;
   // On several ranks each advances its part of the bed. The whole bed is gathered for the samples, the
-  // frames, a checkpoint and the stage's end; at the other checks only the clock and the grains' motion,
-  // which the kinetic-energy test and the progress line read (a whole gather costs some 100 steps at 1e5).
+  // frames, a checkpoint and the stage's end; the grains' motion alone for a progress line; at the other
+  // checks nothing but the clock: the kinetic-energy test is a reduction (a whole gather costs some 100
+  // steps at 1e5 grains, the motion a tenth of that).
   std::optional<mechanics::DomainMechanics> domain;
   if (scene.decomposed && s.model.contact && done < total) domain.emplace(s);
   while (done < total) {
-    const std::uint64_t global = domain ? domain->local().steps : s.steps;
+    const std::uint64_t global = s.steps;
     std::uint64_t chunk = std::min<std::uint64_t>(total - done, check_every - global % check_every);
     chunk = std::min(chunk, sample_every - global % sample_every);
     chunk = std::min(chunk, frame_every - global % frame_every);
@@ -128,10 +129,10 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
     if (domain) {
       domain->advance(chunk, options);
       const std::uint64_t now = global + chunk;
-      const bool recorded = (now % sample_every == 0 && observer.sample) || (now % frame_every == 0 && observer.frame);
-      whole = recorded || done + chunk == total;
+      whole = (now % sample_every == 0 && observer.sample) || (now % frame_every == 0 && observer.frame) ||
+              done + chunk == total;
       if (whole) domain->gather(s);
-      else if (now % check_every == 0) domain->gather_motion(s);
+      else domain->gather_clock(s);
     } else {
       advance(s, chunk, options);
     }
@@ -139,9 +140,17 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
     if (s.steps % sample_every == 0 && observer.sample) observer.sample(scene);
     if (s.steps % frame_every == 0 && observer.frame) observer.frame(scene);
     if (s.steps % check_every == 0 || done == total) {
-      if (observer.progress) observer.progress(scene, stage, r.start_time);
+      if (observer.progress) {
+        if (!domain) {
+          observer.progress(scene, stage, r.start_time);
+        } else if (on_any_rank(!observer.progress_due || observer.progress_due())) {
+          if (!whole) domain->gather_motion(s);
+          observer.progress(scene, stage, r.start_time);
+        }
+      }
       // Two checks in a row, so that an oscillation's turning point (E_k = 0 for an instant) does not count.
-      quiet_checks = kinetic_energy(s) < stage.ke_tolerance ? quiet_checks + 1 : 0;
+      const double ke = domain ? domain->kinetic_energy() : kinetic_energy(s);
+      quiet_checks = ke < stage.ke_tolerance ? quiet_checks + 1 : 0;
       if (stage.type == io::StageSpec::Type::settle && done >= min_steps && quiet_checks >= 2) {
         if (!whole) domain->gather(s);
         r.ended_by = StageEnd::ke_tolerance;

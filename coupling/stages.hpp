@@ -74,6 +74,9 @@ struct StageObserver {
   // throttle). A decomposed mechanics stage (Scene::decomposed) asks it at every check, gathers the whole
   // bed only when some rank says yes, and then calls `checkpoint` with urgent = true. Unset: never.
   std::function<bool()> checkpoint_due;
+  // Whether `progress` would print now (its own throttle). A decomposed mechanics stage gathers the grains'
+  // motion and calls `progress` only at a check where some rank says yes. Unset: at every check.
+  std::function<bool()> progress_due;
 };
 
 // Every callback set and none doing anything: what a rank that follows a run without recording it passes,

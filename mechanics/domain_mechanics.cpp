@@ -26,12 +26,6 @@ namespace {
 using Grain = DomainMechanics::Grain;
 using Spring = DomainMechanics::Spring;
 
-// The per-step state of a ghost.
-struct GhostState {
-  Vec3 position, velocity, angular_velocity;  // [m], [m/s], [rad/s]
-  double radius;                              // [m]
-};
-
 template <class T>
 using PerRank = std::vector<std::vector<T>>;
 
@@ -339,6 +333,12 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
   stats_.halo_bytes = 0;
   for (std::size_t q = 0; q < R; ++q)
     if (!send_[q].empty()) ++stats_.halo_messages, stats_.halo_bytes += send_[q].size() * sizeof(GhostState);
+  ghost_out_.resize(R);
+  ghost_in_.resize(R);
+  for (std::size_t q = 0; q < R; ++q) {
+    ghost_out_[q].resize(send_[q].size());
+    ghost_in_[q].resize(ghost_count_[q]);
+  }
   std::vector<std::size_t> c;
   for (const auto& v : all_gather(std::vector<std::size_t>{local_.owned}, ranks_)) c.push_back(v[0]);
   stats_.imbalance = imbalance(c);
@@ -349,32 +349,34 @@ void DomainMechanics::exchange_ghost_state() {
 #ifdef TPD_HAVE_MPI
   const std::size_t R = static_cast<std::size_t>(ranks_);
   Particles& p = local_.particles;
-  std::vector<std::vector<GhostState>> out(R), in(R);
-  std::vector<MPI_Request> requests;
+  std::vector<MPI_Request> requests;  // a few per neighbour: a small block, not the state's pages
   requests.reserve(2 * R);
   for (std::size_t q = 0; q < R; ++q) {
-    if (ghost_count_[q] == 0) continue;
-    in[q].resize(ghost_count_[q]);
+    if (ghost_in_[q].empty()) continue;
     requests.emplace_back();
-    MPI_Irecv(in[q].data(), static_cast<int>(in[q].size() * sizeof(GhostState)), MPI_BYTE, static_cast<int>(q), 7,
-              MPI_COMM_WORLD, &requests.back());
+    MPI_Irecv(ghost_in_[q].data(), static_cast<int>(ghost_in_[q].size() * sizeof(GhostState)), MPI_BYTE, static_cast<int>(q),
+              7, MPI_COMM_WORLD, &requests.back());
   }
   for (std::size_t q = 0; q < R; ++q) {
     if (send_[q].empty()) continue;
-    out[q].reserve(send_[q].size());
-    for (std::uint32_t i : send_[q]) out[q].push_back({p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i]});
+    GhostState* out = ghost_out_[q].data();
+    for (std::size_t k = 0; k < send_[q].size(); ++k) {
+      const std::uint32_t i = send_[q][k];
+      out[k] = {p.position[i], p.velocity[i], p.angular_velocity[i], p.radius[i]};
+    }
     requests.emplace_back();
-    MPI_Isend(out[q].data(), static_cast<int>(out[q].size() * sizeof(GhostState)), MPI_BYTE, static_cast<int>(q), 7,
-              MPI_COMM_WORLD, &requests.back());
+    MPI_Isend(out, static_cast<int>(send_[q].size() * sizeof(GhostState)), MPI_BYTE, static_cast<int>(q), 7, MPI_COMM_WORLD,
+              &requests.back());
   }
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
   for (std::size_t q = 0; q < R; ++q)
-    for (std::size_t k = 0; k < in[q].size(); ++k) {
+    for (std::size_t k = 0; k < ghost_in_[q].size(); ++k) {
       const std::size_t i = ghost_begin_[q] + k;
-      p.position[i] = in[q][k].position;
-      p.velocity[i] = in[q][k].velocity;
-      p.angular_velocity[i] = in[q][k].angular_velocity;
-      p.radius[i] = in[q][k].radius;
+      const GhostState& g = ghost_in_[q][k];
+      p.position[i] = g.position;
+      p.velocity[i] = g.velocity;
+      p.angular_velocity[i] = g.angular_velocity;
+      p.radius[i] = g.radius;
     }
 #endif
 }
@@ -493,12 +495,27 @@ void DomainMechanics::gather_motion(MechanicsSystem& whole) const {
       p.velocity[i] = m.velocity;
       p.angular_velocity[i] = m.angular_velocity;
     }
+  gather_clock(whole);
+}
+
+void DomainMechanics::gather_clock(MechanicsSystem& whole) const {
   whole.walls = local_.walls;
   whole.time = local_.time;
   whole.steps = local_.steps;
   whole.forces_valid = false;
   whole.forces_started = false;
   ++whole.state_revision;
+}
+
+double DomainMechanics::kinetic_energy() const {
+  const Particles& p = local_.particles;
+  double e = 0.0;  // [J]
+  for (std::size_t i = 0; i < local_.owned; ++i)
+    e += 0.5 * p.mass[i] * dot(p.velocity[i], p.velocity[i]) +
+         0.5 / p.inv_inertia[i] * dot(p.angular_velocity[i], p.angular_velocity[i]);
+  double total = 0.0;
+  for (const auto& part : all_gather(std::vector<double>{e}, ranks_)) total += part[0];
+  return total;
 }
 
 DomainStats DomainMechanics::stats() const { return stats_; }

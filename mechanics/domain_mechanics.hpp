@@ -50,6 +50,12 @@ class DomainMechanics final : public StepHalo {
   // a progress line read), at a tenth of gather's cost; the whole's forces and lists are then stale
   // (forces_valid = false) until the next gather. Collective.
   void gather_motion(MechanicsSystem& whole) const;
+  // The clock and the walls alone (the same on every rank: no communication); the whole's grains, forces
+  // and lists are then stale (forces_valid = false) until the next gather.
+  void gather_clock(MechanicsSystem& whole) const;
+  // [J] the kinetic energy of every rank's grains (mechanics/observables.hpp's sum over each rank's, then
+  // over the ranks in rank order: the same value on every rank). Collective.
+  double kinetic_energy() const;
 
   const MechanicsSystem& local() const { return local_; }
   int rank() const { return rank_; }
@@ -92,6 +98,13 @@ class DomainMechanics final : public StepHalo {
   double reach_ = 0.0;  // [m] 2 r_max + skin: who is a ghost
   std::vector<std::vector<std::uint32_t>> send_;  // per rank: the owned grains whose state it receives
   std::vector<std::size_t> ghost_begin_, ghost_count_;  // per rank: the slots of its grains among the ghosts
+  // The per-step ghost state (x, v, w, r) sent to and received from each rank: kept between steps, so that
+  // a step allocates nothing (a fresh 250 kB buffer per step cost 10 % of the step in page faults).
+  struct GhostState {
+    Vec3 position, velocity, angular_velocity;  // [m], [m/s], [rad/s]
+    double radius;                              // [m]
+  };
+  std::vector<std::vector<GhostState>> ghost_out_, ghost_in_;
   DomainStats stats_;
 };
 
