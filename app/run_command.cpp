@@ -294,7 +294,9 @@ int run_case_here(const RunOptions& options) {
 
   std::vector<coupling::StageResult> results;
   if (ranks.shared() && !options.quiet)
-    std::fprintf(stderr, "%s: on %d MPI ranks: the mechanics on each, the heat solve shared, the outputs from rank 0\n",
+    std::fprintf(stderr,
+                 "%s: on %d MPI ranks: the mechanics stages decomposed in space, the heat solve shared, the outputs "
+                 "from rank 0\n",
                  c.name.c_str(), ranks.ranks);
   if (resuming && !options.quiet)
     std::fprintf(stderr, "%s: resuming at t = %.6g s, stage %zu of %zu%s\n", c.name.c_str(), s.time, resumed_cursor->stage + 1,
