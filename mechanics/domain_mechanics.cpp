@@ -57,24 +57,20 @@ PerRank<T> all_to_all(const PerRank<T>& out) {
   return in;
 }
 
-// Every rank's `mine`, in rank order, on every rank.
+// Every rank's `mine`, one after the other in rank order, on every rank (one buffer: no copies of it).
 template <class T>
-PerRank<T> all_gather(const std::vector<T>& mine, int ranks) {
+std::vector<T> all_gather(const std::vector<T>& mine, int ranks) {
   static_assert(std::is_trivially_copyable_v<T>);
-  if (ranks == 1) return PerRank<T>{mine};
-  PerRank<T> all(static_cast<std::size_t>(ranks));
+  if (ranks == 1) return mine;
+  std::vector<T> all;
 #ifdef TPD_HAVE_MPI
   const int bytes = static_cast<int>(mine.size() * sizeof(T));
-  std::vector<int> count(all.size()), at(all.size());
+  std::vector<int> count(static_cast<std::size_t>(ranks)), at(static_cast<std::size_t>(ranks));
   MPI_Allgather(&bytes, 1, MPI_INT, count.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  int total = 0;
-  for (std::size_t q = 0; q < all.size(); ++q) at[q] = total, total += count[q];
-  std::vector<char> buffer(static_cast<std::size_t>(total));
-  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, buffer.data(), count.data(), at.data(), MPI_BYTE, MPI_COMM_WORLD);
-  for (std::size_t q = 0; q < all.size(); ++q) {
-    all[q].resize(static_cast<std::size_t>(count[q]) / sizeof(T));
-    if (!all[q].empty()) std::memcpy(all[q].data(), buffer.data() + at[q], static_cast<std::size_t>(count[q]));
-  }
+  std::size_t total = 0;
+  for (std::size_t q = 0; q < count.size(); ++q) at[q] = static_cast<int>(total), total += static_cast<std::size_t>(count[q]);
+  all.resize(total / sizeof(T));
+  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), count.data(), at.data(), MPI_BYTE, MPI_COMM_WORLD);
 #endif
   return all;
 }
@@ -123,41 +119,43 @@ void push(Particles& p, const Grain& g) {
   p.id.push_back(g.id);
 }
 
-// A spring table: the first value of each key wins (the caller's order decides, the same on every rank).
-std::unordered_map<std::uint64_t, Vec3> table_of(const std::vector<Spring>& springs) {
-  std::unordered_map<std::uint64_t, Vec3> t;
-  t.reserve(springs.size());
-  for (const Spring& s : springs) t.emplace(s.key, s.spring);
-  return t;
-}
-
 // Rebuilds s's neighbour list and wall candidates and gives every listed pair of the rows [0, rows) and
-// every wall contact of those grains its spring from the tables (zero where there is none).
+// every wall contact of those grains its spring from the lists (zero where there is none). A spring's
+// grains are found by id through slot_of (id -> slot, refilled here); a key listed twice (a pair across a
+// cut, from both its owners) keeps its first value, so the callers' order decides, the same on every rank.
 void install_springs(MechanicsSystem& s, std::size_t rows, const std::vector<Spring>& pairs,
-                     const std::vector<Spring>& walls) {
+                     const std::vector<Spring>& walls, std::vector<std::uint32_t>& slot_of) {
   Particles& p = s.particles;
   s.neighbors.rebuild(p);
   s.wall_neighbors.build(p, s.walls, s.neighbors.skin(), s.neighbors.stamp());
   if (!s.model.friction) return;
-  const auto pair_table = table_of(pairs);
+  const std::size_t n = p.size();
+  std::uint32_t top = 0;
+  for (std::size_t i = 0; i < n; ++i) top = std::max(top, p.id[i]);
+  slot_of.assign(n ? std::size_t{top} + 1 : 0, ~std::uint32_t{0});
+  for (std::size_t i = 0; i < n; ++i) slot_of[p.id[i]] = static_cast<std::uint32_t>(i);
+  auto slot = [&](std::uint64_t id) { return id < slot_of.size() ? slot_of[id] : ~std::uint32_t{0}; };
   NeighborList& nl = s.neighbors;
   std::fill(nl.history.begin(), nl.history.end(), Vec3{});
-  if (!pair_table.empty())
-    for (std::size_t i = 0; i < rows; ++i)
-      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t a = p.id[i], b = p.id[nl.partner[k]];
-        const auto it = pair_table.find(pair_key(a, b));
-        if (it != pair_table.end()) nl.history[k] = a < b ? it->second : -it->second;
-      }
-  const std::size_t n = p.size();
+  std::vector<bool> set(nl.history.size(), false);
+  for (const Spring& sp : pairs) {
+    const std::uint32_t a = slot(sp.key >> 32), b = slot(sp.key & 0xffffffffu);
+    if (a == ~std::uint32_t{0} || b == ~std::uint32_t{0}) continue;  // a grain this system does not hold
+    const std::uint32_t i = std::min(a, b), j = std::max(a, b);
+    if (i >= rows) continue;
+    const auto first = nl.partner.begin() + nl.offset[i], last = nl.partner.begin() + nl.offset[i + 1];
+    const auto at = std::lower_bound(first, last, j);
+    if (at == last || *at != j) continue;  // not listed: out of reach, so not touching
+    const std::size_t k = static_cast<std::size_t>(at - nl.partner.begin());
+    if (set[k]) continue;
+    set[k] = true;
+    nl.history[k] = p.id[i] < p.id[j] ? sp.spring : -sp.spring;
+  }
   s.wall_history.assign(s.walls.count() * n, Vec3{});
-  if (walls.empty()) return;
-  std::unordered_map<std::uint32_t, std::uint32_t> slot;  // id -> slot of the rows' grains
-  slot.reserve(rows);
-  for (std::size_t i = 0; i < rows; ++i) slot.emplace(p.id[i], static_cast<std::uint32_t>(i));
   for (const Spring& w : walls) {
-    const auto it = slot.find(static_cast<std::uint32_t>(w.key & 0xffffffffu));
-    if (it != slot.end()) s.wall_history[(w.key >> 32) * n + it->second] = w.spring;
+    const std::uint32_t i = slot(w.key & 0xffffffffu);
+    const std::size_t wall = static_cast<std::size_t>(w.key >> 32);
+    if (i < rows && wall < s.walls.count()) s.wall_history[wall * n + i] = w.spring;
   }
 }
 
@@ -229,6 +227,7 @@ void DomainMechanics::owned_springs(std::vector<Spring>& pairs, std::vector<Spri
   if (!local_.model.friction) return;
   const Particles& p = local_.particles;
   const NeighborList& nl = local_.neighbors;
+  pairs.reserve(nl.offset[local_.owned]);
   for (std::size_t i = 0; i < local_.owned; ++i)
     for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
       if (nonzero(nl.history[k])) {
@@ -247,15 +246,10 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
   ++stats_.rebuilds;
   // New cuts when the load has drifted too far from even (the first cuts are new).
   if (!first) {
-    const PerRank<std::size_t> counts = all_gather(std::vector<std::size_t>{mine.size()}, ranks_);
-    std::vector<std::size_t> c;
-    for (const auto& v : counts) c.push_back(v[0]);
-    if (imbalance(c) > options_.rebalance_threshold) {
+    if (imbalance(all_gather(std::vector<std::size_t>{mine.size()}, ranks_)) > options_.rebalance_threshold) {
       std::vector<Vec3> x;
       for (const Grain& g : mine) x.push_back(g.position);
-      std::vector<Vec3> all;
-      for (const auto& part : all_gather(x, ranks_)) all.insert(all.end(), part.begin(), part.end());
-      bisection_ = Bisection(all, ranks_, local_.model.dimension);
+      bisection_ = Bisection(all_gather(x, ranks_), ranks_, local_.model.dimension);
       ++stats_.rebalances;
     }
   }
@@ -323,7 +317,7 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
   p.glued_wall = glued_.glued_wall;
   local_.particles = std::move(p);
   local_.owned = stay.size();
-  install_springs(local_, local_.owned, springs, wall_springs);
+  install_springs(local_, local_.owned, springs, wall_springs, slot_of_);
   local_.forces_started = false;
   ++local_.state_revision;
   // The figures of this decomposition.
@@ -339,9 +333,7 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
     ghost_out_[q].resize(send_[q].size());
     ghost_in_[q].resize(ghost_count_[q]);
   }
-  std::vector<std::size_t> c;
-  for (const auto& v : all_gather(std::vector<std::size_t>{local_.owned}, ranks_)) c.push_back(v[0]);
-  stats_.imbalance = imbalance(c);
+  stats_.imbalance = imbalance(all_gather(std::vector<std::size_t>{local_.owned}, ranks_));
 }
 
 void DomainMechanics::exchange_ghost_state() {
@@ -409,10 +401,10 @@ void DomainMechanics::after_forces(MechanicsSystem& s) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec3> mine(W);
   for (std::size_t w = 0; w < W; ++w) mine[w] = s.walls.force(w);
-  const PerRank<Vec3> all = all_gather(mine, ranks_);
+  const std::vector<Vec3> all = all_gather(mine, ranks_);  // rank q's wall w at q W + w
   for (std::size_t w = 0; w < W; ++w) {
     Vec3 sum{};
-    for (const auto& part : all) sum += part[w];  // rank order: the same sum on every rank
+    for (std::size_t q = 0; q < static_cast<std::size_t>(ranks_); ++q) sum += all[q * W + w];  // rank order: the same sum everywhere
     s.walls.force(w) = sum;
   }
   stats_.exchange_seconds += seconds_since(t0);
@@ -432,6 +424,7 @@ void DomainMechanics::gather(MechanicsSystem& whole) const {
     throw std::logic_error("DomainMechanics::gather: not the system it was made from");
   std::vector<State> mine;
   const Particles& lp = local_.particles;
+  mine.reserve(local_.owned);
   for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({grain_of(lp, i), lp.force[i], lp.torque[i]});
   std::vector<Spring> springs, wall_springs;
   owned_springs(springs, wall_springs);
@@ -441,35 +434,33 @@ void DomainMechanics::gather(MechanicsSystem& whole) const {
   std::vector<std::uint32_t> slot(p.size(), ~std::uint32_t{0});  // id -> the whole's slot
   for (std::size_t i = 0; i < p.size(); ++i) slot.at(p.id[i]) = static_cast<std::uint32_t>(i);
   std::size_t received = 0;
-  for (const auto& part : all_gather(mine, ranks_))
-    for (const State& st : part) {
-      const std::uint32_t i = slot.at(st.grain.id);
-      p.position[i] = st.grain.position;
-      p.velocity[i] = st.grain.velocity;
-      p.angular_velocity[i] = st.grain.angular_velocity;
-      p.radius[i] = st.grain.radius;
-      p.inv_inertia[i] = st.grain.inv_inertia;
-      p.force[i] = st.force;
-      p.torque[i] = st.torque;
-      ++received;
+  for (const State& st : all_gather(mine, ranks_)) {
+    const std::uint32_t i = slot.at(st.grain.id);
+    p.position[i] = st.grain.position;
+    p.velocity[i] = st.grain.velocity;
+    p.angular_velocity[i] = st.grain.angular_velocity;
+    p.radius[i] = st.grain.radius;
+    p.inv_inertia[i] = st.grain.inv_inertia;
+    p.force[i] = st.force;
+    p.torque[i] = st.torque;
+    ++received;
     }
   if (received != p.mobile) throw std::logic_error("DomainMechanics::gather: the ranks hold " + std::to_string(received) +
                                                    " moving grains, the whole bed " + std::to_string(p.mobile));
   for (std::size_t g = p.mobile; g < p.size(); ++g) p.force[g] = Vec3{}, p.torque[g] = Vec3{};
   const std::size_t glued = lp.size() - lp.mobile;
-  for (const auto& part : all_gather(glued_load, ranks_))
+  const std::vector<Vec3> loads = all_gather(glued_load, ranks_);  // rank q's: [2 q glued, 2 (q + 1) glued)
+  for (std::size_t q = 0; q < static_cast<std::size_t>(ranks_); ++q)
     for (std::size_t g = 0; g < glued; ++g) {
       const std::uint32_t i = slot.at(lp.id[lp.mobile + g]);
-      p.force[i] += part[g];
-      p.torque[i] += part[glued + g];
+      p.force[i] += loads[2 * q * glued + g];
+      p.torque[i] += loads[2 * q * glued + glued + g];
     }
-  std::vector<Spring> all_springs, all_walls;
-  for (const auto& part : all_gather(springs, ranks_)) all_springs.insert(all_springs.end(), part.begin(), part.end());
-  for (const auto& part : all_gather(wall_springs, ranks_)) all_walls.insert(all_walls.end(), part.begin(), part.end());
+  const std::vector<Spring> all_springs = all_gather(springs, ranks_), all_walls = all_gather(wall_springs, ranks_);
   whole.walls = local_.walls;
   whole.time = local_.time;
   whole.steps = local_.steps;
-  install_springs(whole, p.size(), all_springs, all_walls);
+  install_springs(whole, p.size(), all_springs, all_walls, slot_of_);
   refresh_contact_lists(whole);  // the pair constants of the new list
   whole.forces_valid = local_.forces_valid;
   whole.forces_started = false;
@@ -488,13 +479,12 @@ void DomainMechanics::gather_motion(MechanicsSystem& whole) const {
   for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({lp.position[i], lp.velocity[i], lp.angular_velocity[i], lp.id[i]});
   std::vector<std::uint32_t> slot(p.size(), ~std::uint32_t{0});  // id -> the whole's slot
   for (std::size_t i = 0; i < p.size(); ++i) slot.at(p.id[i]) = static_cast<std::uint32_t>(i);
-  for (const auto& part : all_gather(mine, ranks_))
-    for (const Motion& m : part) {
-      const std::uint32_t i = slot.at(m.id);
-      p.position[i] = m.position;
-      p.velocity[i] = m.velocity;
-      p.angular_velocity[i] = m.angular_velocity;
-    }
+  for (const Motion& m : all_gather(mine, ranks_)) {
+    const std::uint32_t i = slot.at(m.id);
+    p.position[i] = m.position;
+    p.velocity[i] = m.velocity;
+    p.angular_velocity[i] = m.angular_velocity;
+  }
   gather_clock(whole);
 }
 
@@ -514,7 +504,7 @@ double DomainMechanics::kinetic_energy() const {
     e += 0.5 * p.mass[i] * dot(p.velocity[i], p.velocity[i]) +
          0.5 / p.inv_inertia[i] * dot(p.angular_velocity[i], p.angular_velocity[i]);
   double total = 0.0;
-  for (const auto& part : all_gather(std::vector<double>{e}, ranks_)) total += part[0];
+  for (double part : all_gather(std::vector<double>{e}, ranks_)) total += part;  // rank order
   return total;
 }
 

@@ -105,6 +105,7 @@ class DomainMechanics final : public StepHalo {
     double radius;                              // [m]
   };
   std::vector<std::vector<GhostState>> ghost_out_, ghost_in_;
+  mutable std::vector<std::uint32_t> slot_of_;  // scratch of the springs' installation: grain id -> slot
   DomainStats stats_;
 };
 
