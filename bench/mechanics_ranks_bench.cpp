@@ -78,7 +78,8 @@ int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t
     const double kb = most(static_cast<double>(st.halo_bytes) / 1e3);
     const double exchange = most(st.exchange_seconds), rebuild = most(st.rebuild_seconds);
     const double migrated = most(static_cast<double>(st.migrated));
-    // What `tpd run` pays at each check of a mechanics stage (every 100 steps): the whole bed on every rank.
+    // What `tpd run` pays for a frame, a sample or a checkpoint (the whole bed on every rank), and for a
+    // progress line (the motion alone).
     mechanics::MechanicsSystem whole = bed;
     barrier();
     const auto t_gather = std::chrono::steady_clock::now();
@@ -94,7 +95,7 @@ int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t
                   static_cast<double>(n) * static_cast<double>(steps) / t, ghosts, messages, kb, exchange, st.rebuilds - 1,
                   rebuild, migrated, st.imbalance);
       std::printf("#   (decomposing the bed took %.3f s; gathering the whole bed onto every rank, as `tpd run` does for a "
-                  "frame, a sample or a checkpoint, %.3f s; its motion alone, as at the other checks, %.3f s)\n",
+                  "frame, a sample or a checkpoint, %.3f s; its motion alone, as for a progress line, %.3f s)\n",
                   build, gather, motion);
       std::fflush(stdout);
     }

@@ -1,9 +1,7 @@
-// `tpd bench mechanics-ranks` (under `mpirun -np R`, or alone for R = 1): the mechanics step of the settled
-// glass bed (bench/settled_bed.hpp) decomposed over R ranks (mechanics/domain_mechanics.hpp), per size the
-// wall time of `steps` steps between barriers, particle-steps per second, and what the halo costs: ghosts,
-// messages and bytes per step, time in the exchange and in the rebuilds. On one rank it also times the
-// serial stepper on the same bed, so the decomposition's own overhead shows; and the time of one gather of
-// the whole bed onto every rank (what `tpd run` does for a frame, a sample or a checkpoint) and of its motion alone.
+// `tpd bench mechanics-ranks` (under `mpirun -np R`, or alone): the settled glass bed (bench/settled_bed.hpp)
+// decomposed over R ranks (mechanics/domain_mechanics.hpp): per size the time of `steps` steps, particle-steps
+// per second, the halo (ghosts, messages, bytes, time), one gather of the whole bed and of its motion; on one
+// rank also the serial stepper on the same bed.
 #pragma once
 #include <cstddef>
 #include <vector>

@@ -115,9 +115,9 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
   int& quiet_checks = cursor.quiet_checks;  // consecutive checks with E_k below the tolerance
   r.ended_by = stage.type == io::StageSpec::Type::settle ? StageEnd::time_limit : StageEnd::duration;
   // On several ranks each advances its part of the bed. The whole bed is gathered for the samples, the
-  // frames, a checkpoint and the stage's end; the grains' motion alone for a progress line; at the other
-  // checks nothing but the clock: the kinetic-energy test is a reduction (a whole gather costs some 100
-  // steps at 1e5 grains, the motion a tenth of that).
+  // frames, a checkpoint and the stage's end; the grains' motion alone for a progress line that prints; at
+  // the other checks nothing but the clock: the kinetic-energy test is a reduction (at 1e5 grains a whole
+  // gather costs most of 100 steps on 2 ranks, the motion a fifth of that).
   std::optional<mechanics::DomainMechanics> domain;
   if (scene.decomposed && s.model.contact && done < total) domain.emplace(s);
   while (done < total) {
@@ -140,16 +140,14 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
     if (s.steps % sample_every == 0 && observer.sample) observer.sample(scene);
     if (s.steps % frame_every == 0 && observer.frame) observer.frame(scene);
     if (s.steps % check_every == 0 || done == total) {
-      if (observer.progress) {
-        if (!domain) {
-          observer.progress(scene, stage, r.start_time);
-        } else if (on_any_rank(!observer.progress_due || observer.progress_due())) {
-          if (!whole) domain->gather_motion(s);
-          observer.progress(scene, stage, r.start_time);
-        }
+      if (!domain) {
+        if (observer.progress) observer.progress(scene, stage, r.start_time);
+      } else if (on_any_rank(observer.progress && (!observer.progress_due || observer.progress_due()))) {
+        if (!whole) domain->gather_motion(s);
+        if (observer.progress) observer.progress(scene, stage, r.start_time);
       }
       // Two checks in a row, so that an oscillation's turning point (E_k = 0 for an instant) does not count.
-      const double ke = domain ? domain->kinetic_energy() : kinetic_energy(s);
+      const double ke = domain ? domain->kinetic_energy() : kinetic_energy(s);  // [J] the same on every rank
       quiet_checks = ke < stage.ke_tolerance ? quiet_checks + 1 : 0;
       if (stage.type == io::StageSpec::Type::settle && done >= min_steps && quiet_checks >= 2) {
         if (!whole) domain->gather(s);
@@ -161,10 +159,14 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
       // One stop check (a collective one on several ranks): the checkpoint is urgent exactly when the run stops.
       const bool stop = stop_requested();
       if (domain) {
-        // A checkpoint holds the whole bed: gathered only when one is written.
-        const bool due = stop || on_any_rank(observer.checkpoint_due && observer.checkpoint_due());
+        // A checkpoint holds the whole bed: gathered only when one is written, or when the kinetic energy is
+        // not finite, so that the health check (run_stages wraps the checkpoint in it) sees the diverged bed
+        // at this check, as in a serial run. A grain that escapes with a finite state is seen at the next
+        // sample, frame or checkpoint.
+        const bool sick = !std::isfinite(ke);
+        const bool due = stop || sick || on_any_rank(observer.checkpoint_due && observer.checkpoint_due());
         if (due && !whole) domain->gather(s);
-        if (due && observer.checkpoint) observer.checkpoint(scene, cursor, finished, true);
+        if (due && observer.checkpoint) observer.checkpoint(scene, cursor, finished, stop);
       } else if (observer.checkpoint) {
         observer.checkpoint(scene, cursor, finished, stop);
       }

@@ -71,8 +71,8 @@ struct StageObserver {
   // stages finished so far.
   std::function<void(const Scene&, const StageCursor&, const std::vector<StageResult>& done, bool urgent)> checkpoint;
   // Whether `checkpoint` would write at a check of a mechanics stage that is not a stop (its wall-clock
-  // throttle). A decomposed mechanics stage (Scene::decomposed) asks it at every check, gathers the whole
-  // bed only when some rank says yes, and then calls `checkpoint` with urgent = true. Unset: never.
+  // throttle). A decomposed mechanics stage (Scene::decomposed) asks it at every check and gathers the whole
+  // bed and calls `checkpoint` only when some rank says yes (or at a stop). Unset: never.
   std::function<bool()> checkpoint_due;
   // Whether `progress` would print now (its own throttle). A decomposed mechanics stage gathers the grains'
   // motion and calls `progress` only at a check where some rank says yes. Unset: at every check.

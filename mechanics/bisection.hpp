@@ -11,7 +11,7 @@
 namespace tpd::mechanics {
 
 struct Box {
-  Vec3 lo, hi;  // [m] corners; +-infinity on the outside of the bed
+  Vec3 lo, hi;  // [m] corners; +-1e300 (unbounded) on the outside of the bed
   // [m^2] squared distance from x to the box (0 inside).
   double distance2(const Vec3& x) const;
 };
@@ -22,7 +22,7 @@ class Bisection {
   // The cuts for the positions x among `ranks` ranks; dimension 2 cuts along x and y only.
   Bisection(const std::vector<Vec3>& x, int ranks, int dimension);
   int ranks() const { return static_cast<int>(boxes_.size()); }
-  int owner(const Vec3& x) const;  // a position that is not finite goes to the last rank of each cut
+  int owner(const Vec3& x) const;  // a NaN position goes to the upper side of each cut (the last rank)
   const Box& box(int rank) const { return boxes_[static_cast<std::size_t>(rank)]; }
 
  private:

@@ -228,8 +228,12 @@ void refresh_contact_lists(MechanicsSystem& s) {
   const std::size_t n = p.size();
   const std::size_t walls = s.walls.count();
   if (s.model.friction && s.wall_history.size() != walls * n) s.wall_history.assign(walls * n, Vec3{});
-  bool rebuilt = s.neighbors.update(p);
-  if (!rebuilt && !s.wall_neighbors.valid(p, s.walls, s.neighbors.skin(), s.neighbors.stamp())) {
+  // On a rank of a decomposed bed (MechanicsSystem::owned) the halo has made the collective test for both
+  // lists and rebuilt them if need be: a rank's own test (its ghosts' displacements paired with each other)
+  // could rebuild it alone and leave the ghosts short of the reach.
+  const bool decomposed = s.owned != ~std::size_t{0};
+  bool rebuilt = !decomposed && s.neighbors.update(p);
+  if (!decomposed && !rebuilt && !s.wall_neighbors.valid(p, s.walls, s.neighbors.skin(), s.neighbors.stamp())) {
     // A wall has moved by half the skin, or the neighbour list was restored from a checkpoint, or the wall
     // list is new: both lists start again from here, so that
     // the particles' displacement since the build is again what the neighbour list's test bounds.

@@ -1,19 +1,22 @@
-// The spatial decomposition of the mechanics (mechanics/domain_mechanics.hpp). Local layout of a rank's
-// particles: owned moving grains [0, owned), ghosts [owned, mobile) grouped by the rank that owns them,
-// then every glued grain. Per step: one message of ghost state (x, v, w, r: 80 B per ghost) to and from each
-// rank whose box lies within reach, an MPI_Allreduce of the rebuild test (one int), and an MPI_Allgather of
-// the walls' forces (24 B per wall); at a rebuild, two MPI_Alltoallv (migrants with their springs, ghosts).
+// The spatial decomposition of the mechanics (mechanics/domain_mechanics.hpp). A rank's particles: owned
+// moving grains [0, owned), ghosts [owned, mobile) grouped by owner, then every glued grain. Per step: one
+// message of ghost state (x, v, w, r: 80 B per ghost) to and from each rank within reach, an MPI_Allreduce
+// of the rebuild test (3 doubles), an MPI_Allgather of the walls' forces (24 B per wall); at a rebuild, four
+// MPI_Alltoallv (migrants, their grain and wall springs, ghosts) and a few small collectives.
 #include "mechanics/domain_mechanics.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
+#include <limits>
+#include <string>
 #include <stdexcept>
 #include <type_traits>
 #include <unordered_map>
 
 #include "mechanics/contact_forces.hpp"
+#include "mechanics/grain_ids.hpp"
+#include "mechanics/observables.hpp"
 #include "numerics/mpi_session.hpp"
 
 #ifdef TPD_HAVE_MPI
@@ -29,6 +32,29 @@ using Spring = DomainMechanics::Spring;
 template <class T>
 using PerRank = std::vector<std::vector<T>>;
 
+#ifdef TPD_HAVE_MPI
+// T as one MPI element (T's bytes), so that counts and offsets are in elements: in bytes, an int overflows
+// at 2^31 B (1.3e7 grains of a whole gather).
+template <class T>
+MPI_Datatype element_type() {
+  static const MPI_Datatype type = [] {
+    MPI_Datatype t;
+    MPI_Type_contiguous(static_cast<int>(sizeof(T)), MPI_BYTE, &t);
+    MPI_Type_commit(&t);
+    return t;
+  }();
+  return type;
+}
+
+// An element count or offset as MPI's int; more than 2^31 - 1 elements is an error, said the same way on
+// every rank that meets it.
+int element_count(std::size_t n) {
+  if (n > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::length_error("DomainMechanics: " + std::to_string(n) + " elements in one MPI message, more than 2^31 - 1");
+  return static_cast<int>(n);
+}
+#endif
+
 // out[q] of every rank to rank q; returns what each rank sent to this one, in rank order.
 template <class T>
 PerRank<T> all_to_all(const PerRank<T>& out) {
@@ -37,22 +63,21 @@ PerRank<T> all_to_all(const PerRank<T>& out) {
   if (ranks == 1) return out;
   PerRank<T> in(out.size());
 #ifdef TPD_HAVE_MPI
-  std::vector<int> send_count(out.size()), recv_count(out.size()), send_at(out.size()), recv_at(out.size());
-  for (std::size_t q = 0; q < out.size(); ++q) send_count[q] = static_cast<int>(out[q].size() * sizeof(T));
+  const std::size_t R = out.size();
+  std::vector<int> send_count(R), recv_count(R), send_at(R), recv_at(R);
+  for (std::size_t q = 0; q < R; ++q) send_count[q] = element_count(out[q].size());
   MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  std::vector<char> send, recv;
-  int s = 0, r = 0;
-  for (std::size_t q = 0; q < out.size(); ++q) send_at[q] = s, s += send_count[q], recv_at[q] = r, r += recv_count[q];
-  send.resize(static_cast<std::size_t>(s));
-  recv.resize(static_cast<std::size_t>(r));
-  for (std::size_t q = 0; q < out.size(); ++q)
-    if (!out[q].empty()) std::memcpy(send.data() + send_at[q], out[q].data(), static_cast<std::size_t>(send_count[q]));
-  MPI_Alltoallv(send.data(), send_count.data(), send_at.data(), MPI_BYTE, recv.data(), recv_count.data(), recv_at.data(),
-                MPI_BYTE, MPI_COMM_WORLD);
-  for (std::size_t q = 0; q < out.size(); ++q) {
-    in[q].resize(static_cast<std::size_t>(recv_count[q]) / sizeof(T));
-    if (!in[q].empty()) std::memcpy(in[q].data(), recv.data() + recv_at[q], static_cast<std::size_t>(recv_count[q]));
+  std::size_t s = 0, r = 0;
+  for (std::size_t q = 0; q < R; ++q) {
+    send_at[q] = element_count(s), s += static_cast<std::size_t>(send_count[q]);
+    recv_at[q] = element_count(r), r += static_cast<std::size_t>(recv_count[q]);
   }
+  std::vector<T> send(s), recv(r);
+  for (std::size_t q = 0; q < R; ++q) std::copy(out[q].begin(), out[q].end(), send.begin() + send_at[q]);
+  MPI_Alltoallv(send.data(), send_count.data(), send_at.data(), element_type<T>(), recv.data(), recv_count.data(),
+                recv_at.data(), element_type<T>(), MPI_COMM_WORLD);
+  for (std::size_t q = 0; q < R; ++q)
+    in[q].assign(recv.begin() + recv_at[q], recv.begin() + recv_at[q] + recv_count[q]);
 #endif
   return in;
 }
@@ -64,33 +89,37 @@ std::vector<T> all_gather(const std::vector<T>& mine, int ranks) {
   if (ranks == 1) return mine;
   std::vector<T> all;
 #ifdef TPD_HAVE_MPI
-  const int bytes = static_cast<int>(mine.size() * sizeof(T));
+  const int count_here = element_count(mine.size());
   std::vector<int> count(static_cast<std::size_t>(ranks)), at(static_cast<std::size_t>(ranks));
-  MPI_Allgather(&bytes, 1, MPI_INT, count.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  MPI_Allgather(&count_here, 1, MPI_INT, count.data(), 1, MPI_INT, MPI_COMM_WORLD);
   std::size_t total = 0;
-  for (std::size_t q = 0; q < count.size(); ++q) at[q] = static_cast<int>(total), total += static_cast<std::size_t>(count[q]);
-  all.resize(total / sizeof(T));
-  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), count.data(), at.data(), MPI_BYTE, MPI_COMM_WORLD);
+  for (std::size_t q = 0; q < count.size(); ++q) at[q] = element_count(total), total += static_cast<std::size_t>(count[q]);
+  all.resize(total);
+  MPI_Allgatherv(mine.data(), count_here, element_type<T>(), all.data(), count.data(), at.data(), element_type<T>(),
+                 MPI_COMM_WORLD);
 #endif
   return all;
 }
 
-bool any_rank(bool mine, int ranks) {
+// The same for a `mine` of the same size on every rank: one collective instead of two.
+template <class T>
+std::vector<T> all_gather_equal(const std::vector<T>& mine, int ranks) {
+  static_assert(std::is_trivially_copyable_v<T>);
   if (ranks == 1) return mine;
-  int flag = mine ? 1 : 0, any = 0;
+  std::vector<T> all(mine.size() * static_cast<std::size_t>(ranks));
 #ifdef TPD_HAVE_MPI
-  MPI_Allreduce(&flag, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allgather(mine.data(), element_count(mine.size()), element_type<T>(), all.data(), element_count(mine.size()),
+                element_type<T>(), MPI_COMM_WORLD);
 #endif
-  return any != 0;
+  return all;
 }
 
-double max_rank(double mine, int ranks) {
-  if (ranks == 1) return mine;
-  double most = mine;
+// Element-wise maximum over the ranks, in place.
+void max_over_ranks(std::vector<double>& v, int ranks) {
+  if (ranks == 1) return;
 #ifdef TPD_HAVE_MPI
-  MPI_Allreduce(&mine, &most, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 #endif
-  return most;
 }
 
 std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
@@ -130,10 +159,7 @@ void install_springs(MechanicsSystem& s, std::size_t rows, const std::vector<Spr
   s.wall_neighbors.build(p, s.walls, s.neighbors.skin(), s.neighbors.stamp());
   if (!s.model.friction) return;
   const std::size_t n = p.size();
-  std::uint32_t top = 0;
-  for (std::size_t i = 0; i < n; ++i) top = std::max(top, p.id[i]);
-  slot_of.assign(n ? std::size_t{top} + 1 : 0, ~std::uint32_t{0});
-  for (std::size_t i = 0; i < n; ++i) slot_of[p.id[i]] = static_cast<std::uint32_t>(i);
+  slots_by_id(p, slot_of);
   auto slot = [&](std::uint64_t id) { return id < slot_of.size() ? slot_of[id] : ~std::uint32_t{0}; };
   NeighborList& nl = s.neighbors;
   std::fill(nl.history.begin(), nl.history.end(), Vec3{});
@@ -163,6 +189,7 @@ void install_springs(MechanicsSystem& s, std::size_t rows, const std::vector<Spr
 
 DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions options)
     : options_(options), local_(whole) {
+  if (!whole.model.contact) throw std::logic_error("DomainMechanics: a bed without effect contact has nothing to decompose");
   if (numerics::launched_by_mpirun() || numerics::world_size() > 1) numerics::ensure_mpi();
   rank_ = numerics::world_rank();
   ranks_ = numerics::world_size();
@@ -203,14 +230,18 @@ DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions opt
   // so that the first half-kick is the one the whole bed would make.
   local_.forces_valid = whole.forces_valid;
   if (whole.forces_valid) {
-    std::vector<std::uint32_t> slot(p.size());  // id -> the whole's slot
-    for (std::size_t i = 0; i < p.size(); ++i) slot.at(p.id[i]) = static_cast<std::uint32_t>(i);
+    slots_by_id(p, slot_of_);
     Particles& lp = local_.particles;
     for (std::size_t i = 0; i < local_.owned; ++i) {
-      lp.force[i] = p.force[slot.at(lp.id[i])];
-      lp.torque[i] = p.torque[slot.at(lp.id[i])];
+      lp.force[i] = p.force[slot_of_.at(lp.id[i])];
+      lp.torque[i] = p.torque[slot_of_.at(lp.id[i])];
     }
-    for (std::size_t w = 0; w < whole.walls.count(); ++w) local_.walls.force(w) = whole.walls.force(w);
+    // A glued grain's force is the sum of the ranks' shares: rank 0 holds it all until the next evaluation.
+    if (rank_ == 0)
+      for (std::size_t i = lp.mobile; i < lp.size(); ++i) {
+        lp.force[i] = p.force[slot_of_.at(lp.id[i])];
+        lp.torque[i] = p.torque[slot_of_.at(lp.id[i])];
+      }
   }
 }
 
@@ -246,7 +277,7 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
   ++stats_.rebuilds;
   // New cuts when the load has drifted too far from even (the first cuts are new).
   if (!first) {
-    if (imbalance(all_gather(std::vector<std::size_t>{mine.size()}, ranks_)) > options_.rebalance_threshold) {
+    if (imbalance(all_gather_equal(std::vector<std::size_t>{mine.size()}, ranks_)) > options_.rebalance_threshold) {
       std::vector<Vec3> x;
       for (const Grain& g : mine) x.push_back(g.position);
       bisection_ = Bisection(all_gather(x, ranks_), ranks_, local_.model.dimension);
@@ -289,7 +320,9 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
   // Ghosts: the grains within reach of another rank's box go to it, now in full, then per step their state.
   double r_max = 0.0;
   for (const Grain& g : stay) r_max = std::max(r_max, g.radius);
-  reach_ = 2.0 * max_rank(r_max, ranks_) + local_.neighbors.skin();
+  std::vector<double> largest{r_max};
+  max_over_ranks(largest, ranks_);
+  reach_ = 2.0 * largest[0] + local_.neighbors.skin();
   send_.assign(R, {});
   PerRank<Grain> ghosts_out(R);
   for (std::size_t q = 0; q < R; ++q) {
@@ -333,7 +366,7 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
     ghost_out_[q].resize(send_[q].size());
     ghost_in_[q].resize(ghost_count_[q]);
   }
-  stats_.imbalance = imbalance(all_gather(std::vector<std::size_t>{local_.owned}, ranks_));
+  stats_.imbalance = imbalance(all_gather_equal(std::vector<std::size_t>{local_.owned}, ranks_));
 }
 
 void DomainMechanics::exchange_ghost_state() {
@@ -381,10 +414,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void DomainMechanics::before_forces(MechanicsSystem& s) {
   const auto t0 = std::chrono::steady_clock::now();
-  // The serial run's rebuild test over every grain: the largest displacement is every rank's largest.
-  const bool stale = !s.neighbors.valid(s.particles) ||
-                     !s.wall_neighbors.valid(s.particles, s.walls, s.neighbors.skin(), s.neighbors.stamp());
-  if (!any_rank(stale, ranks_)) {
+  // The serial run's rebuild test: the largest displacement and growth over the ranks' own grains are the
+  // whole bed's, so the lists are rebuilt at the steps a serial run rebuilds them. The walls' test is the
+  // same on every rank but for a list built for other particles.
+  const NeighborList::Drift d = s.neighbors.drift(s.particles, s.owned);
+  const bool walls_hold = s.wall_neighbors.valid(s.particles, s.walls, s.neighbors.skin(), s.neighbors.stamp());
+  std::vector<double> test{d.dx2, d.dr, walls_hold ? 0.0 : 1.0};
+  max_over_ranks(test, ranks_);
+  if (s.neighbors.holds({test[0], test[1]}) && test[2] == 0.0) {
     exchange_ghost_state();
     stats_.exchange_seconds += seconds_since(t0);
     return;
@@ -401,7 +438,7 @@ void DomainMechanics::after_forces(MechanicsSystem& s) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec3> mine(W);
   for (std::size_t w = 0; w < W; ++w) mine[w] = s.walls.force(w);
-  const std::vector<Vec3> all = all_gather(mine, ranks_);  // rank q's wall w at q W + w
+  const std::vector<Vec3> all = all_gather_equal(mine, ranks_);  // rank q's wall w at q W + w
   for (std::size_t w = 0; w < W; ++w) {
     Vec3 sum{};
     for (std::size_t q = 0; q < static_cast<std::size_t>(ranks_); ++q) sum += all[q * W + w];  // rank order: the same sum everywhere
@@ -431,8 +468,8 @@ void DomainMechanics::gather(MechanicsSystem& whole) const {
   // A glued grain's force and torque: every rank's share, summed in rank order.
   std::vector<Vec3> glued_load(lp.force.begin() + static_cast<long>(lp.mobile), lp.force.end());
   glued_load.insert(glued_load.end(), lp.torque.begin() + static_cast<long>(lp.mobile), lp.torque.end());
-  std::vector<std::uint32_t> slot(p.size(), ~std::uint32_t{0});  // id -> the whole's slot
-  for (std::size_t i = 0; i < p.size(); ++i) slot.at(p.id[i]) = static_cast<std::uint32_t>(i);
+  std::vector<std::uint32_t>& slot = slot_of_;  // id -> the whole's slot
+  slots_by_id(p, slot);
   std::size_t received = 0;
   for (const State& st : all_gather(mine, ranks_)) {
     const std::uint32_t i = slot.at(st.grain.id);
@@ -449,7 +486,7 @@ void DomainMechanics::gather(MechanicsSystem& whole) const {
                                                    " moving grains, the whole bed " + std::to_string(p.mobile));
   for (std::size_t g = p.mobile; g < p.size(); ++g) p.force[g] = Vec3{}, p.torque[g] = Vec3{};
   const std::size_t glued = lp.size() - lp.mobile;
-  const std::vector<Vec3> loads = all_gather(glued_load, ranks_);  // rank q's: [2 q glued, 2 (q + 1) glued)
+  const std::vector<Vec3> loads = all_gather_equal(glued_load, ranks_);  // rank q's: [2 q glued, 2 (q + 1) glued)
   for (std::size_t q = 0; q < static_cast<std::size_t>(ranks_); ++q)
     for (std::size_t g = 0; g < glued; ++g) {
       const std::uint32_t i = slot.at(lp.id[lp.mobile + g]);
@@ -477,8 +514,8 @@ void DomainMechanics::gather_motion(MechanicsSystem& whole) const {
   std::vector<Motion> mine;
   mine.reserve(local_.owned);
   for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({lp.position[i], lp.velocity[i], lp.angular_velocity[i], lp.id[i]});
-  std::vector<std::uint32_t> slot(p.size(), ~std::uint32_t{0});  // id -> the whole's slot
-  for (std::size_t i = 0; i < p.size(); ++i) slot.at(p.id[i]) = static_cast<std::uint32_t>(i);
+  std::vector<std::uint32_t>& slot = slot_of_;  // id -> the whole's slot
+  slots_by_id(p, slot);
   for (const Motion& m : all_gather(mine, ranks_)) {
     const std::uint32_t i = slot.at(m.id);
     p.position[i] = m.position;
@@ -498,13 +535,9 @@ void DomainMechanics::gather_clock(MechanicsSystem& whole) const {
 }
 
 double DomainMechanics::kinetic_energy() const {
-  const Particles& p = local_.particles;
-  double e = 0.0;  // [J]
-  for (std::size_t i = 0; i < local_.owned; ++i)
-    e += 0.5 * p.mass[i] * dot(p.velocity[i], p.velocity[i]) +
-         0.5 / p.inv_inertia[i] * dot(p.angular_velocity[i], p.angular_velocity[i]);
+  const double e = mechanics::kinetic_energy(local_.particles, local_.owned);  // [J] this rank's grains
   double total = 0.0;
-  for (double part : all_gather(std::vector<double>{e}, ranks_)) total += part;  // rank order
+  for (double part : all_gather_equal(std::vector<double>{e}, ranks_)) total += part;  // rank order
   return total;
 }
 

@@ -1,11 +1,8 @@
-// One MPI rank's part of a bed decomposed in space (mechanics/bisection.hpp): the moving grains it owns,
-// ghosts (copies of the other ranks' grains within 2 r_max + skin of its box, refreshed every step), every
-// glued grain, and the walls. Velocity Verlet (mechanics/verlet_stepper.hpp) advances the owned grains; each
-// contact force is evaluated by the owner of its grain (twice for a pair across a cut, once per side),
-// the walls' forces are summed over the ranks in rank order, so every rank moves them alike. At each
-// neighbour-list rebuild (a collective decision: the serial test over every grain) grains migrate to the
-// box they are in, with their tangential springs (grain and wall), and the ghosts are chosen again; the
-// cuts are made again when the most loaded rank holds more than `rebalance_threshold` times the mean.
+// One MPI rank's part of a bed decomposed in space (mechanics/bisection.hpp): its own moving grains, ghosts
+// (the other ranks' grains within 2 r_max + skin of its box), every glued grain and the walls, advanced by
+// velocity Verlet (mechanics/verlet_stepper.hpp). At each neighbour-list rebuild (the serial test, decided
+// together) grains migrate to the box they are in with their springs, ghosts are chosen again, and the bed
+// is cut again when the most loaded rank holds more than `rebalance_threshold` times the mean.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -34,6 +31,9 @@ struct DomainStats {
   double rebuild_seconds = 0.0;       // [s] in the rebuilds: migration, new ghosts, lists, springs
 };
 
+// Each contact force is evaluated by the owner of its grain (a pair across a cut by both owners, each
+// keeping its own grain's side); the walls' forces are summed over the ranks in rank order, so every rank
+// moves a load-driven wall by the same bits.
 class DomainMechanics final : public StepHalo {
  public:
   // Collective over MPI_COMM_WORLD (one rank without MPI): every rank passes the same whole system (they
@@ -47,7 +47,7 @@ class DomainMechanics final : public StepHalo {
   // rebuilt, its forces are the ranks' (valid).
   void gather(MechanicsSystem& whole) const;
   // Only the grains' positions, velocities and spins, the walls and the clock (what the kinetic energy and
-  // a progress line read), at a tenth of gather's cost; the whole's forces and lists are then stale
+  // a progress line read), at about a fifth of gather's cost; the whole's forces and lists are then stale
   // (forces_valid = false) until the next gather. Collective.
   void gather_motion(MechanicsSystem& whole) const;
   // The clock and the walls alone (the same on every rank: no communication); the whole's grains, forces

@@ -8,6 +8,13 @@
 
 namespace tpd::mechanics {
 
+void slots_by_id(const Particles& p, std::vector<std::uint32_t>& slot) {
+  std::uint32_t top = 0;
+  for (std::uint32_t id : p.id) top = std::max(top, id);
+  slot.assign(p.id.empty() ? 0 : std::size_t{top} + 1, ~std::uint32_t{0});
+  for (std::size_t k = 0; k < p.id.size(); ++k) slot[p.id[k]] = static_cast<std::uint32_t>(k);
+}
+
 bool ids_in_order(const Particles& p) {
   for (std::size_t k = 0; k < p.id.size(); ++k)
     if (p.id[k] != k) return false;

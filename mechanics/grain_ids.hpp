@@ -17,6 +17,9 @@ namespace tpd::mechanics {
 // Whether slot k holds grain k for every k (nothing sorted yet, or the sort kept the order).
 bool ids_in_order(const Particles& p);
 
+// slot[id] = the slot of grain id, for every grain p holds (any ids); ~0 for the ids in between it does not.
+void slots_by_id(const Particles& p, std::vector<std::uint32_t>& slot);
+
 // The first n values of v (one per slot) in id order: out[id[k]] = v[k], k < n. The ids of slots 0..n-1
 // must be 0..n-1 (n = size, or n = mobile: the moving grains' ids come before the glued ones').
 template <class T>

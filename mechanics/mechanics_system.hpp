@@ -60,7 +60,8 @@ struct MechanicsSystem {
   // On a rank of a bed decomposed in space (mechanics/domain_mechanics.hpp): the moving grains 0..owned-1
   // are this rank's, owned..mobile-1 are ghosts (copies of other ranks' grains near its box, refreshed
   // every step). The force computation evaluates only the owned grains' rows and wall contacts, so a ghost's
-  // force is incomplete and every contact force is counted by one owner. ~0: a whole bed, every row.
+  // force is incomplete; a pair across a cut is evaluated by both owners, each keeping its own grain's side.
+  // ~0: a whole bed, every row.
   std::size_t owned = ~std::size_t{0};
   std::size_t force_rows() const { return owned < particles.size() ? owned : particles.size(); }
 

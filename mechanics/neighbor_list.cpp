@@ -20,16 +20,18 @@ bool NeighborList::update(const Particles& p) {
   return true;
 }
 
-bool NeighborList::valid(const Particles& p) const {
+bool NeighborList::valid(const Particles& p) const { return holds(drift(p, p.size())); }
+
+NeighborList::Drift NeighborList::drift(const Particles& p, std::size_t count) const {
   const std::size_t n = p.size();
-  if (position_at_build_.size() != n) return false;
-  double max_dx2 = 0.0, max_dr = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 d = p.position[i] - position_at_build_[i];
-    max_dx2 = std::max(max_dx2, dot(d, d));
-    max_dr = std::max(max_dr, p.radius[i] - radius_at_build_[i]);
+  if (position_at_build_.size() != n || count > n) return {std::numeric_limits<double>::infinity(), 0.0};
+  Drift d;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Vec3 x = p.position[i] - position_at_build_[i];
+    d.dx2 = std::max(d.dx2, dot(x, x));
+    d.dr = std::max(d.dr, p.radius[i] - radius_at_build_[i]);
   }
-  return 2.0 * std::sqrt(max_dx2) + 2.0 * max_dr < skin_;
+  return d;
 }
 
 // A box around every finite grain in cells of edge >= 2 r_max + skin (at most 8 N + 64 of them).

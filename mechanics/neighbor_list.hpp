@@ -2,6 +2,7 @@
 // |x_i - x_j| < r_i + r_j + skin; the list stays valid while 2 max|dx| + 2 max|dr| < skin.
 // Each listed pair carries its tangential history, carried over when the list is rebuilt.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -19,6 +20,14 @@ class NeighborList {
   bool update(const Particles& p);
   // Whether the list still holds every pair that can touch: the test update() makes before it rebuilds.
   bool valid(const Particles& p) const;
+  // What that test measures over the grains [0, count): the largest squared displacement [m^2] and growth
+  // [m] since the build; the list holds while 2 sqrt(dx2) + 2 dr < skin. Infinite when the list was built
+  // for other particles.
+  struct Drift {
+    double dx2 = 0.0, dr = 0.0;
+  };
+  Drift drift(const Particles& p, std::size_t count) const;
+  bool holds(const Drift& d) const { return 2.0 * std::sqrt(d.dx2) + 2.0 * d.dr < skin_; }
   void rebuild(const Particles& p);
   // The same pairs with their springs after the grains were permuted (grain order[k] is now grain k):
   // rows, partners and the reference state renumbered, rows sorted again; a new stamp.

@@ -4,9 +4,12 @@
 namespace tpd::mechanics {
 
 double kinetic_energy(const MechanicsSystem& s) {
-  const Particles& p = s.particles;
+  return kinetic_energy(s.particles, s.particles.mobile);  // glued grains are at rest (and have no finite inertia)
+}
+
+double kinetic_energy(const Particles& p, std::size_t count) {
   double e = 0.0;
-  for (std::size_t i = 0; i < p.mobile; ++i) {  // glued grains are at rest (and have no finite inertia)
+  for (std::size_t i = 0; i < count; ++i) {
     e += 0.5 * p.mass[i] * dot(p.velocity[i], p.velocity[i]) +
          0.5 / p.inv_inertia[i] * dot(p.angular_velocity[i], p.angular_velocity[i]);
   }

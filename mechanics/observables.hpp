@@ -7,5 +7,7 @@
 namespace tpd::mechanics {
 
 double kinetic_energy(const MechanicsSystem& s);  // [J]
+// [J] of the grains 0..count-1 (moving ones: a rank of a decomposed bed passes its own).
+double kinetic_energy(const Particles& p, std::size_t count);
 
 }  // namespace tpd::mechanics

@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# `tpd run` on MPI ranks (app/run_ranks.hpp): the mechanics stages decomposed in space, the rest of the
-# mechanics on every rank, the cvode heat solve shared (hypre on the ranks' row blocks), the outputs from rank 0.
-# - tests/cases/column_heat.toml (contact + conduction) and column_expansion.toml (expansion, quasi-static
-#   relaxations) on 2 and 3 ranks (3 oversubscribed) give the serial run's frames: temperatures within
-#   1e-6 K (the cases' CVODE tolerances are 1e-8 and 1e-6), positions and radii within 1e-12 m, the same
-#   datasets and shapes; summary.json says the ranks. So does settle_2d_steel_small.toml shortened to a
-#   settle and a pressing stage (mechanics stages, decomposed over the ranks).
+# `tpd run` on MPI ranks (app/run_ranks.hpp) against the serial run: the frames of three cases on 2 and 3
+# ranks, a one-rank linear solver refused, a stop on one rank stopping all and resuming on another count,
+# Ctrl-C to mpirun. Skipped (77) without an MPI build or mpirun. Usage: test_mpi_run.sh TPD SOURCE_DIR
+set -euo pipefail
+# - tests/cases/column_heat.toml (contact + conduction), column_expansion.toml (expansion, quasi-static
+#   relaxations) and settle_2d_steel_small.toml shortened to a settle and a pressing stage (mechanics stages,
+#   decomposed in space) on 2 and 3 ranks (3 oversubscribed) give the serial run's frames: temperatures
+#   within 1e-6 K (the cases' CVODE tolerances are 1e-8 and 1e-6), positions and radii within 1e-12 m, the
+#   same datasets and shapes; summary.json says the ranks.
 # - A case that asks for a one-rank linear solver is refused on 2 ranks (exit 2, said once, naming the key).
 # - SIGINT to one rank only (rank 1, then rank 0) stops every rank at the same check (exit 130, an
 #   interrupted summary and a checkpoint), and the run resumes on 3 ranks from there; SIGINT to mpirun
 #   (Ctrl-C at the terminal) stops them cleanly too.
-# Skipped (77) without an MPI build or mpirun. Usage: test_mpi_run.sh TPD SOURCE_DIR
-set -euo pipefail
 tpd=$1
 src=$2
 source "$(dirname "$0")/mpi_support.sh"

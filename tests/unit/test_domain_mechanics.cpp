@@ -1,16 +1,7 @@
-// The mechanics decomposed in space over MPI ranks (mechanics/domain_mechanics.hpp), run by ctest on 1, 2,
-// 3 and 4 ranks (mpirun; 3 and 4 oversubscribed on 2 cores). Beds: the lattices of
-// tests/cases/cycling_3d_glass_small.toml (3D, a cylinder and a floor), its rough-walled twin (glued
-// grains), both collapsing under 200 g, and settle_2d_steel_small.toml (2D, four planes, the top one driven
-// by a 100 N load; the lattice made tall, so the cuts are across the fall) under 2000 g: grains cross the
-// cuts, lists are rebuilt, springs travel. After 1500 steps (the 2D bed: 2500) the gathered state matches
-// the serial stepper's: on one rank bit for bit; on several the forces and torques within 1e-10 of the
-// largest, positions within 1e-12 m, the walls' forces within 1e-10 relative, and 200 further steps of the
-// gathered bed still agree. The same bed driven sideways along its floor (grains slide across the cut in
-// contact, with grain and wall springs): there the differences, round-off at first, grow about 30-fold per
-// 250 steps (measured: 6e-11 to 6e-10 of the largest force after 1500 steps on 2-4 ranks), so it is held
-// to 1e-7; dropping the springs that travel with the migrants makes it 3e-2 to 2e-1 on 3 and 4 ranks.
-// Also: the bisection's boxes tile space and split a bed evenly.
+// The mechanics decomposed in space over MPI ranks (mechanics/domain_mechanics.hpp), run by ctest on 1-4
+// ranks: collapsing 3D, rough-walled and load-pressed 2D beds give the serial stepper's state after 1500-2500
+// steps (one rank: the same bits; several: 1e-10 of the largest force), a violently sliding bed 1e-7; the
+// decomposed stage loop sees the serial loop's samples, frames and checkpoints; the bisection tiles space.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,6 +84,16 @@ std::size_t sum_over_ranks(std::size_t mine) {
   return mine;
 }
 
+// Beds: the lattices of tests/cases/cycling_3d_glass_small.toml (a cylinder and a floor), its rough-walled
+// twin (glued grains), both collapsing under 200 g, and settle_2d_steel_small.toml (four planes, the top one
+// driven by a 100 N load; the lattice made tall, so the cuts are across the fall) under 2000 g: grains cross
+// the cuts, lists are rebuilt, springs travel. The gathered state must match the serial stepper's: forces and
+// torques within 1e-10 of the largest, positions within 1e-12 m, the walls' forces within 1e-10 relative, and
+// 200 further steps of the gathered bed still agree. The same 2D bed driven sideways along its floor (grains
+// slide across the cut in contact, with grain and wall springs): there the differences, round-off at first,
+// grow about 30-fold per 250 steps (measured: 6e-11 to 6e-10 of the largest force after 1500 steps on 2-4
+// ranks), so it is held to 1e-7; dropping the springs that travel with the migrants makes it 3e-2 to 2e-1
+// on 3 and 4 ranks.
 class DomainMechanics : public ::testing::TestWithParam<Bed> {
  protected:
   void SetUp() override {
@@ -193,8 +194,9 @@ Seen run_observed(bool decomposed, int stop_at_sample) {
   o.checkpoint = [&](const coupling::Scene& sc, const coupling::StageCursor&, const std::vector<coupling::StageResult>&, bool) {
     seen.checkpoints.push_back(state(sc));
   };
+  // Every 7th check, and said by rank 0 alone (as the recorder's wall clock is): the ranks must agree on it.
   int asked = 0;
-  o.checkpoint_due = [&] { return ++asked % 7 == 0; };  // every 7th check: the same on every rank
+  o.checkpoint_due = [&] { return ++asked % 7 == 0 && numerics::world_rank() == 0; };
   seen.results = coupling::run_stages(scene, c, o);
   coupling::clear_stop_request();
   return seen;
@@ -210,8 +212,21 @@ void expect_seen_in(const std::vector<std::pair<std::uint64_t, std::vector<Vec3>
   }
 }
 
+// The agreement of a run on ranks (app/run_ranks.cpp's join_ranks): any rank's yes is every rank's.
+bool any_rank(bool own) {
+#ifdef TPD_HAVE_MPI
+  if (numerics::world_size() > 1) {
+    int v = own ? 1 : 0, any = 0;
+    MPI_Allreduce(&v, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    return any != 0;
+  }
+#endif
+  return own;
+}
+
 TEST(DomainStages, ADecomposedRunSeesTheSerialRunsStates) {
   if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
+  coupling::share_stop_requests(any_rank);
   for (int stop_at : {0, 9}) {
     const Seen serial = run_observed(false, stop_at), ranks = run_observed(true, stop_at);
     ASSERT_EQ(serial.results.size(), ranks.results.size()) << stop_at;
@@ -231,6 +246,7 @@ TEST(DomainStages, ADecomposedRunSeesTheSerialRunsStates) {
       EXPECT_EQ(ranks.checkpoints.back().first, serial.checkpoints.back().first);
     }
   }
+  coupling::share_stop_requests(nullptr);
 }
 
 TEST(Bisection, BoxesTileSpaceAndSplitEvenly) {
