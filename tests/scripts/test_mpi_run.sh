@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `tpd run` on MPI ranks (app/run_ranks.hpp) against the serial run: the frames of three cases on 2 and 3
-# ranks, a one-rank linear solver refused, a stop on one rank stopping all and resuming on another count,
-# Ctrl-C to mpirun. Skipped (77) without an MPI build or mpirun. Usage: test_mpi_run.sh TPD SOURCE_DIR
+# ranks, a one-rank linear solver refused, a stop on one rank stopping all (in a heat stage and in a
+# decomposed mechanics stage) and resuming on another count, Ctrl-C to mpirun. Skipped (77) without an MPI
+# build or mpirun. Usage: test_mpi_run.sh TPD SOURCE_DIR
 set -euo pipefail
 # - tests/cases/column_heat.toml (contact + conduction), column_expansion.toml (expansion, quasi-static
 #   relaxations) and settle_2d_steel_small.toml shortened to a settle and a pressing stage (mechanics stages,
@@ -18,12 +19,13 @@ source "$(dirname "$0")/mpi_support.sh"
 work=$(mktemp -d)
 trap 'pkill -f "$work" 2>/dev/null || true; rm -rf "$work"' EXIT
 
-# wait_for_heat LOG: until the heat stage has printed progress (the ranks' signal handlers are installed
-# long before); fails the test after 60 s.
-wait_for_heat() {
-  for _ in $(seq 1 600); do grep -q "\[heat\] t =" "$1" && return 0; sleep 0.1; done
-  cat "$1"; echo "no progress of the heat stage within 60 s"; exit 1
+# wait_for_progress LOG STAGE: until that stage has printed progress (the ranks' signal handlers are
+# installed long before); fails the test after 60 s.
+wait_for_progress() {
+  for _ in $(seq 1 600); do grep -q "\[$2\] t =" "$1" && return 0; sleep 0.1; done
+  cat "$1"; echo "no progress of the $2 stage within 60 s"; exit 1
 }
+wait_for_heat() { wait_for_progress "$1" heat; }
 # rank_pid PATTERN RANK: the pid of the rank process (its command line begins with $tpd) of that rank.
 rank_pid() {
   local pid
@@ -138,3 +140,22 @@ wait_for_exit "$launcher"
 [[ $code -ne 124 ]] || { cat "$work/ctrl_c.log"; echo "SIGINT to mpirun: the ranks did not stop"; exit 1; }
 expect_interrupted "$work/ctrl_c" 2 "$work/ctrl_c.log"
 echo "SIGINT to mpirun: both ranks stopped cleanly (mpirun exit $code)"
+
+# A stop inside a decomposed mechanics stage (settle_2d_steel_small settling, some seconds on 2 ranks): rank
+# 1 gets the signal, both stop at the same check with the whole bed gathered for the checkpoint, and the run
+# finishes from that checkpoint on one rank.
+timeout 120 mpirun -np 2 "$tpd" run "$src/tests/cases/settle_2d_steel_small.toml" --out "$work/settle" > "$work/settle.log" 2>&1 &
+launcher=$!
+wait_for_progress "$work/settle.log" settle
+kill -INT "$(rank_pid "^$tpd run .*$work/settle" 1)"
+wait_for_exit "$launcher"
+[[ $code -eq 130 ]] || { cat "$work/settle.log"; echo "a stop in a decomposed stage: exit $code, not 130"; exit 1; }
+expect_interrupted "$work/settle" 2 "$work/settle.log"
+timeout 300 "$tpd" run --resume "$work/settle" > "$work/settle_resume.log" 2>&1 || { cat "$work/settle_resume.log"; exit 1; }
+/usr/bin/python3 - "$work/settle/summary.json" <<'PY' || { cat "$work/settle_resume.log"; exit 1; }
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["status"] == "done" and not s["interrupted"] and s["ranks"] == 1, (s["status"], s["ranks"])
+assert [st["ended_by"] for st in s["stages"]] == ["ke_tolerance", "ke_tolerance"], s["stages"]
+print(f"a stop in a decomposed settle stage on 2 ranks, resumed on one: settled at t = {s['simulated_time']:.4g} s")
+PY
