@@ -15,9 +15,11 @@
 #include <unordered_map>
 
 #include "mechanics/contact_forces.hpp"
+#include "mechanics/domain_springs.hpp"
 #include "mechanics/grain_ids.hpp"
 #include "mechanics/observables.hpp"
 #include "numerics/mpi_session.hpp"
+#include "numerics/rank_collectives.hpp"
 
 #ifdef TPD_HAVE_MPI
 #include <mpi.h>
@@ -28,105 +30,12 @@ namespace {
 
 using Grain = DomainMechanics::Grain;
 using Spring = DomainMechanics::Spring;
+using numerics::all_gather;
+using numerics::all_gather_equal;
+using numerics::all_to_all;
+using numerics::max_over_ranks_in_place;
+using numerics::PerRank;
 
-template <class T>
-using PerRank = std::vector<std::vector<T>>;
-
-#ifdef TPD_HAVE_MPI
-// T as one MPI element (T's bytes), so that counts and offsets are in elements: in bytes, an int overflows
-// at 2^31 B (1.3e7 grains of a whole gather).
-template <class T>
-MPI_Datatype element_type() {
-  static const MPI_Datatype type = [] {
-    MPI_Datatype t;
-    MPI_Type_contiguous(static_cast<int>(sizeof(T)), MPI_BYTE, &t);
-    MPI_Type_commit(&t);
-    return t;
-  }();
-  return type;
-}
-
-// An element count or offset as MPI's int; more than 2^31 - 1 elements is an error, said the same way on
-// every rank that meets it.
-int element_count(std::size_t n) {
-  if (n > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw std::length_error("DomainMechanics: " + std::to_string(n) + " elements in one MPI message, more than 2^31 - 1");
-  return static_cast<int>(n);
-}
-#endif
-
-// out[q] of every rank to rank q; returns what each rank sent to this one, in rank order.
-template <class T>
-PerRank<T> all_to_all(const PerRank<T>& out) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  const int ranks = static_cast<int>(out.size());
-  if (ranks == 1) return out;
-  PerRank<T> in(out.size());
-#ifdef TPD_HAVE_MPI
-  const std::size_t R = out.size();
-  std::vector<int> send_count(R), recv_count(R), send_at(R), recv_at(R);
-  for (std::size_t q = 0; q < R; ++q) send_count[q] = element_count(out[q].size());
-  MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  std::size_t s = 0, r = 0;
-  for (std::size_t q = 0; q < R; ++q) {
-    send_at[q] = element_count(s), s += static_cast<std::size_t>(send_count[q]);
-    recv_at[q] = element_count(r), r += static_cast<std::size_t>(recv_count[q]);
-  }
-  std::vector<T> send(s), recv(r);
-  for (std::size_t q = 0; q < R; ++q) std::copy(out[q].begin(), out[q].end(), send.begin() + send_at[q]);
-  MPI_Alltoallv(send.data(), send_count.data(), send_at.data(), element_type<T>(), recv.data(), recv_count.data(),
-                recv_at.data(), element_type<T>(), MPI_COMM_WORLD);
-  for (std::size_t q = 0; q < R; ++q)
-    in[q].assign(recv.begin() + recv_at[q], recv.begin() + recv_at[q] + recv_count[q]);
-#endif
-  return in;
-}
-
-// Every rank's `mine`, one after the other in rank order, on every rank (one buffer: no copies of it).
-template <class T>
-std::vector<T> all_gather(const std::vector<T>& mine, int ranks) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  if (ranks == 1) return mine;
-  std::vector<T> all;
-#ifdef TPD_HAVE_MPI
-  const int count_here = element_count(mine.size());
-  std::vector<int> count(static_cast<std::size_t>(ranks)), at(static_cast<std::size_t>(ranks));
-  MPI_Allgather(&count_here, 1, MPI_INT, count.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  std::size_t total = 0;
-  for (std::size_t q = 0; q < count.size(); ++q) at[q] = element_count(total), total += static_cast<std::size_t>(count[q]);
-  all.resize(total);
-  MPI_Allgatherv(mine.data(), count_here, element_type<T>(), all.data(), count.data(), at.data(), element_type<T>(),
-                 MPI_COMM_WORLD);
-#endif
-  return all;
-}
-
-// The same for a `mine` of the same size on every rank: one collective instead of two.
-template <class T>
-std::vector<T> all_gather_equal(const std::vector<T>& mine, int ranks) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  if (ranks == 1) return mine;
-  std::vector<T> all(mine.size() * static_cast<std::size_t>(ranks));
-#ifdef TPD_HAVE_MPI
-  MPI_Allgather(mine.data(), element_count(mine.size()), element_type<T>(), all.data(), element_count(mine.size()),
-                element_type<T>(), MPI_COMM_WORLD);
-#endif
-  return all;
-}
-
-// Element-wise maximum over the ranks, in place.
-void max_over_ranks(std::vector<double>& v, int ranks) {
-  if (ranks == 1) return;
-#ifdef TPD_HAVE_MPI
-  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-#endif
-}
-
-std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
-  return a < b ? (std::uint64_t{a} << 32) | b : (std::uint64_t{b} << 32) | a;
-}
-std::uint64_t wall_key(std::size_t w, std::uint32_t id) { return (std::uint64_t{w} << 32) | id; }
-bool nonzero(const Vec3& h) { return h.x != 0.0 || h.y != 0.0 || h.z != 0.0; }
 
 Grain grain_of(const Particles& p, std::size_t i) {
   return Grain{p.position[i],    p.velocity[i],  p.angular_velocity[i], p.radius[i], p.reference_radius[i],
@@ -148,43 +57,6 @@ void push(Particles& p, const Grain& g) {
   p.id.push_back(g.id);
 }
 
-// Rebuilds s's neighbour list and wall candidates and gives every listed pair of the rows [0, rows) and
-// every wall contact of those grains its spring from the lists (zero where there is none). A spring's
-// grains are found by id through slot_of (id -> slot, refilled here); a key listed twice (a pair across a
-// cut, from both its owners) keeps its first value, so the callers' order decides, the same on every rank.
-void install_springs(MechanicsSystem& s, std::size_t rows, const std::vector<Spring>& pairs,
-                     const std::vector<Spring>& walls, std::vector<std::uint32_t>& slot_of) {
-  Particles& p = s.particles;
-  s.neighbors.rebuild(p);
-  s.wall_neighbors.build(p, s.walls, s.neighbors.skin(), s.neighbors.stamp());
-  if (!s.model.friction) return;
-  const std::size_t n = p.size();
-  slots_by_id(p, slot_of);
-  auto slot = [&](std::uint64_t id) { return id < slot_of.size() ? slot_of[id] : ~std::uint32_t{0}; };
-  NeighborList& nl = s.neighbors;
-  std::fill(nl.history.begin(), nl.history.end(), Vec3{});
-  std::vector<bool> set(nl.history.size(), false);
-  for (const Spring& sp : pairs) {
-    const std::uint32_t a = slot(sp.key >> 32), b = slot(sp.key & 0xffffffffu);
-    if (a == ~std::uint32_t{0} || b == ~std::uint32_t{0}) continue;  // a grain this system does not hold
-    const std::uint32_t i = std::min(a, b), j = std::max(a, b);
-    if (i >= rows) continue;
-    const auto first = nl.partner.begin() + nl.offset[i], last = nl.partner.begin() + nl.offset[i + 1];
-    const auto at = std::lower_bound(first, last, j);
-    if (at == last || *at != j) continue;  // not listed: out of reach, so not touching
-    const std::size_t k = static_cast<std::size_t>(at - nl.partner.begin());
-    if (set[k]) continue;
-    set[k] = true;
-    nl.history[k] = p.id[i] < p.id[j] ? sp.spring : -sp.spring;
-  }
-  s.wall_history.assign(s.walls.count() * n, Vec3{});
-  for (const Spring& w : walls) {
-    const std::uint32_t i = slot(w.key & 0xffffffffu);
-    const std::size_t wall = static_cast<std::size_t>(w.key >> 32);
-    if (i < rows && wall < s.walls.count()) s.wall_history[wall * n + i] = w.spring;
-  }
-}
-
 }  // namespace
 
 DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions options)
@@ -201,29 +73,12 @@ DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions opt
   std::vector<Vec3> x(p.position.begin(), p.position.begin() + static_cast<long>(p.mobile));
   bisection_ = Bisection(x, ranks_, whole.model.dimension);
   std::vector<Grain> mine;
+  std::vector<char> mine_flag(p.size(), 0);  // slot -> owned here
   for (std::size_t i = 0; i < p.mobile; ++i)
-    if (bisection_.owner(p.position[i]) == rank_) mine.push_back(grain_of(p, i));
+    if (bisection_.owner(p.position[i]) == rank_) mine.push_back(grain_of(p, i)), mine_flag[i] = 1;
   // The whole's springs of the grains this rank owns (it has them all: no migration this time).
   std::vector<Spring> springs, wall_springs;
-  if (whole.model.friction) {
-    const NeighborList& nl = whole.neighbors;
-    if (nl.offset.size() == p.size() + 1 && nl.history.size() == nl.partner.size())
-      for (std::size_t i = 0; i < p.mobile; ++i)
-        for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-          const std::uint32_t j = nl.partner[k];
-          if (!nonzero(nl.history[k])) continue;
-          const bool mine_i = bisection_.owner(p.position[i]) == rank_;
-          const bool mine_j = j < p.mobile && bisection_.owner(p.position[j]) == rank_;
-          if (!mine_i && !mine_j) continue;
-          const std::uint32_t a = p.id[i], b = p.id[j];
-          springs.push_back({pair_key(a, b), a < b ? nl.history[k] : -nl.history[k]});
-        }
-    if (whole.wall_history.size() == whole.walls.count() * p.size())
-      for (std::size_t w = 0; w < whole.walls.count(); ++w)
-        for (std::size_t i = 0; i < p.mobile; ++i)
-          if (nonzero(whole.wall_history[w * p.size() + i]) && bisection_.owner(p.position[i]) == rank_)
-            wall_springs.push_back({wall_key(w, p.id[i]), whole.wall_history[w * p.size() + i]});
-  }
+  collect_springs(whole, p.mobile, [&](std::size_t i) { return mine_flag[i] != 0; }, springs, wall_springs);
   local_.sort_interval = 0;  // a rank's grains keep the order they arrive in
   redistribute(std::move(mine), std::move(springs), std::move(wall_springs), true);
   // The whole's forces, when it has them (the last evaluation's, as its stepper left them: damped or not),
@@ -253,22 +108,7 @@ std::vector<Grain> DomainMechanics::owned_grains() const {
 }
 
 void DomainMechanics::owned_springs(std::vector<Spring>& pairs, std::vector<Spring>& walls) const {
-  pairs.clear();
-  walls.clear();
-  if (!local_.model.friction) return;
-  const Particles& p = local_.particles;
-  const NeighborList& nl = local_.neighbors;
-  pairs.reserve(nl.offset[local_.owned]);
-  for (std::size_t i = 0; i < local_.owned; ++i)
-    for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
-      if (nonzero(nl.history[k])) {
-        const std::uint32_t a = p.id[i], b = p.id[nl.partner[k]];
-        pairs.push_back({pair_key(a, b), a < b ? nl.history[k] : -nl.history[k]});
-      }
-  const std::size_t n = p.size();
-  for (std::size_t w = 0; w < local_.walls.count(); ++w)
-    for (std::size_t i = 0; i < local_.owned; ++i)
-      if (nonzero(local_.wall_history[w * n + i])) walls.push_back({wall_key(w, p.id[i]), local_.wall_history[w * n + i]});
+  collect_springs(local_, local_.owned, [](std::size_t) { return true; }, pairs, walls);
 }
 
 void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> springs, std::vector<Spring> wall_springs,
@@ -321,7 +161,7 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
   double r_max = 0.0;
   for (const Grain& g : stay) r_max = std::max(r_max, g.radius);
   std::vector<double> largest{r_max};
-  max_over_ranks(largest, ranks_);
+  max_over_ranks_in_place(largest, ranks_);
   reach_ = 2.0 * largest[0] + local_.neighbors.skin();
   send_.assign(R, {});
   PerRank<Grain> ghosts_out(R);
@@ -420,7 +260,7 @@ void DomainMechanics::before_forces(MechanicsSystem& s) {
   const NeighborList::Drift d = s.neighbors.drift(s.particles, s.owned);
   const bool walls_hold = s.wall_neighbors.valid(s.particles, s.walls, s.neighbors.skin(), s.neighbors.stamp());
   std::vector<double> test{d.dx2, d.dr, walls_hold ? 0.0 : 1.0};
-  max_over_ranks(test, ranks_);
+  max_over_ranks_in_place(test, ranks_);
   if (s.neighbors.holds({test[0], test[1]}) && test[2] == 0.0) {
     exchange_ghost_state();
     stats_.exchange_seconds += seconds_since(t0);

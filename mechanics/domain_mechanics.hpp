@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mechanics/bisection.hpp"
+#include "mechanics/domain_springs.hpp"
 #include "mechanics/mechanics_system.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
@@ -76,12 +77,7 @@ class DomainMechanics final : public StepHalo {
     std::uint32_t id;
     std::uint16_t material;
   };
-  // A tangential spring [m] keyed by its grains' ids (lower << 32 | higher), as the lower id's row holds it;
-  // a wall spring keyed by wall << 32 | grain id.
-  struct Spring {
-    std::uint64_t key;
-    Vec3 spring;  // [m]
-  };
+  using Spring = KeyedSpring;  // mechanics/domain_springs.hpp
 
  private:
   void redistribute(std::vector<Grain> mine, std::vector<Spring> springs, std::vector<Spring> wall_springs,

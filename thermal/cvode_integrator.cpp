@@ -36,18 +36,9 @@ class CvodeIntegrator : public ThermalIntegrator {
  public:
   explicit CvodeIntegrator(const IntegratorSpec& spec) : spec_(spec), context_(make_context()) {}
 
-  // The one place that decides between a fresh start and carrying on with CVODE's history.
+  // A fresh start or carrying on with CVODE's history: thermal/sundials_handles.hpp decides for both integrators.
   void changed(Change what) override {
-    switch (what) {
-      case Change::none: return;
-      case Change::values:
-      case Change::pattern:
-        if (spec_.reinit_on_new_operator) needs_init_ = true;
-        else graph_changed_ = true;
-        return;
-      case Change::wall_temperatures:
-      case Change::state: needs_init_ = true; return;
-    }
+    sundials::note_change(what, spec_.reinit_on_new_operator, needs_init_, graph_changed_);
   }
 
   std::string describe() const override {

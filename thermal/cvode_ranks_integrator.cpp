@@ -98,19 +98,9 @@ class CvodeRanksIntegrator : public ThermalIntegrator {
     ranks_ = numerics::world_size();
   }
 
-  // As the serial integrator decides: new operator values or pattern keep CVODE's history under the
-  // carry-on policy (coupling.cvode_after_rebuild), a new state or new wall temperatures start afresh.
+  // As the serial integrator decides (thermal/sundials_handles.hpp).
   void changed(Change what) override {
-    switch (what) {
-      case Change::none: return;
-      case Change::values:
-      case Change::pattern:
-        if (spec_.reinit_on_new_operator) needs_init_ = true;
-        else graph_changed_ = true;
-        return;
-      case Change::wall_temperatures:
-      case Change::state: needs_init_ = true; return;
-    }
+    sundials::note_change(what, spec_.reinit_on_new_operator, needs_init_, graph_changed_);
   }
 
   std::string describe() const override { return "cvode/hypre on " + std::to_string(ranks_) + " ranks"; }

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "thermal/heat_operator.hpp"
+
 namespace tpd::thermal::sundials {
 
 struct ContextDeleter {
@@ -107,6 +109,22 @@ void add_step_counts(void* cvode_memory, Stats& s) {
   CVodeGetNumRhsEvals(cvode_memory, &v), s.rhs_evaluations += v;
   CVodeGetNumErrTestFails(cvode_memory, &v), s.error_test_failures += v;
   CVodeGetNumNonlinSolvConvFails(cvode_memory, &v), s.nonlinear_failures += v;
+}
+
+// The one rule both CVODE integrators follow when their operator or state changes: new operator values or
+// a new pattern keep CVODE's history under the carry-on policy (coupling.cvode_after_rebuild: graph_changed
+// marks it) unless the spec asks for a fresh start; a new state or new wall temperatures start afresh.
+inline void note_change(Change what, bool reinit_on_new_operator, bool& needs_init, bool& graph_changed) {
+  switch (what) {
+    case Change::none: return;
+    case Change::values:
+    case Change::pattern:
+      if (reinit_on_new_operator) needs_init = true;
+      else graph_changed = true;
+      return;
+    case Change::wall_temperatures:
+    case Change::state: needs_init = true; return;
+  }
 }
 
 }  // namespace tpd::thermal::sundials
