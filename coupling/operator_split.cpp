@@ -11,6 +11,7 @@
 #include "coupling/expansion.hpp"
 #include "coupling/scene_order.hpp"
 #include "coupling/stop_request.hpp"
+#include "mechanics/domain_relaxation.hpp"
 #include "mechanics/relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
@@ -92,7 +93,9 @@ long respond(Scene& scene, double h) {
     o.local_damping = e.spec.local_damping;
     o.contact_step_fraction = e.spec.relaxation_step_fraction;
     o.stop = &stop_requested;
-    const mechanics::RelaxResult r = mechanics::relax(s, o);
+    // On several ranks the relaxation is shared out over them (the bed decomposed in space), and every rank
+    // gets the relaxed whole back.
+    const mechanics::RelaxResult r = scene.decomposed ? mechanics::relax_on_ranks(s, o) : mechanics::relax(s, o);
     substeps = static_cast<long>(r.substeps);
     ++e.stats.relaxations;
     e.stats.iterations += static_cast<long>(r.iterations);

@@ -9,17 +9,21 @@
 // and the step is that of the softest contacts instead of the stiffest. The equilibrium does not depend on
 // the masses; the path, and with it which frictional equilibrium is found, does, as with any relaxation.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "mechanics/contact_forces.hpp"
 #include "mechanics/mechanics_system.hpp"
+#include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::mechanics {
 
 class DensityScaling {
  public:
-  // Saves the true inverse masses and wall masses; they come back when this object goes.
-  explicit DensityScaling(MechanicsSystem& s);
+  // The true inverse masses (Particles::true_inv_mass) and the wall masses come back when this object goes.
+  // On a rank of a decomposed bed (halo) the step is the minimum over every rank's grains, and grains may
+  // migrate between the rescales.
+  explicit DensityScaling(MechanicsSystem& s, StepHalo* halo = nullptr);
   ~DensityScaling();
   DensityScaling(const DensityScaling&) = delete;
   DensityScaling& operator=(const DensityScaling&) = delete;
@@ -31,9 +35,14 @@ class DensityScaling {
   void rescale(const RestForces& rest);
 
  private:
+  // [N/m] k_w of a grain of mass m [kg] and radius r [m] on a contact of material `material` with its own kind.
+  double weight_stiffness(double m, double r, std::uint16_t material) const;
+  void weigh();  // weight_stiffness_ of the grains as they are now
+
   MechanicsSystem& s_;
-  std::vector<double> inv_mass_, inv_inertia_, wall_mass_;
-  std::vector<double> weight_stiffness_;  // [N/m] k_w per grain
+  std::vector<double> wall_mass_;          // [kg]
+  std::vector<double> weight_stiffness_;   // [N/m] k_w per grain, of the grains weighed_ (by id, in this order)
+  std::vector<std::uint32_t> weighed_;
   double step_ = 0.0;
 };
 

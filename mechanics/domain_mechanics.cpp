@@ -291,6 +291,18 @@ void DomainMechanics::advance(std::uint64_t count, const StepOptions& options) {
   mechanics::advance(local_, count, options, this);
 }
 
+RelaxResult DomainMechanics::relax(const RelaxOptions& options) {
+  if (options.method == RelaxMethod::newton)
+    throw std::logic_error("DomainMechanics::relax: Newton's global steps need the whole bed (mechanics/domain_relaxation.hpp)");
+  RelaxOptions on_ranks = options;
+  on_ranks.halo = this;
+  return mechanics::relax(local_, on_ranks);
+}
+
+void DomainMechanics::sum_over_ranks(std::span<double> values) { numerics::sum_over_ranks_in_place(values, ranks_); }
+
+void DomainMechanics::max_over_ranks(std::span<double> values) { numerics::max_over_ranks_in_place(values, ranks_); }
+
 void DomainMechanics::gather(MechanicsSystem& whole) const {
   struct State {
     Grain grain;

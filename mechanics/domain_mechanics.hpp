@@ -11,6 +11,7 @@
 #include "mechanics/bisection.hpp"
 #include "mechanics/domain_springs.hpp"
 #include "mechanics/mechanics_system.hpp"
+#include "mechanics/relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::mechanics {
@@ -43,6 +44,10 @@ class DomainMechanics final : public StepHalo {
 
   // `count` steps of the rank's part; collective.
   void advance(std::uint64_t count, const StepOptions& options = {});
+  // A quasi-static relaxation (mechanics/relaxation.hpp: fire or damped) of the rank's part, its tests over
+  // every rank's grains: the same result on every rank. Collective. Newton's global steps need the whole bed:
+  // mechanics/domain_relaxation.hpp makes them before it hands the rest to this.
+  RelaxResult relax(const RelaxOptions& options);
   // Writes the state of every rank's grains, their springs, the walls and the clock into `whole` (the
   // system this one was made from, or a copy of it) on every rank; collective. The whole's lists are
   // rebuilt, its forces are the ranks' (valid).
@@ -66,6 +71,8 @@ class DomainMechanics final : public StepHalo {
 
   void before_forces(MechanicsSystem& s) override;
   void after_forces(MechanicsSystem& s) override;
+  void sum_over_ranks(std::span<double> values) override;
+  void max_over_ranks(std::span<double> values) override;
 
   // A grain as it travels between ranks.
   struct Grain {

@@ -11,6 +11,7 @@
 
 #include "mechanics/contact_forces.hpp"
 #include "mechanics/mechanics_system.hpp"
+#include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::mechanics {
 
@@ -19,12 +20,15 @@ inline std::string name_of(ForceCriterion c) { return c == ForceCriterion::mean 
 
 struct Balance {
   double ratio = 0.0;                // [-] U
-  std::ptrdiff_t worst = -1;         // the grain with the largest ratio (every_grain), -1: none or a wall
+  std::ptrdiff_t worst = -1;         // the grain with the largest ratio (every_grain), -1: none or a wall (or on ranks)
   std::size_t unbalanced = 0;        // grains (and load-driven walls) above the tolerance asked for
 };
 
-// The ratio U of the current state; `rest` receives the at-rest forces it was computed from.
-Balance unbalanced_forces(MechanicsSystem& s, ForceCriterion criterion, double tolerance, RestForces& rest);
+// The ratio U of the current state; `rest` receives the at-rest forces it was computed from. On a rank of a
+// decomposed bed (halo): U and the count of every rank's grains, the walls' rest forces and stiffness in
+// `rest` summed over the ranks (the grains' entries are this rank's; a ghost's are partial).
+Balance unbalanced_forces(MechanicsSystem& s, ForceCriterion criterion, double tolerance, RestForces& rest,
+                          StepHalo* halo = nullptr);
 double unbalanced_force_ratio(MechanicsSystem& s, ForceCriterion criterion = ForceCriterion::every_grain);
 
 // Per grain, the every-grain ratio of the at-rest forces `rest` (what unbalanced_forces takes the max of).

@@ -10,6 +10,7 @@
 
 #include "mechanics/contact_forces.hpp"
 #include "mechanics/density_scaling.hpp"
+#include "mechanics/verlet_stepper.hpp"
 #include <optional>
 
 namespace tpd::mechanics {
@@ -32,10 +33,16 @@ void zero_velocities(MechanicsSystem& s) {
 
 double wall_net_force(const PlaneWall& w) { return w.load + dot(w.force, w.normal); }  // [N] along the normal
 
-double power(const MechanicsSystem& s) {  // [W]
+// [W] On a rank (halo): its own grains' share summed over the ranks, then the walls' (the same on every rank).
+double power(const MechanicsSystem& s, StepHalo* halo) {
   const Particles& p = s.particles;
   double P = 0.0;
-  for (std::size_t i = 0; i < p.mobile; ++i) P += dot(p.force[i], p.velocity[i]) + dot(p.torque[i], p.angular_velocity[i]);
+  for (std::size_t i = 0; i < s.own_moving(); ++i) P += dot(p.force[i], p.velocity[i]) + dot(p.torque[i], p.angular_velocity[i]);
+  if (halo) {
+    double sum[1] = {P};
+    halo->sum_over_ranks(sum);
+    P = sum[0];
+  }
   for (const PlaneWall& w : s.walls.planes)
     if (w.motion == WallMotion::load) P += wall_net_force(w) * w.normal_velocity;
   return P;
@@ -49,8 +56,10 @@ void move(MechanicsSystem& s, double h) {
     if (w.motion == WallMotion::load) w.point += (h * w.normal_velocity) * w.normal;
 }
 
-// Semi-implicit Euler velocity update, then FIRE's mixing when the last power was positive.
-void kick_and_mix(MechanicsSystem& s, double dt, double alpha, bool mix) {
+// Semi-implicit Euler velocity update, then FIRE's mixing when the last power was positive. On a rank the
+// ghosts are kicked too (their state is overwritten by the next exchange), the norms are over its own grains
+// summed over the ranks.
+void kick_and_mix(MechanicsSystem& s, double dt, double alpha, bool mix, StepHalo* halo) {
   Particles& p = s.particles;
   const std::size_t n = p.mobile;  // glued grains never move (and have no finite inertia)
   for (std::size_t i = 0; i < n; ++i) {
@@ -63,11 +72,16 @@ void kick_and_mix(MechanicsSystem& s, double dt, double alpha, bool mix) {
   // The mixing in mass-weighted coordinates (v~ = M^1/2 v, F~ = M^-1/2 F): v <- (1 - alpha) v + alpha |v~| / |F~| M^-1 F,
   // which is FIRE's rule for grains of unequal (here possibly scaled) inertia; P = F . v is the same in both.
   double vv = 0.0, ff = 0.0, ww = 0.0, tt = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < s.own_moving(); ++i) {
     vv += dot(p.velocity[i], p.velocity[i]) / p.inv_mass[i];
     ff += dot(p.force[i], p.force[i]) * p.inv_mass[i];
     ww += dot(p.angular_velocity[i], p.angular_velocity[i]) / p.inv_inertia[i];
     tt += dot(p.torque[i], p.torque[i]) * p.inv_inertia[i];
+  }
+  if (halo) {
+    double sums[4] = {vv, ff, ww, tt};
+    halo->sum_over_ranks(sums);
+    vv = sums[0], ff = sums[1], ww = sums[2], tt = sums[3];
   }
   for (const PlaneWall& w : s.walls.planes)
     if (w.motion == WallMotion::load) {
@@ -88,6 +102,7 @@ void kick_and_mix(MechanicsSystem& s, double dt, double alpha, bool mix) {
 }  // namespace
 
 RelaxResult relax_fire(MechanicsSystem& s, const RelaxOptions& options, std::uint64_t substep_budget) {
+  StepHalo* const halo = options.halo;
   RelaxResult r;
   r.method = RelaxMethod::fire;
   RestForces rest;
@@ -97,13 +112,13 @@ RelaxResult relax_fire(MechanicsSystem& s, const RelaxOptions& options, std::uin
   double dt0 = dt_mechanics, dt_max = 0.0;
   if (options.density_scaling) {
     // The scaled inertia is stable up to about 1.4 scaling steps (Gershgorin); FIRE starts at a quarter of one.
-    scaling.emplace(s);
+    scaling.emplace(s, halo);
     dt_max = scaled_step_max * scaling->step();
     dt0 = 0.25 * dt_max;
-    compute_forces(s);
+    evaluate_forces(s, halo);
   } else {
-    compute_forces(s);
-    const double stability = relaxation_time_step(s);  // [s] infinite without contacts
+    evaluate_forces(s, halo);
+    const double stability = relaxation_time_step(s, halo);  // [s] infinite without contacts
     if (options.contact_step_fraction > 0.0)
       dt0 = std::min(options.max_step_ratio * dt_mechanics, std::max(dt_mechanics, options.contact_step_fraction * stability));
     dt_max = std::max(dt0, std::min(dt_max_factor * dt0, stability));
@@ -117,7 +132,7 @@ RelaxResult relax_fire(MechanicsSystem& s, const RelaxOptions& options, std::uin
       if (scaling) scaling->rescale(rest);
     }
     if (r.substeps >= substep_budget || uphill > max_uphill) break;
-    const double P = power(s);
+    const double P = power(s, halo);
     if (P > 0.0) {
       ++positive;
       uphill = 0;
@@ -139,15 +154,15 @@ RelaxResult relax_fire(MechanicsSystem& s, const RelaxOptions& options, std::uin
         for (auto& v : s.particles.velocity) v *= -0.5;
         for (auto& w : s.particles.angular_velocity) w *= -0.5;
         for (PlaneWall& w : s.walls.planes) w.normal_velocity *= -0.5;
-        compute_forces(s);
+        evaluate_forces(s, halo);
       }
       zero_velocities(s);
-      compute_forces(s);
+      evaluate_forces(s, halo);
     }
-    kick_and_mix(s, dt, alpha, P > 0.0);
+    kick_and_mix(s, dt, alpha, P > 0.0, halo);
     move(s, dt);
     s.dt = dt;
-    compute_forces(s);
+    evaluate_forces(s, halo);
     ++r.substeps;
   }
   s.dt = dt_mechanics;

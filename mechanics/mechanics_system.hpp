@@ -64,6 +64,8 @@ struct MechanicsSystem {
   // ~0: a whole bed, every row.
   std::size_t owned = ~std::size_t{0};
   std::size_t force_rows() const { return owned < particles.size() ? owned : particles.size(); }
+  // The moving grains this system judges and sums over: its own on a rank, every moving grain of a whole bed.
+  std::size_t own_moving() const { return owned < particles.mobile ? owned : particles.mobile; }
 
   // Scratch of the force computation with more than one thread: the pair forces and torques of blocks
   // 1..T-1 ([N], [N m]) and every block's force on each wall ([N]); empty with one thread.

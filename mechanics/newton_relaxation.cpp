@@ -168,8 +168,7 @@ std::vector<int> touching_counts(const MechanicsSystem& s) {
 
 }  // namespace
 
-RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options) {
-  RelaxResult r;
+bool newton_steps(MechanicsSystem& s, const RelaxOptions& options, RelaxResult& r) {
   Particles& p = s.particles;
   std::fill(p.velocity.begin(), p.velocity.end(), Vec3{});
   std::fill(p.angular_velocity.begin(), p.angular_velocity.end(), Vec3{});
@@ -196,7 +195,7 @@ RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options) {
     return u;
   };
   while (true) {
-    if (balance_reached_or_stopped(s, options, rest, r)) return r;
+    if (balance_reached_or_stopped(s, options, rest, r)) return true;
     touching = touching_counts(s);
     const double skeleton = skeleton_ratio();
     if (skeleton <= tol || r.iterations >= options.max_iterations) break;
@@ -231,16 +230,30 @@ RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options) {
     touching = touching_counts(s);
     if (skeleton_ratio() > 0.5 * skeleton) break;  // no longer converging fast: sliding and light contacts left
   }
-  // What the global steps leave (light and sliding contacts, falls, rolling) is FIRE's, with density scaling.
+  return false;
+}
+
+// What the global steps leave (light and sliding contacts, falls, rolling) is FIRE's, with density scaling.
+RelaxOptions newton_finish_options(const RelaxOptions& options) {
   RelaxOptions finish = options;
+  finish.method = RelaxMethod::fire;
   finish.density_scaling = true;
-  const RelaxResult f = relax_fire(s, finish, options.max_substeps);
+  return finish;
+}
+
+void add_newton_finish(RelaxResult& r, const RelaxResult& f) {
   r.finished_by_fire = true;
   r.substeps += f.substeps;
   r.unbalanced = f.unbalanced;
   r.unbalanced_count = f.unbalanced_count;
   r.converged = f.converged;
   r.stopped = f.stopped;
+}
+
+RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options) {
+  RelaxResult r;
+  if (newton_steps(s, options, r)) return r;
+  add_newton_finish(r, relax_fire(s, newton_finish_options(options), options.max_substeps));
   return r;
 }
 

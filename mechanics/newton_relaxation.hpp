@@ -17,4 +17,11 @@ namespace tpd::mechanics {
 
 RelaxResult relax_newton(MechanicsSystem& s, const RelaxOptions& options);
 
+// Its two parts. The global steps, counted into r: true when they end the relaxation (balanced, or asked to
+// stop), false when FIRE is to finish. The FIRE finish's options (density scaling on), and what its result
+// adds to the global steps' r.
+bool newton_steps(MechanicsSystem& s, const RelaxOptions& options, RelaxResult& r);
+RelaxOptions newton_finish_options(const RelaxOptions& options);
+void add_newton_finish(RelaxResult& r, const RelaxResult& finish);
+
 }  // namespace tpd::mechanics

@@ -19,10 +19,12 @@ void append(Particles& p, const Vec3& x, double r, double density, std::uint16_t
   p.radius.push_back(r);
   p.reference_radius.push_back(r);
   p.mass.push_back(m);
-  p.inv_mass.push_back(1.0 / m);
-  p.inv_inertia.push_back(1.0 / (0.4 * m * r * r));
+  p.inv_mass.push_back(0.0);
+  p.inv_inertia.push_back(0.0);
   p.material.push_back(row);
   p.id.push_back(static_cast<std::uint32_t>(p.id.size()));
+  p.inv_mass.back() = p.true_inv_mass(p.size() - 1);
+  p.inv_inertia.back() = p.true_inv_inertia(p.size() - 1);
 }
 
 }  // namespace
@@ -42,7 +44,7 @@ void Particles::add_glued(const Vec3& x, double r, double density, std::uint16_t
 
 void Particles::set_radius(std::size_t i, double r) {
   radius[i] = r;
-  if (i < mobile) inv_inertia[i] = 1.0 / (0.4 * mass[i] * r * r);
+  if (i < mobile) inv_inertia[i] = true_inv_inertia(i);
 }
 
 std::size_t Particles::bytes() const {

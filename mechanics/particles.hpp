@@ -40,6 +40,11 @@ struct Particles {
   void add_glued(const Vec3& x, double r, double density, std::uint16_t law_row, std::uint32_t wall);
   // Sets the current radius and recomputes the moment of inertia; the mass does not change.
   void set_radius(std::size_t i, double r);
+  // Moving grain i's own inverse mass [1/kg] and moment of inertia [1/(kg m^2)], what add and set_radius
+  // store; a relaxation's density scaling (mechanics/density_scaling.hpp) raises them for a while and puts
+  // these back, wherever the grain has travelled meanwhile.
+  double true_inv_mass(std::size_t i) const { return 1.0 / mass[i]; }
+  double true_inv_inertia(std::size_t i) const { return 1.0 / (0.4 * mass[i] * radius[i] * radius[i]); }
   std::size_t bytes() const;
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "mechanics/contact_forces.hpp"
@@ -12,6 +13,7 @@
 #include "mechanics/fire_relaxation.hpp"
 #include "mechanics/newton_relaxation.hpp"
 #include "mechanics/contact_graph.hpp"
+#include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::mechanics {
 
@@ -24,8 +26,9 @@ std::string name_of(RelaxMethod m) {
   return "?";
 }
 
-double relaxation_time_step(const MechanicsSystem& s) {
+double relaxation_time_step(const MechanicsSystem& s, StepHalo* halo) {
   const Particles& p = s.particles;
+  const std::size_t own = s.own_moving();
   std::vector<double> stiffness(p.size(), 0.0);  // [N/m] sum of k_n per grain
   std::vector<double> wall_stiffness(s.walls.planes.size(), 0.0);
   const ContactGraph& g = current_contacts(s);
@@ -34,11 +37,18 @@ double relaxation_time_step(const MechanicsSystem& s) {
     const double k = 1.5 * g.normal_force[c] / g.overlap[c];
     stiffness[g.i[c]] += k;
     if (!is_wall_partner(g.j[c])) stiffness[static_cast<std::size_t>(g.j[c])] += k;
-    else if (wall_of_partner(g.j[c]) < wall_stiffness.size()) wall_stiffness[wall_of_partner(g.j[c])] += k;
+    else if (wall_of_partner(g.j[c]) < wall_stiffness.size() && g.i[c] < own)  // a ghost's wall contact is its owner's
+      wall_stiffness[wall_of_partner(g.j[c])] += k;
   }
   double limit = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < p.mobile; ++i)  // glued grains never move
+  for (std::size_t i = 0; i < own; ++i)  // glued grains never move; a ghost's contacts are partly another rank's
     if (stiffness[i] > 0.0) limit = std::min(limit, std::sqrt(p.mass[i] / 3.5 / (2.0 * stiffness[i])));
+  if (halo) {
+    halo->sum_over_ranks(wall_stiffness);
+    double smallest[1] = {-limit};
+    halo->max_over_ranks(smallest);
+    limit = -smallest[0];
+  }
   for (std::size_t w = 0; w < s.walls.planes.size(); ++w)
     if (s.walls.planes[w].motion == WallMotion::load && wall_stiffness[w] > 0.0)
       limit = std::min(limit, std::sqrt(s.walls.planes[w].mass / wall_stiffness[w]));
@@ -46,7 +56,7 @@ double relaxation_time_step(const MechanicsSystem& s) {
 }
 
 bool balance_reached_or_stopped(MechanicsSystem& s, const RelaxOptions& options, RestForces& rest, RelaxResult& r) {
-  const Balance b = unbalanced_forces(s, options.criterion, options.force_tolerance, rest);
+  const Balance b = unbalanced_forces(s, options.criterion, options.force_tolerance, rest, options.halo);
   r.unbalanced = b.ratio;
   r.unbalanced_count = b.unbalanced;
   r.converged = b.ratio <= options.force_tolerance;
@@ -59,6 +69,8 @@ RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options) {
   const std::uint64_t steps = s.steps;
   const double dt = s.dt;
   RelaxResult r;
+  if (options.halo && options.method == RelaxMethod::newton)
+    throw std::logic_error("relax: Newton's global steps need the whole bed, not a rank's part");
   switch (options.method) {
     case RelaxMethod::newton: r = relax_newton(s, options); break;
     case RelaxMethod::fire:
@@ -73,7 +85,7 @@ RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options) {
   s.time = time;
   s.steps = steps;
   s.dt = dt;
-  compute_forces(s);  // at rest: what the test judged, now in particles.force and the walls' forces
+  evaluate_forces(s, options.halo);  // at rest: what the test judged, now in particles.force and the walls' forces
   return r;
 }
 

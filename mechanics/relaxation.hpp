@@ -15,6 +15,7 @@
 
 #include "mechanics/equilibrium.hpp"
 #include "mechanics/mechanics_system.hpp"
+#include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::mechanics {
 
@@ -39,6 +40,10 @@ struct RelaxOptions {
   // Asked at every test of the balance (fire, damped, newton's FIRE finish): true gives up at once
   // (RelaxResult::stopped), so a Ctrl-C is answered within a few substeps, not at the end of a relaxation.
   bool (*stop)() = nullptr;
+  // On a rank of a bed decomposed in space (mechanics/domain_mechanics.hpp: DomainMechanics::relax): the
+  // ghosts' exchange around every force pass and the tests' sums over the ranks; nullptr: a whole bed.
+  // Newton's global steps need the whole bed (DomainMechanics::relax runs them before it decomposes).
+  StepHalo* halo = nullptr;
 };
 
 struct RelaxResult {
@@ -58,8 +63,9 @@ struct RelaxResult {
 // contact: 1 / (1/m + r^2/I) with I = 2/5 m r^2) and K_i = 2 sum_c k_n,c (normal stiffness
 // k_n = dF/dd = 3/2 F_n / d; the factor 2 covers the tangential spring, k_t / k_n = 2 (1 - nu) / (2 - nu) <= 1),
 // and over load-driven walls of sqrt(M / sum_c k_n,c). Infinite without contacts. Under gravity alone the
-// contacts are soft (overlaps of nanometres) and this is many times the Rayleigh-time step.
-double relaxation_time_step(const MechanicsSystem& s);
+// contacts are soft (overlaps of nanometres) and this is many times the Rayleigh-time step. On a rank
+// (halo): the minimum over every rank's grains, the walls' stiffness summed over the ranks.
+double relaxation_time_step(const MechanicsSystem& s, StepHalo* halo = nullptr);
 
 RelaxResult relax(MechanicsSystem& s, const RelaxOptions& options);
 

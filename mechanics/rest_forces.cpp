@@ -29,7 +29,9 @@ void rest_pair_forces(MechanicsSystem& s, Vec3* force, Vec3* torque, RestTally* 
   const std::size_t mobile = p.mobile;  // partners j >= mobile are glued: part of a wall, of infinite mass
   const std::uint32_t* partner = nl.partner.data();
   const Vec3* history = Friction ? nl.history.data() : nullptr;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const std::size_t rows = s.force_rows();  // on a rank: its own grains' rows (a ghost's row is another rank's)
+  const std::uint32_t* id = p.id.data();
+  for (std::size_t i = 0; i < rows; ++i) {
     const Vec3 xi = x[i];
     const double ri = r[i];
     const double mi = m[i];
@@ -53,7 +55,8 @@ void rest_pair_forces(MechanicsSystem& s, Vec3* force, Vec3* torque, RestTally* 
       if constexpr (Friction) spring = history[k];
       const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, mat[j]), overlap, r_star, m_star, nrm, Vec3{}, s.dt,
                                                      Friction ? &spring : nullptr);
-      tally->add(i, j, c.normal_elastic, 1.5 * c.normal_elastic / overlap);
+      // A pair with a ghost is evaluated by both owners; the one with the smaller id tallies it.
+      tally->add(i, j, c.normal_elastic, 1.5 * c.normal_elastic / overlap, j < rows || j >= mobile || id[i] < id[j]);
       fi += c.on_i;
       force[j] -= c.on_i;
       if constexpr (Friction) {
@@ -78,7 +81,7 @@ void rest_forces(MechanicsSystem& s, RestForces& out) {
   out.wall_stiffness.assign(s.walls.count(), 0.0);
   RestTally tally{out.contact_load.data(), out.contact_stiffness.data(), out.wall_stiffness.data()};
   rest_pair_forces<Friction>(s, out.force.data(), out.torque.data(), &tally);
-  wall_forces<Friction, true>(s, 0, n, out.wall_force.data(), out.force.data(), out.torque.data(), &tally);
+  wall_forces<Friction, true>(s, 0, s.force_rows(), out.wall_force.data(), out.force.data(), out.torque.data(), &tally);
   if (s.model.gravity)
     for (std::size_t i = 0; i < p.mobile; ++i) out.force[i] += p.mass[i] * s.gravity;
   for (std::size_t g = 0; g < p.glued(); ++g) out.wall_force[p.glued_wall[g]] += out.force[p.mobile + g];

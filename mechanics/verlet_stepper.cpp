@@ -102,11 +102,15 @@ void apply_local_damping(MechanicsSystem& s, double alpha) {
 
 }  // namespace
 
+void evaluate_forces(MechanicsSystem& s, StepHalo* halo) {
+  if (halo) halo->before_forces(s);
+  compute_forces(s);
+  if (halo) halo->after_forces(s);
+}
+
 void advance(MechanicsSystem& s, std::uint64_t count, const StepOptions& options, StepHalo* halo) {
   auto forces = [&] {
-    if (halo) halo->before_forces(s);
-    compute_forces(s);
-    if (halo) halo->after_forces(s);
+    evaluate_forces(s, halo);
     if (options.local_damping > 0.0) apply_local_damping(s, options.local_damping);
   };
   if (!s.forces_valid) forces();

@@ -20,8 +20,9 @@ struct RestTally {
   double* wall_stiffness;  // [N/m] per wall
   double normal_sum = 0.0;  // [N] over all contacts
   std::size_t contacts = 0;
-  // fn: elastic normal force [N], kn = dF_n/dd = 3/2 F_n / d [N/m]; j < 0: wall -(j + 1).
-  void add(std::size_t i, std::int64_t j, double fn, double kn) {
+  // fn: elastic normal force [N], kn = dF_n/dd = 3/2 F_n / d [N/m]; j < 0: wall -(j + 1). counted: into
+  // normal_sum and contacts (a pair across the cut of a decomposed bed is tallied there by one of its ranks).
+  void add(std::size_t i, std::int64_t j, double fn, double kn, bool counted = true) {
     load[i] += fn;
     stiffness[i] += kn;
     if (j >= 0) {
@@ -30,6 +31,7 @@ struct RestTally {
     } else {
       wall_stiffness[static_cast<std::size_t>(-(j + 1))] += kn;
     }
+    if (!counted) return;
     normal_sum += fn;
     ++contacts;
   }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <span>
 #include <vector>
 
 #ifdef TPD_HAVE_MPI
@@ -102,11 +103,23 @@ std::vector<T> all_gather_equal(const std::vector<T>& mine, int ranks) {
 }
 
 // Element-wise maximum over the ranks, in place.
-inline void max_over_ranks_in_place(std::vector<double>& v, int ranks) {
+inline void max_over_ranks_in_place(std::span<double> v, int ranks) {
   if (ranks == 1) return;
 #ifdef TPD_HAVE_MPI
-  MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, v.data(), element_count(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 #endif
+}
+
+// Element-wise sum over the ranks, in place, added up in rank order (MPI_Allreduce's order is the library's):
+// the same bits on every rank, and for one rank the value itself.
+inline void sum_over_ranks_in_place(std::span<double> v, int ranks) {
+  if (ranks == 1) return;
+  const std::vector<double> all = all_gather_equal(std::vector<double>(v.begin(), v.end()), ranks);  // rank q's at q n
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    double sum = 0.0;
+    for (std::size_t q = 0; q < static_cast<std::size_t>(ranks); ++q) sum += all[q * v.size() + k];
+    v[k] = sum;
+  }
 }
 
 }  // namespace tpd::numerics
