@@ -8,6 +8,7 @@
 
 #include "bench/settled_bed.hpp"
 #include "mechanics/domain_mechanics.hpp"
+#include "mechanics/domain_relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
 #include "numerics/mpi_session.hpp"
 
@@ -40,9 +41,35 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// A relaxation as a heat stage makes one after the grains grew (3e-4 of the radius: a glass bed heated by
+// about 33 K), FIRE with density scaling to every grain at 1e-4, at most `substeps` substeps; its wall time
+// [s] (the slowest rank's: the decomposition and the gather included on ranks) and the result.
+struct RelaxTiming {
+  double seconds = 0.0;
+  mechanics::RelaxResult result;
+};
+
+RelaxTiming time_relaxation(const mechanics::MechanicsSystem& bed, std::size_t substeps, bool on_ranks) {
+  mechanics::MechanicsSystem s = bed;
+  for (std::size_t i = 0; i < s.particles.mobile; ++i) s.particles.set_radius(i, (1.0 + 3e-4) * s.particles.radius[i]);
+  s.forces_valid = false;
+  mechanics::RelaxOptions o;
+  o.method = mechanics::RelaxMethod::fire;
+  o.density_scaling = true;
+  o.force_tolerance = 1e-4;
+  o.max_substeps = substeps;
+  barrier();
+  const auto t0 = std::chrono::steady_clock::now();
+  RelaxTiming t;
+  t.result = on_ranks ? mechanics::relax_on_ranks(s, o) : mechanics::relax(s, o);
+  barrier();
+  t.seconds = seconds_since(t0);
+  return t;
+}
+
 }  // namespace
 
-int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t steps) {
+int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t steps, std::size_t relax_substeps) {
   if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
   const int rank = numerics::world_rank(), ranks = numerics::world_size();
   if (rank == 0) {
@@ -99,6 +126,17 @@ int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t
                   build, gather, motion);
       std::fflush(stdout);
     }
+    if (relax_substeps == 0) continue;
+    auto relax_row = [&](const char* method, const RelaxTiming& t) {
+      if (rank == 0)
+        std::printf("#   %s: %d rank%s, N %zu: %.3f s, %llu substeps, %.3e particle-substeps/s, U %.2e%s\n", method, ranks,
+                    ranks == 1 ? "" : "s", n, t.seconds, static_cast<unsigned long long>(t.result.substeps),
+                    static_cast<double>(n) * static_cast<double>(t.result.substeps) / t.seconds, t.result.unbalanced,
+                    t.result.converged ? " (balanced)" : "");
+      std::fflush(stdout);
+    };
+    if (ranks == 1) relax_row("serial relaxation", time_relaxation(bed, relax_substeps, false));
+    relax_row("relaxation on ranks (decomposed, then gathered)", time_relaxation(bed, relax_substeps, true));
   }
   return 0;
 }
