@@ -11,30 +11,19 @@
 #include "mechanics/domain_relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
 #include "numerics/mpi_session.hpp"
+#include "numerics/rank_collectives.hpp"
 
-#ifdef TPD_HAVE_MPI
-#include <mpi.h>
-#endif
 
 namespace tpd::bench {
 namespace {
 
-void barrier() {
-#ifdef TPD_HAVE_MPI
-  if (numerics::world_size() > 1) MPI_Barrier(MPI_COMM_WORLD);
-#endif
-}
+void barrier() { numerics::barrier(numerics::world_size()); }
 
 // The largest of the ranks' values.
 double most(double mine) {
-#ifdef TPD_HAVE_MPI
-  if (numerics::world_size() > 1) {
-    double m = mine;
-    MPI_Allreduce(&mine, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return m;
-  }
-#endif
-  return mine;
+  double m[1] = {mine};
+  numerics::max_over_ranks_in_place(m, numerics::world_size());
+  return m[0];
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

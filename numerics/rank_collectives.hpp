@@ -1,5 +1,6 @@
 // Collectives over the ranks of MPI_COMM_WORLD for trivially copyable values, in rank order and the same on
-// every rank: all-to-all of per-rank lists, all-gather of lists (any or equal sizes), element-wise maximum.
+// every rank: all-to-all of per-rank lists, all-gather of lists (any or equal sizes), element-wise maximum
+// and sum, a barrier.
 // With one rank (or without MPI) each is the identity; counts travel as elements of T, never as bytes.
 #pragma once
 #include <algorithm>
@@ -100,6 +101,14 @@ std::vector<T> all_gather_equal(const std::vector<T>& mine, int ranks) {
                 element_type<T>(), MPI_COMM_WORLD);
 #endif
   return all;
+}
+
+// Every rank waits here for the others (what timings are taken between).
+inline void barrier(int ranks) {
+  if (ranks == 1) return;
+#ifdef TPD_HAVE_MPI
+  MPI_Barrier(MPI_COMM_WORLD);
+#endif
 }
 
 // Element-wise maximum over the ranks, in place.

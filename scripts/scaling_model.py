@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The time-per-macro-step model of docs/scaling.md: tpd's decomposed mechanics and shared heat solve at
 N grains on R ranks, from the per-grain costs measured here (scripts/bench-mechanics-ranks,
-scripts/bench-heat-ranks) and stated cluster figures. Prints the table docs/scaling.md quotes.
-Usage: scripts/scaling_model.py [--dem-ns 73] [--heat-ns 460] [--latency-us 2] [--bandwidth-gbs 2]"""
+scripts/bench-heat-ranks) and stated cluster figures. Prints the two tables docs/scaling.md quotes: a macro-step
+with the dynamic response (DEM steps), and one with a quasi-static relaxation (FIRE substeps, the bed cut
+from the whole and gathered back).
+Usage: scripts/scaling_model.py [--dem-ns 73] [--heat-ns 460] [--fire-ns 125] [--whole-ns 7000] [--latency-us 2] [--bandwidth-gbs 2]"""
 import argparse
 import math
 
@@ -14,6 +16,10 @@ p.add_argument("--bandwidth-gbs", type=float, default=2.0, help="[GB/s] per rank
 p.add_argument("--dem-steps", type=int, default=1000, help="DEM steps (force evaluations) per macro-step")
 p.add_argument("--cvode-steps", type=int, default=5, help="CVODE steps per macro-step")
 p.add_argument("--walls", type=int, default=5)
+p.add_argument("--fire-ns", type=float, default=125.0, help="[ns] per grain per FIRE substep, one core (1e5 bed, serial relaxation)")
+p.add_argument("--relax-substeps", type=int, default=3000, help="FIRE substeps per relaxation (the 3D cycling runs: 2700-5800)")
+p.add_argument("--whole-ns", type=float, default=7000.0, help="[ns] per grain of the whole bed and rank, per relaxation: "
+               "cutting it and gathering it back (1e5 bed, 2 ranks)")
 a = p.parse_args()
 alpha, beta = a.latency_us * 1e-6, a.bandwidth_gbs * 1e9
 rho = 1.41  # [1/d^3] grain centres per d^3 at packing fraction 0.74 (the hcp bench bed)
@@ -57,3 +63,33 @@ for N in (1e7, 1e8):
         ideal = a.dem_steps * a.dem_ns * 1e-9 * N / R + a.cvode_steps * a.heat_ns * 1e-9 * N / R
         print(f"| {N:.0e} | {R} | {n:.3g} | {ghosts(n):.3g} | {1e3*(dc+dh+dr):.3g} ({1e3*dc:.3g} / {1e3*dh:.2g} / {1e3*dr:.2g}) | "
               f"{1e3*(hc+hh+hr):.3g} | {macro:.3g} | {ideal/macro:.2f} |")
+
+
+def fire_substep(n, ranks):
+    compute, halo, reductions = dem_step(n, ranks)
+    compute *= a.fire_ns / a.dem_ns
+    # FIRE's power and mixing norms: two more all-gathers of 1 and 4 doubles; the test every 20 substeps: 3 more.
+    reductions += (2 + 3 / 20) * alpha * math.log2(ranks) + ranks * 8.0 * (5 + 3 * 4 * a.walls / 20) / beta
+    return compute, halo, reductions
+
+
+def whole_bed(N, ranks):
+    # Cutting the relaxation's bed from the whole one and gathering it back: O(N) on every rank (the whole
+    # bed's lists rebuilt, every grain's state and springs, about 130 B, into every rank).
+    return a.whole_ns * 1e-9 * N + 130.0 * N / beta
+
+
+print()
+print(f"| N | ranks | FIRE substep [ms] (compute / halo / reductions) | cut + gather [s] | CVODE step [ms] | macro-step [s] "
+      f"({a.relax_substeps} substeps + {a.cvode_steps} CVODE steps) | parallel efficiency | without the cut and gather |")
+print("|---|---|---|---|---|---|---|---|")
+for N in (1e7, 1e8):
+    for R in (64, 256, 1024):
+        n = N / R
+        fc, fh, fr = fire_substep(n, R)
+        hc, hh, hr = cvode_step(n, R)
+        whole = whole_bed(N, R)
+        local = a.relax_substeps * (fc + fh + fr) + a.cvode_steps * (hc + hh + hr)
+        ideal = a.relax_substeps * a.fire_ns * 1e-9 * N / R + a.cvode_steps * a.heat_ns * 1e-9 * N / R
+        print(f"| {N:.0e} | {R} | {1e3*(fc+fh+fr):.3g} ({1e3*fc:.3g} / {1e3*fh:.2g} / {1e3*fr:.2g}) | {whole:.3g} | "
+              f"{1e3*(hc+hh+hr):.3g} | {local + whole:.3g} | {ideal/(local + whole):.2f} | {ideal/local:.2f} |")

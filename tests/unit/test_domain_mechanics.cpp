@@ -19,10 +19,8 @@
 #include "mechanics/equilibrium.hpp"
 #include "mechanics/verlet_stepper.hpp"
 #include "numerics/mpi_session.hpp"
+#include "numerics/rank_collectives.hpp"
 
-#ifdef TPD_HAVE_MPI
-#include <mpi.h>
-#endif
 
 namespace tpd::test {
 namespace {
@@ -77,14 +75,9 @@ bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 }
 
 std::size_t sum_over_ranks(std::size_t mine) {
-#ifdef TPD_HAVE_MPI
-  if (numerics::world_size() > 1) {
-    unsigned long v = mine, sum = 0;
-    MPI_Allreduce(&v, &sum, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
-    return sum;
-  }
-#endif
-  return mine;
+  double v[1] = {static_cast<double>(mine)};
+  numerics::sum_over_ranks_in_place(v, numerics::world_size());
+  return static_cast<std::size_t>(v[0]);
 }
 
 // Beds: the lattices of tests/cases/cycling_3d_glass_small.toml (a cylinder and a floor), its rough-walled
@@ -199,17 +192,11 @@ class DomainRelaxation : public ::testing::TestWithParam<Relaxation> {
   }
 };
 
-double ratio_on_ranks_agreed(double mine) {
-#ifdef TPD_HAVE_MPI
-  if (numerics::world_size() > 1) {
-    double lo = mine, hi = mine;
-    MPI_Allreduce(MPI_IN_PLACE, &lo, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
-    MPI_Allreduce(MPI_IN_PLACE, &hi, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return hi - lo;
-  }
-#endif
-  (void)mine;
-  return 0.0;
+// [-] how far the ranks' values of `mine` spread (0: every rank has the same).
+double spread_over_ranks(double mine) {
+  double v[2] = {mine, -mine};
+  numerics::max_over_ranks_in_place(v, numerics::world_size());
+  return v[0] + v[1];
 }
 
 TEST_P(DomainRelaxation, ReachesTheSerialEquilibrium) {
@@ -250,8 +237,8 @@ TEST_P(DomainRelaxation, ReachesTheSerialEquilibrium) {
                 a.unbalanced, static_cast<unsigned long long>(b.substeps), b.unbalanced, u, dx, floor);
   EXPECT_LE(u, c.tolerance);
   EXPECT_NEAR(b.unbalanced, u, 1e-9 * u);  // the ranks' sums and maxima are the whole bed's
-  EXPECT_EQ(ratio_on_ranks_agreed(b.unbalanced), 0.0);
-  EXPECT_EQ(ratio_on_ranks_agreed(static_cast<double>(b.substeps)), 0.0);
+  EXPECT_EQ(spread_over_ranks(b.unbalanced), 0.0);
+  EXPECT_EQ(spread_over_ranks(static_cast<double>(b.substeps)), 0.0);
   EXPECT_EQ(gathered.time, start.time);  // relaxation is not physical time
   EXPECT_EQ(gathered.steps, start.steps);
   for (std::size_t i = 0; i < p.mobile; ++i) {
@@ -334,16 +321,7 @@ void expect_seen_in(const std::vector<std::pair<std::uint64_t, std::vector<Vec3>
 }
 
 // The agreement of a run on ranks (app/run_ranks.cpp's join_ranks): any rank's yes is every rank's.
-bool any_rank(bool own) {
-#ifdef TPD_HAVE_MPI
-  if (numerics::world_size() > 1) {
-    int v = own ? 1 : 0, any = 0;
-    MPI_Allreduce(&v, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    return any != 0;
-  }
-#endif
-  return own;
-}
+bool any_rank(bool own) { return numerics::max_over_ranks({own ? 1 : 0})[0] != 0; }
 
 TEST(DomainStages, ADecomposedRunSeesTheSerialRunsStates) {
   if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
