@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace tpd::mechanics {
 
@@ -24,9 +26,14 @@ void DensityScaling::weigh() {
 }
 
 DensityScaling::DensityScaling(MechanicsSystem& s, StepHalo* halo) : s_(s) {
+  const Particles& p = s.particles;
+  // What the destructor puts back is each grain's own inertia: it must be what the grains have now.
+  for (std::size_t i = 0; i < s.own_moving(); ++i)  // a ghost's are its owner's
+    if (p.inv_mass[i] != p.true_inv_mass(i) || p.inv_inertia[i] != p.true_inv_inertia(i))
+      throw std::logic_error("DensityScaling: grain " + std::to_string(p.id[i]) +
+                             "'s inverse mass or inertia is not its own (1 / m, 1 / (2/5 m r^2)): already scaled?");
   for (const PlaneWall& w : s.walls.planes) wall_mass_.push_back(w.mass);
   weigh();
-  const Particles& p = s.particles;
   double h = std::numeric_limits<double>::infinity();
   if (norm(s.gravity) != 0.0)
     for (std::size_t i = 0; i < s.own_moving(); ++i)  // glued grains never move: nothing to scale

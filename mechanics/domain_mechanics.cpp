@@ -57,15 +57,52 @@ void push(Particles& p, const Grain& g) {
   p.id.push_back(g.id);
 }
 
+// The whole system without its grains, lists, springs and caches: what a rank's part starts from (a copy of
+// the whole bed's arrays, replaced at once by the rank's own, cost a fifth of the decomposition at 1e5).
+MechanicsSystem without_grains(const MechanicsSystem& whole) {
+  MechanicsSystem s(whole.model, whole.neighbors.skin());
+  s.walls = whole.walls;
+  s.laws = whole.laws;
+  s.gravity = whole.gravity;
+  s.dt = whole.dt;
+  s.time = whole.time;
+  s.steps = whole.steps;
+  s.sort_interval = whole.sort_interval;
+  s.sorted_at = whole.sorted_at;
+  s.sorts = whole.sorts;
+  s.threads = whole.threads;
+  return s;
+}
+
+// FNV-1a over the bits of every grain's position and radius, and the grain count.
+std::uint64_t state_digest(const Particles& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, std::size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  const std::size_t n = p.size();
+  mix(&n, sizeof n);
+  mix(p.position.data(), n * sizeof(Vec3));
+  mix(p.radius.data(), n * sizeof(double));
+  return h;
+}
+
 }  // namespace
 
 DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions options)
-    : options_(options), local_(whole) {
+    : options_(options), local_(without_grains(whole)) {
   if (!whole.model.contact) throw std::logic_error("DomainMechanics: a bed without effect contact has nothing to decompose");
   if (numerics::launched_by_mpirun() || numerics::world_size() > 1) numerics::ensure_mpi();
   rank_ = numerics::world_rank();
   ranks_ = numerics::world_size();
   const Particles& p = whole.particles;
+  // Every rank cuts its part from its own copy of the whole bed: copies that differ in a bit would cut
+  // different boxes and lose or duplicate grains, so they are refused here, on every rank.
+  const std::vector<std::uint64_t> digests = all_gather_equal(std::vector<std::uint64_t>{state_digest(p)}, ranks_);
+  if (std::any_of(digests.begin(), digests.end(), [&](std::uint64_t d) { return d != digests[0]; }))
+    throw std::logic_error("DomainMechanics: the ranks' copies of the whole bed differ (positions or radii); "
+                           "every rank must hold the same bed to cut it");
   // The glued grains: the same on every rank, after the moving ones.
   for (std::size_t i = p.mobile; i < p.size(); ++i) push(glued_, grain_of(p, i));
   glued_.glued_wall = p.glued_wall;
@@ -329,6 +366,7 @@ void DomainMechanics::gather(MechanicsSystem& whole) const {
     p.velocity[i] = st.grain.velocity;
     p.angular_velocity[i] = st.grain.angular_velocity;
     p.radius[i] = st.grain.radius;
+    p.inv_mass[i] = st.grain.inv_mass;
     p.inv_inertia[i] = st.grain.inv_inertia;
     p.force[i] = st.force;
     p.torque[i] = st.torque;

@@ -4,7 +4,7 @@ N grains on R ranks, from the per-grain costs measured here (scripts/bench-mecha
 scripts/bench-heat-ranks) and stated cluster figures. Prints the two tables docs/scaling.md quotes: a macro-step
 with the dynamic response (DEM steps), and one with a quasi-static relaxation (FIRE substeps, the bed cut
 from the whole and gathered back).
-Usage: scripts/scaling_model.py [--dem-ns 73] [--heat-ns 460] [--fire-ns 125] [--whole-ns 7000] [--latency-us 2] [--bandwidth-gbs 2]"""
+Usage: scripts/scaling_model.py [--dem-ns 73] [--heat-ns 460] [--fire-ns 125] [--whole-ns 4400] [--latency-us 2] [--bandwidth-gbs 2]"""
 import argparse
 import math
 
@@ -18,7 +18,7 @@ p.add_argument("--cvode-steps", type=int, default=5, help="CVODE steps per macro
 p.add_argument("--walls", type=int, default=5)
 p.add_argument("--fire-ns", type=float, default=125.0, help="[ns] per grain per FIRE substep, one core (1e5 bed, serial relaxation)")
 p.add_argument("--relax-substeps", type=int, default=3000, help="FIRE substeps per relaxation (the 3D cycling runs: 2700-5800)")
-p.add_argument("--whole-ns", type=float, default=7000.0, help="[ns] per grain of the whole bed and rank, per relaxation: "
+p.add_argument("--whole-ns", type=float, default=4400.0, help="[ns] per grain of the whole bed and rank, per relaxation: "
                "cutting it and gathering it back (1e5 bed, 2 ranks)")
 a = p.parse_args()
 alpha, beta = a.latency_us * 1e-6, a.bandwidth_gbs * 1e9

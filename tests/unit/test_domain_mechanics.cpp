@@ -8,12 +8,14 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 #include "coupling/stop_request.hpp"
 #include "mechanics/bisection.hpp"
+#include "mechanics/contact_forces.hpp"
 #include "mechanics/domain_mechanics.hpp"
 #include "mechanics/domain_relaxation.hpp"
 #include "mechanics/equilibrium.hpp"
@@ -201,6 +203,9 @@ double spread_over_ranks(double mine) {
 
 TEST_P(DomainRelaxation, ReachesTheSerialEquilibrium) {
   const Relaxation& c = GetParam();
+  // The rough bed's avalanche takes 3e4 substeps, each with four collectives: on 3 and 4 oversubscribed ranks
+  // that is most of a minute under the sanitizers (the stepper's tests above run it on 1-4 ranks).
+  if (!c.same_packing && numerics::world_size() > 2) GTEST_SKIP() << "the avalanche runs on 1 and 2 ranks";
   const double growth = 3e-4;  // [-] a glass bed heated by about 33 K
   MechanicsSystem start = fallen_bed(c.bed);
   mechanics::RelaxOptions o;
@@ -239,10 +244,21 @@ TEST_P(DomainRelaxation, ReachesTheSerialEquilibrium) {
   EXPECT_NEAR(b.unbalanced, u, 1e-9 * u);  // the ranks' sums and maxima are the whole bed's
   EXPECT_EQ(spread_over_ranks(b.unbalanced), 0.0);
   EXPECT_EQ(spread_over_ranks(static_cast<double>(b.substeps)), 0.0);
-  EXPECT_EQ(gathered.time, start.time);  // relaxation is not physical time
+  EXPECT_EQ(gathered.time, start.time);  // relaxation is not physical time (the damped method steps)
   EXPECT_EQ(gathered.steps, start.steps);
+  EXPECT_EQ(b.finished_by_fire, a.finished_by_fire);
+  if (c.method == mechanics::RelaxMethod::newton) {
+    EXPECT_TRUE(b.finished_by_fire);  // the FIRE finish ran on the ranks
+  }
+  // The gathered forces are the at-rest forces of the gathered state (its springs included).
+  ASSERT_TRUE(gathered.forces_valid);
+  MechanicsSystem fresh = gathered;
+  mechanics::compute_forces(fresh);
+  EXPECT_LE(largest_difference(fresh.particles.force, gathered.particles.force), 1e-10 * largest(fresh.particles.force));
+  EXPECT_LE(largest_difference(fresh.particles.torque, gathered.particles.torque),
+            1e-10 * std::max(largest(fresh.particles.torque), 1e-300));
   for (std::size_t i = 0; i < p.mobile; ++i) {
-    ASSERT_EQ(p.inv_mass[i], p.true_inv_mass(i));  // the density scaling gave back every grain's own inertia
+    ASSERT_EQ(p.inv_mass[i], p.true_inv_mass(i));  // the density scaling gave back every grain's own inertia (gathered)
     ASSERT_EQ(p.inv_inertia[i], p.true_inv_inertia(i));
     ASSERT_EQ(norm(p.velocity[i]), 0.0);
   }
@@ -269,6 +285,17 @@ INSTANTIATE_TEST_SUITE_P(
         Relaxation{"steel_2d_loaded_fire", loaded_2d},
         Relaxation{"steel_2d_loaded_newton", loaded_2d, mechanics::RelaxMethod::newton}),
     [](const auto& info) { return info.param.name; });
+
+// Every rank cuts its part from its own copy of the whole bed: copies that differ (here one grain moved by
+// 1e-15 m on the last rank) are refused on every rank, not cut into boxes that lose or duplicate grains.
+TEST(DomainMechanicsInput, RefusesWholeBedsThatDifferBetweenRanks) {
+  if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
+  MechanicsSystem s = fallen_bed(Bed{"", "cycling_3d_glass_small.toml", {}, false, 0});
+  { mechanics::DomainMechanics same(s); }  // the same copies: accepted
+  if (numerics::world_size() == 1) GTEST_SKIP() << "needs several ranks";
+  if (numerics::world_rank() == numerics::world_size() - 1) s.particles.position[7].x += 1e-15;
+  EXPECT_THROW(mechanics::DomainMechanics differ(s), std::logic_error);
+}
 
 // The stage loop of a run on ranks (Scene::decomposed): a settle stage and a pressing stage of the 2D bed,
 // decomposed, give the serial run's samples, frames and checkpoints (the whole bed gathered for each), the
