@@ -26,10 +26,9 @@ std::string number(double x) {
   return buf;
 }
 
-}  // namespace
-
-std::optional<std::string> find_health_problem(const Scene& scene, double max_overlap) {
-  const mechanics::MechanicsSystem& s = scene.mechanics;
+// temperature: the grains' [K], or nullptr for the mechanics alone.
+std::optional<std::string> find_problem(const mechanics::MechanicsSystem& s, const Eigen::VectorXd* temperature,
+                                        double max_overlap) {
   const mechanics::Particles& p = s.particles;
   const std::size_t n = p.size();
   // Grains are named by id, the row frames.h5 gives them (mechanics/grain_ids.hpp), not by their slot.
@@ -42,9 +41,9 @@ std::optional<std::string> find_health_problem(const Scene& scene, double max_ov
     if (!std::isfinite(p.radius[i]) || p.radius[i] <= 0.0)
       return grain_named(i) + ": radius " + number(p.radius[i]) + " m is not a positive number";
   }
-  if (scene.thermal)
-    for (Eigen::Index i = 0; i < scene.thermal->temperature.size(); ++i)
-      if (const double T = scene.thermal->temperature[i]; !std::isfinite(T) || T <= 0.0)
+  if (temperature)
+    for (Eigen::Index i = 0; i < temperature->size(); ++i)
+      if (const double T = (*temperature)[i]; !std::isfinite(T) || T <= 0.0)
         return grain_named(static_cast<std::size_t>(i)) + ": temperature " + number(T) + " K is not a positive number";
   for (const auto& w : s.walls.planes)
     if (!finite(w.point) || !finite(w.force) || !std::isfinite(w.normal_velocity))
@@ -85,6 +84,16 @@ std::optional<std::string> find_health_problem(const Scene& scene, double max_ov
     }
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> find_health_problem(const Scene& scene, double max_overlap) {
+  return find_problem(scene.mechanics, scene.thermal ? &scene.thermal->temperature : nullptr, max_overlap);
+}
+
+std::optional<std::string> find_mechanics_problem(const mechanics::MechanicsSystem& s, double max_overlap) {
+  return find_problem(s, nullptr, max_overlap);
 }
 
 }  // namespace tpd::coupling

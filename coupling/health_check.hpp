@@ -20,5 +20,8 @@ class Diverged : public std::runtime_error {
 // The first thing wrong with the scene, in words that name the grain (or wall), the quantity and its
 // value; nothing when the state is healthy. O(N) plus one pass over the contact candidates.
 std::optional<std::string> find_health_problem(const Scene& scene, double max_overlap);
+// The same test of the mechanics alone: what a rank of a decomposed stage makes of its own part (its
+// grains, ghosts and walls) at every check, so that a grain escaping with a finite state is seen there.
+std::optional<std::string> find_mechanics_problem(const mechanics::MechanicsSystem& s, double max_overlap);
 
 }  // namespace tpd::coupling

@@ -159,12 +159,13 @@ void run_mechanics_stage(Scene& scene, const io::Case& c, const io::StageSpec& s
       // One stop check (a collective one on several ranks): the checkpoint is urgent exactly when the run stops.
       const bool stop = stop_requested();
       if (domain) {
-        // A checkpoint holds the whole bed: gathered only when one is written, or when the kinetic energy is
-        // not finite, so that the health check (run_stages wraps the checkpoint in it) sees the diverged bed
-        // at this check, as in a serial run. A grain that escapes with a finite state is seen at the next
-        // sample, frame or checkpoint.
-        const bool sick = !std::isfinite(ke);
-        const bool due = stop || sick || on_any_rank(observer.checkpoint_due && observer.checkpoint_due());
+        // A checkpoint holds the whole bed: gathered only when one is written, or when some rank's own part
+        // fails the health check (a kinetic energy that is not finite, a grain through a wall, an overlap
+        // past the limit), so that the whole bed's check (run_stages wraps the checkpoint in it) sees the
+        // broken state at this check and names it, as in a serial run.
+        double sick[1] = {(!std::isfinite(ke) || find_mechanics_problem(domain->local(), c.max_overlap)) ? 1.0 : 0.0};
+        domain->max_over_ranks(sick);  // one rank's problem is every rank's gather
+        const bool due = stop || sick[0] > 0.0 || on_any_rank(observer.checkpoint_due && observer.checkpoint_due());
         if (due && !whole) domain->gather(s);
         if (due && observer.checkpoint) observer.checkpoint(scene, cursor, finished, stop);
       } else if (observer.checkpoint) {

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "coupling/health_check.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 #include "coupling/stop_request.hpp"
@@ -373,6 +374,42 @@ TEST(DomainStages, ADecomposedRunSeesTheSerialRunsStates) {
     }
   }
   coupling::share_stop_requests(nullptr);
+}
+
+// A grain shot down through the floor at 3e4 m/s, a finite state that passes the kinetic-energy test: the
+// serial loop's health check (at every check, through the checkpoint) ends the run at the first check after
+// it. The decomposed loop, whose checkpoints are rarer (here never due) and whose samples and frames come
+// only at the stage's end, must end it at the same check: each rank checks its own part there.
+std::string diverged_at(bool decomposed) {
+  const io::Case c = io::load_case(std::string(TPD_SOURCE_DIR) + "/tests/cases/settle_2d_steel_small.toml",
+                                   {"stages.0.max_time=0.01", "output.frame_interval=1.0", "output.series_interval=1.0"});
+  coupling::Scene scene = coupling::build_scene(c);
+  scene.decomposed = decomposed;
+  mechanics::Particles& p = scene.mechanics.particles;
+  std::size_t lowest = 0;
+  for (std::size_t i = 0; i < p.mobile; ++i)
+    if (p.position[i].y < p.position[lowest].y) lowest = i;
+  p.velocity[lowest] = {0.0, -3e4, 0.0};  // [m/s]
+  coupling::StageObserver o = coupling::silent_observer();
+  o.checkpoint = [](const coupling::Scene&, const coupling::StageCursor&, const std::vector<coupling::StageResult>&, bool) {};
+  o.checkpoint_due = [] { return false; };
+  try {
+    coupling::run_stages(scene, c, o);
+  } catch (const coupling::Diverged& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DomainStages, ABrokenStateIsSeenAtTheCheckWhereItHappens) {
+  if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
+  coupling::share_stop_requests(any_rank);
+  const std::string serial = diverged_at(false), ranks = diverged_at(true);
+  coupling::share_stop_requests(nullptr);
+  if (numerics::world_rank() == 0) std::printf("serial: %s\nranks:  %s\n", serial.c_str(), ranks.c_str());
+  ASSERT_NE(serial.find("the run diverged at t = "), std::string::npos) << serial;
+  auto when = [](const std::string& what) { return what.substr(0, what.find(" in stage")); };
+  EXPECT_EQ(when(ranks), when(serial));
 }
 
 TEST(Bisection, BoxesTileSpaceAndSplitEvenly) {
