@@ -9,6 +9,7 @@
 #include <string>
 
 #include "io/case_error.hpp"
+#include "numerics/fnv_digest.hpp"
 
 namespace tpd::io {
 namespace {
@@ -207,19 +208,15 @@ Frame read_frame(const std::string& path, long frame) {
 }
 
 std::string frame_digest(const Frame& f) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const void* data, std::size_t bytes) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
-  };
-  mix(&f.time, sizeof f.time);
-  mix(f.position.data(), f.position.size() * sizeof(mechanics::Vec3));
-  mix(f.radius.data(), f.radius.size() * sizeof(double));
-  mix(f.wall_point.data(), f.wall_point.size() * sizeof(mechanics::Vec3));
-  mix(f.temperature.data(), f.temperature.size() * sizeof(double));
-  if (!f.glued_wall.empty()) mix(f.glued_wall.data(), f.glued_wall.size() * sizeof(std::uint32_t));
+  numerics::Fnv1a h;
+  h.mix(&f.time, sizeof f.time);
+  h.mix(f.position.data(), f.position.size() * sizeof(mechanics::Vec3));
+  h.mix(f.radius.data(), f.radius.size() * sizeof(double));
+  h.mix(f.wall_point.data(), f.wall_point.size() * sizeof(mechanics::Vec3));
+  h.mix(f.temperature.data(), f.temperature.size() * sizeof(double));
+  if (!f.glued_wall.empty()) h.mix(f.glued_wall.data(), f.glued_wall.size() * sizeof(std::uint32_t));
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h.value()));
   return buf;
 }
 

@@ -18,6 +18,7 @@
 #include "mechanics/domain_springs.hpp"
 #include "mechanics/grain_ids.hpp"
 #include "mechanics/observables.hpp"
+#include "numerics/fnv_digest.hpp"
 #include "numerics/mpi_session.hpp"
 #include "numerics/rank_collectives.hpp"
 
@@ -74,18 +75,14 @@ MechanicsSystem without_grains(const MechanicsSystem& whole) {
   return s;
 }
 
-// FNV-1a over the bits of every grain's position and radius, and the grain count.
+// A digest of the bits of every grain's position and radius, and the grain count.
 std::uint64_t state_digest(const Particles& p) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* data, std::size_t bytes) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
-  };
+  numerics::Fnv1a h;
   const std::size_t n = p.size();
-  mix(&n, sizeof n);
-  mix(p.position.data(), n * sizeof(Vec3));
-  mix(p.radius.data(), n * sizeof(double));
-  return h;
+  h.mix(&n, sizeof n);
+  h.mix(p.position.data(), n * sizeof(Vec3));
+  h.mix(p.radius.data(), n * sizeof(double));
+  return h.value();
 }
 
 }  // namespace
