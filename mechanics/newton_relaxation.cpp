@@ -189,7 +189,7 @@ bool newton_steps(MechanicsSystem& s, const RelaxOptions& options, RelaxResult& 
   // load-driven walls. Its largest ratio is what the global steps are judged by.
   auto skeleton_ratio = [&]() {
     double u = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < p.mobile; ++i)  // a glued grain is held by its wall, never balanced
       if (touching[i] >= 2 && rest.contact_load[i] >= weak_load * p.mass[i] * g) u = std::max(u, grain_ratio(s, rest, i));
     for (std::size_t w = 0; w < s.walls.planes.size(); ++w) u = std::max(u, wall_ratio(s, rest, w));
     return u;

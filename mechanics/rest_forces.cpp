@@ -17,7 +17,8 @@ namespace {
 
 // The at-rest pair forces of every row of the half list, added into force[] and torque[] (all N entries):
 // every velocity zero (elastic normal force, the springs as they stand, capped), the springs left as they
-// are, and each contact's elastic normal force added into the tally of both grains.
+// are, and each contact's elastic normal force added into the tally of both grains (of the grain and the
+// wall, for a glued partner).
 template <bool Friction>
 void rest_pair_forces(MechanicsSystem& s, Vec3* force, Vec3* torque, RestTally* tally) {
   Particles& p = s.particles;
@@ -31,6 +32,7 @@ void rest_pair_forces(MechanicsSystem& s, Vec3* force, Vec3* torque, RestTally* 
   const Vec3* history = Friction ? nl.history.data() : nullptr;
   const std::size_t rows = s.force_rows();  // on a rank: its own grains' rows (a ghost's row is another rank's)
   const std::uint32_t* id = p.id.data();
+  const std::uint32_t* glued_wall = p.glued_wall.data();
   for (std::size_t i = 0; i < rows; ++i) {
     const Vec3 xi = x[i];
     const double ri = r[i];
@@ -55,8 +57,10 @@ void rest_pair_forces(MechanicsSystem& s, Vec3* force, Vec3* torque, RestTally* 
       if constexpr (Friction) spring = history[k];
       const ContactForce c = hertz_mindlin<Friction>(s.laws(mat_i, mat[j]), overlap, r_star, m_star, nrm, Vec3{}, s.dt,
                                                      Friction ? &spring : nullptr);
-      // A pair with a ghost is evaluated by both owners; the one with the smaller id tallies it.
-      tally->add(i, j, c.normal_elastic, 1.5 * c.normal_elastic / overlap, j < rows || j >= mobile || id[i] < id[j]);
+      // A pair with a ghost is evaluated by both owners; the one with the smaller id tallies it. A glued
+      // grain's contact is its wall's (wall_stiffness: a load-driven rough lid's mass scaling needs it).
+      const std::int64_t other = j < mobile ? std::int64_t{j} : -1 - std::int64_t{glued_wall[j - mobile]};
+      tally->add(i, other, c.normal_elastic, 1.5 * c.normal_elastic / overlap, j < rows || j >= mobile || id[i] < id[j]);
       fi += c.on_i;
       force[j] -= c.on_i;
       if constexpr (Friction) {

@@ -6,7 +6,8 @@
 // (1e-12), so a grain held by glued grains only heats at dT/dt = sum H (T_w - T) / C. Frictionless
 // grains slide off a flat floor tilted by 10 degrees (each moves over 3 d in 0.12 s, a = g sin 10) but a
 // rough floor holds most of them (80 % within 1 d): roughness is geometry, not friction. Glued grains
-// never move; frames carry them to the next run; a case that does not match its frames is refused.
+// never move; frames carry them to the next run; a case that does not match its frames is refused. The
+// at-rest tally credits the glued contacts' stiffness to their wall (to 1e-12).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -130,6 +131,29 @@ TEST(RoughWalls, GluedGrainsAreTheirWallForForceAndHeat) {
   for (const thermal::WallLink& l : net.wall_links) sum_h += l.conductance;
   EXPECT_NEAR(dTdt[0], sum_h * 100.0 / C[0], 1e-12 * dTdt[0]);
   for (int i = 1; i < 4; ++i) EXPECT_EQ(dTdt[i], 0.0);
+}
+
+// The at-rest tally credits a glued grain's contacts to its wall, as the plane's own contacts are: the
+// wall's stiffness (what density scaling weighs a load-driven lid's mass by, and the lid's step limit) is
+// the sum of 3/2 F_n / d over the contacts with its glued grains, and the glued grains carry no load of
+// their own (they are the wall's, never balanced).
+TEST(RoughWalls, AtRestTallyCreditsGluedContactsToTheirWall) {
+  HeldGrain h = held_grain();
+  mechanics::MechanicsSystem& s = h.s;
+  mechanics::RestForces rest;
+  mechanics::compute_rest_forces(s, rest);
+  ASSERT_EQ(rest.contacts, 3u);
+  ASSERT_EQ(rest.wall_stiffness.size(), 1u);
+  EXPECT_GT(rest.contact_stiffness[0], 0.0);
+  // Grain 0 touches the three glued grains only (it is clear of the plane): the same three contacts.
+  EXPECT_NEAR(rest.wall_stiffness[0], rest.contact_stiffness[0], 1e-12 * rest.contact_stiffness[0]);
+  EXPECT_NEAR(rest.normal_force_sum, rest.contact_load[0], 1e-12 * rest.contact_load[0]);
+  for (std::size_t g = 1; g < 4; ++g) {
+    EXPECT_EQ(rest.contact_load[g], 0.0) << "glued grain " << g;
+    EXPECT_EQ(rest.contact_stiffness[g], 0.0) << "glued grain " << g;
+  }
+  // Three contacts leaning at an angle carry more than the grain's weight.
+  EXPECT_GT(rest.contact_load[0], s.particles.mass[0] * 9.81);
 }
 
 TEST(RoughWalls, GluedGrainsNeverMove) {
