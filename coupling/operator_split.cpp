@@ -11,6 +11,7 @@
 #include "coupling/expansion.hpp"
 #include "coupling/scene_order.hpp"
 #include "coupling/stop_request.hpp"
+#include "mechanics/domain_advance.hpp"
 #include "mechanics/domain_relaxation.hpp"
 #include "mechanics/relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
@@ -53,28 +54,16 @@ void expand(Scene& scene, const Eigen::VectorXd& T) {
   CouplingState& e = *scene.coupling;
   mechanics::Particles& p = scene.mechanics.particles;
   if (scene.schedule.response == model::MechanicsMode::dynamic) {
-    e.radius_from.assign(p.radius.begin(), p.radius.begin() + static_cast<std::ptrdiff_t>(p.mobile));
-    e.radius_to.resize(p.mobile);
-    for (std::size_t i = 0; i < p.mobile; ++i)
-      e.radius_to[i] = expanded_radius(p, i, T[static_cast<Eigen::Index>(i)], e.beta, e.spec.reference_temperature);
+    e.growth.from.resize(p.mobile);
+    e.growth.to.resize(p.mobile);
+    for (std::size_t i = 0; i < p.mobile; ++i) {
+      e.growth.from[p.id[i]] = p.radius[i];
+      e.growth.to[p.id[i]] = expanded_radius(p, i, T[static_cast<Eigen::Index>(i)], e.beta, e.spec.reference_temperature);
+    }
     return;
   }
   apply_expansion(p, T, e.beta, e.spec.reference_temperature);
   scene.mechanics.forces_valid = false;
-}
-
-// Dynamics over n steps while the radii go linearly from radius_from to radius_to, reaching each
-// step's value before its forces are computed (step k of n at k / n; the last exactly at radius_to).
-void advance_growing(mechanics::MechanicsSystem& s, CouplingState& e, std::uint64_t n) {
-  mechanics::Particles& p = s.particles;
-  for (std::uint64_t k = 1; k <= n; ++k) {
-    const double f = static_cast<double>(k) / static_cast<double>(n);
-    for (std::size_t i = 0; i < p.mobile; ++i)
-      p.set_radius(i, k == n ? e.radius_to[i] : e.radius_from[i] + f * (e.radius_to[i] - e.radius_from[i]));
-    mechanics::advance(s, 1);
-  }
-  e.radius_from.clear();
-  e.radius_to.clear();
 }
 
 // The mechanics' answer to the new radii over a macro-step of h [s]; returns the substeps.
@@ -111,8 +100,14 @@ long respond(Scene& scene, double h) {
     const auto n = static_cast<std::uint64_t>(std::max(1.0, std::ceil(h / s.dt * (1.0 - 1e-12))));
     const double dt = s.dt;
     s.dt = h / static_cast<double>(n);
-    if (!e.radius_to.empty()) advance_growing(s, e, n);  // the macro-step's expansion
+    // The macro-step's expansion ramped over its steps (mechanics/radius_ramp.hpp); on several ranks the
+    // steps are shared out over them (the bed decomposed in space), and every rank gets the whole back.
+    const mechanics::RadiusRamp* growth = e.growth.empty() ? nullptr : &e.growth;
+    if (scene.decomposed) mechanics::advance_on_ranks(s, n, growth);
+    else if (growth) mechanics::advance_ramped(s, *growth, n);
     else mechanics::advance(s, n);
+    e.growth.from.clear();
+    e.growth.to.clear();
     s.dt = dt;
     s.time = time;  // the stage loop owns the clock
     substeps = static_cast<long>(n);

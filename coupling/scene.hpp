@@ -9,6 +9,7 @@
 #include "coupling/thermal_setup.hpp"
 #include "io/case_file.hpp"
 #include "mechanics/mechanics_system.hpp"
+#include "mechanics/radius_ramp.hpp"
 
 namespace tpd::coupling {
 
@@ -48,9 +49,9 @@ void checkpoint_fields(Archive& a, Self& st) {
 struct CouplingState {
   std::vector<double> beta;  // [1/K] per particle material index
   io::CouplingSpec spec;
-  // Dynamic mechanics only: the moving grains' radii [m] at the macro-step's start and end, which the
-  // response passes through substep by substep (coupling/operator_split.cpp). Empty otherwise.
-  std::vector<double> radius_from, radius_to;
+  // Dynamic mechanics only: the moving grains' radii [m] at the macro-step's start and end (by id), which
+  // the response passes through substep by substep (coupling/operator_split.cpp). Empty otherwise.
+  mechanics::RadiusRamp growth;
   CouplingStats stats;
 };
 

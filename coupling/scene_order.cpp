@@ -29,11 +29,7 @@ void apply_order(Scene& scene, const std::vector<std::uint32_t>& order) {
     th.follow(s, s.time);
     th.integrator->changed(thermal::Change::state);
   }
-  // The moving grains keep slots 0..mobile-1, so the first `mobile` entries of order permute these alone.
-  if (scene.coupling) {
-    permute(scene.coupling->radius_from, order);
-    permute(scene.coupling->radius_to, order);
-  }
+  // The coupling's radius ramp is kept by grain id: it follows the grains without a permutation.
 }
 
 bool sort_if_due(Scene& scene) {

@@ -325,6 +325,8 @@ void DomainMechanics::advance(std::uint64_t count, const StepOptions& options) {
   mechanics::advance(local_, count, options, this);
 }
 
+void DomainMechanics::advance_ramped(const RadiusRamp& ramp, std::uint64_t n) { mechanics::advance_ramped(local_, ramp, n, this); }
+
 RelaxResult DomainMechanics::relax(const RelaxOptions& options) {
   if (options.method == RelaxMethod::newton)
     throw std::logic_error("DomainMechanics::relax: Newton's global steps need the whole bed (mechanics/domain_relaxation.hpp)");

@@ -11,6 +11,7 @@
 #include "mechanics/bisection.hpp"
 #include "mechanics/domain_springs.hpp"
 #include "mechanics/mechanics_system.hpp"
+#include "mechanics/radius_ramp.hpp"
 #include "mechanics/relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
@@ -44,6 +45,9 @@ class DomainMechanics final : public StepHalo {
 
   // `count` steps of the rank's part; collective.
   void advance(std::uint64_t count, const StepOptions& options = {});
+  // n steps with the radii of a dynamic expansion response (mechanics/radius_ramp.hpp) ramped on the rank's
+  // owned grains and ghosts alike, by id, so that every rank sets the owner's value. Collective.
+  void advance_ramped(const RadiusRamp& ramp, std::uint64_t n);
   // A quasi-static relaxation (mechanics/relaxation.hpp: fire or damped) of the rank's part, its tests over
   // every rank's grains: the same result on every rank. Collective. Newton's global steps need the whole bed:
   // mechanics/domain_relaxation.hpp makes them before it hands the rest to this.
