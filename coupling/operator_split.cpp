@@ -66,8 +66,9 @@ void expand(Scene& scene, const Eigen::VectorXd& T) {
   scene.mechanics.forces_valid = false;
 }
 
-// The mechanics' answer to the new radii over a macro-step of h [s]; returns the substeps.
-long respond(Scene& scene, double h) {
+// The mechanics' answer to the new radii over a macro-step of h [s]; returns the substeps. `on_ranks`: a
+// heat stage's dynamics shared out over the ranks (Scene::decomposed), kept from macro-step to macro-step.
+long respond(Scene& scene, double h, mechanics::DynamicsOnRanks* on_ranks) {
   mechanics::MechanicsSystem& s = scene.mechanics;
   CouplingState& e = *scene.coupling;
   long substeps = 0;
@@ -103,7 +104,7 @@ long respond(Scene& scene, double h) {
     // The macro-step's expansion ramped over its steps (mechanics/radius_ramp.hpp); on several ranks the
     // steps are shared out over them (the bed decomposed in space), and every rank gets the whole back.
     const mechanics::RadiusRamp* growth = e.growth.empty() ? nullptr : &e.growth;
-    if (scene.decomposed) mechanics::advance_on_ranks(s, n, growth);
+    if (scene.decomposed && on_ranks) on_ranks->advance(s, n, growth);
     else if (growth) mechanics::advance_ramped(s, *growth, n);
     else mechanics::advance(s, n);
     e.growth.from.clear();
@@ -118,7 +119,8 @@ long respond(Scene& scene, double h) {
 }
 
 // One macro-step [t, t + h]: the schedule's operators in its order.
-void macro_step(Scene& scene, double t, double h, Eigen::VectorXd& predicted, std::vector<double>& scratch) {
+void macro_step(Scene& scene, double t, double h, Eigen::VectorXd& predicted, std::vector<double>& scratch,
+                mechanics::DynamicsOnRanks& on_ranks) {
   thermal::ThermalState& th = *scene.thermal;
   const Eigen::VectorXd* expand_to = &th.temperature;  // the temperatures the radii follow
   double graph_time = t + h;                           // [s] wall temperatures of the updated graph
@@ -135,7 +137,7 @@ void macro_step(Scene& scene, double t, double h, Eigen::VectorXd& predicted, st
         graph_time = t;  // the full step starts again from t
         break;
       case MacroOp::expansion: expand(scene, *expand_to); break;
-      case MacroOp::mechanics_response: respond(scene, h); break;
+      case MacroOp::mechanics_response: respond(scene, h, &on_ranks); break;
       case MacroOp::graph_update: th.follow(scene.mechanics, graph_time); break;
       case MacroOp::thermal_step_from_start:
         th.integrator->changed(thermal::Change::state);  // the state goes back to the start of the step
@@ -195,7 +197,7 @@ bool reached_steady(const thermal::ThermalState& th, std::vector<double>& q, dou
 bool relax_before_heat_stage(Scene& scene) {
   if (scene.schedule.heat != HeatMode::split || scene.schedule.response != model::MechanicsMode::quasi_static) return false;
   expand(scene, scene.thermal->temperature);
-  return respond(scene, 0.0) > 0;
+  return respond(scene, 0.0, nullptr) > 0;
 }
 
 void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage, const StageObserver& observer,
@@ -232,13 +234,17 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   std::vector<double> q(th.op.walls());
   Eigen::VectorXd before, predicted;
   std::vector<double> scratch;
+  // The stage's dynamic response on several ranks: one decomposition, whose forces and springs the whole
+  // gets only where the outputs, the checks and the stage's end read them.
+  mechanics::DynamicsOnRanks on_ranks;
+  auto complete = [&] { on_ranks.complete(s); };
   while (s.time < end * (1.0 - 1e-15)) {
     const double t = s.time;
     double step_time = 0.0;
     const double event = next_event(th, c, log_frames, t, end, check, step_time);
     const double h = std::min(dt_macro, event - t);
     before = th.temperature;
-    macro_step(scene, t, h, predicted, scratch);
+    macro_step(scene, t, h, predicted, scratch, on_ranks);
     s.time = t + h;
     if (split && stop_requested()) {
       // Stopped, perhaps inside the relaxation: the packing may be out of balance, so no checkpoint of it;
@@ -249,9 +255,10 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
     if (split) count_macro_step(scene.coupling->stats, h);
     if (s.time == step_time) th.follow(s, s.time);
     if (split && cp.adaptive) adapt_macro_step(cp, (th.temperature - before).cwiseAbs().maxCoeff(), h, dt_macro);
-    if (on_grid(s.time, c.output.series_interval) && observer.sample) observer.sample(scene);
-    if ((on_grid(s.time, c.output.frame_interval) || log_frames.on(s.time)) && observer.frame) observer.frame(scene);
+    if (on_grid(s.time, c.output.series_interval) && observer.sample) complete(), observer.sample(scene);
+    if ((on_grid(s.time, c.output.frame_interval) || log_frames.on(s.time)) && observer.frame) complete(), observer.frame(scene);
     if (on_grid(s.time, check) || s.time >= end) {
+      complete();
       if (observer.progress) observer.progress(scene, stage, r.start_time);
       if (stage.until_steady && s.time - r.start_time >= stage.min_duration &&
           reached_steady(th, q, peak, stage.steady_tolerance)) {
@@ -274,6 +281,7 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       }
     }
   }
+  complete();
   account();
   r.steps = cursor.done;
 }

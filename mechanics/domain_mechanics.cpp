@@ -396,13 +396,14 @@ void DomainMechanics::gather(MechanicsSystem& whole) const {
 void DomainMechanics::gather_motion(MechanicsSystem& whole) const {
   struct Motion {
     Vec3 position, velocity, angular_velocity;  // [m], [m/s], [rad/s]
+    double radius;                              // [m] (a dynamic expansion response grows it)
     std::uint32_t id;
   };
   Particles& p = whole.particles;
   const Particles& lp = local_.particles;
   std::vector<Motion> mine;
   mine.reserve(local_.owned);
-  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({lp.position[i], lp.velocity[i], lp.angular_velocity[i], lp.id[i]});
+  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({lp.position[i], lp.velocity[i], lp.angular_velocity[i], lp.radius[i], lp.id[i]});
   std::vector<std::uint32_t>& slot = slot_of_;  // id -> the whole's slot
   slots_by_id(p, slot);
   for (const Motion& m : all_gather(mine, ranks_)) {
@@ -410,6 +411,7 @@ void DomainMechanics::gather_motion(MechanicsSystem& whole) const {
     p.position[i] = m.position;
     p.velocity[i] = m.velocity;
     p.angular_velocity[i] = m.angular_velocity;
+    if (p.radius[i] != m.radius) p.set_radius(i, m.radius);
   }
   gather_clock(whole);
 }

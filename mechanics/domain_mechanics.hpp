@@ -43,6 +43,9 @@ class DomainMechanics final : public StepHalo {
   // all read the same case) and keeps its own part of it.
   explicit DomainMechanics(const MechanicsSystem& whole, DomainOptions options = {});
 
+  // The clock [s] and the time step [s] (a heat stage's macro-step sets both for its DEM steps); no
+  // communication (every rank sets the same).
+  void set_clock(double time, double dt) { local_.time = time, local_.dt = dt; }
   // `count` steps of the rank's part; collective.
   void advance(std::uint64_t count, const StepOptions& options = {});
   // n steps with the radii of a dynamic expansion response (mechanics/radius_ramp.hpp) ramped on the rank's
@@ -56,9 +59,9 @@ class DomainMechanics final : public StepHalo {
   // system this one was made from, or a copy of it) on every rank; collective. The whole's lists are
   // rebuilt, its forces are the ranks' (valid).
   void gather(MechanicsSystem& whole) const;
-  // Only the grains' positions, velocities and spins, the walls and the clock (what the kinetic energy and
-  // a progress line read), at about a fifth of gather's cost; the whole's forces and lists are then stale
-  // (forces_valid = false) until the next gather. Collective.
+  // Only the grains' positions, velocities, spins and radii, the walls and the clock (what the kinetic
+  // energy, a progress line and the heat side's contact graph read), at about a fifth of gather's cost; the
+  // whole's forces, springs and lists are then stale (forces_valid = false) until the next gather. Collective.
   void gather_motion(MechanicsSystem& whole) const;
   // The clock and the walls alone (the same on every rank: no communication); the whole's grains, forces
   // and lists are then stale (forces_valid = false) until the next gather.

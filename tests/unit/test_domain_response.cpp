@@ -29,7 +29,7 @@ struct Heated {
   std::vector<double> radius;      // [m]
   std::vector<double> temperature; // [K]
   std::vector<coupling::StageResult> results;
-  long substeps = 0;  // the response's DEM steps
+  long substeps = 0, macro_steps = 0;  // the response's DEM steps, the split's macro-steps
 };
 
 // The settled bed (stage 0 run serially, the same bits on every rank) and the settle's result.
@@ -62,6 +62,7 @@ Heated heat(const io::Case& c, const Settled& settled, bool decomposed) {
   h.radius = p.radius;
   h.temperature.assign(scene.thermal->temperature.data(), scene.thermal->temperature.data() + scene.thermal->temperature.size());
   h.substeps = scene.coupling->stats.substeps;
+  h.macro_steps = scene.coupling->stats.macro_steps;
   return h;
 }
 
@@ -85,7 +86,12 @@ TEST(DomainResponse, AHeatStagesDynamicResponseOnRanksIsTheSerialOne) {
   ASSERT_EQ(serial.results.size(), 2u);
   ASSERT_EQ(ranks.results.size(), 2u);
   EXPECT_EQ(ranks.results[1].ended_by, serial.results[1].ended_by);
+  // The same macro-steps and DEM steps, ending on the same clock (the ranks' clock, a sum of their steps,
+  // must not leak into the stage loop's: it once added a macro-step of one DEM step at the end).
   EXPECT_EQ(ranks.substeps, serial.substeps);
+  EXPECT_EQ(ranks.macro_steps, serial.macro_steps);
+  EXPECT_EQ(ranks.results[1].end_time, serial.results[1].end_time);
+  EXPECT_EQ(ranks.results[1].steps, serial.results[1].steps);
   // The response happened: the heated grains grew by far more than the differences allowed below.
   double growth = 0.0;  // [m] the largest growth over the heat stage
   const std::vector<double> settled_radius = [&] {
