@@ -44,6 +44,7 @@ struct Commands {
   std::vector<std::size_t> mechanics_ranks_sizes = {100000};  // bench mechanics-ranks
   std::size_t mechanics_ranks_steps = 500;
   std::size_t mechanics_ranks_relax_substeps = 1000;
+  std::size_t mechanics_ranks_response_macro_steps = 10;
 };
 
 void add_run_commands(CLI::App& app, Commands& c) {
@@ -127,6 +128,10 @@ void add_bench_commands(CLI::App& app, Commands& c) {
       ->add_option("--relax-substeps", c.mechanics_ranks_relax_substeps,
                    "FIRE substeps of the timed relaxation of the grown bed (0: none)")
       ->check(CLI::Range(0, 100000000));
+  c.bench_mechanics_ranks
+      ->add_option("--response-macro-steps", c.mechanics_ranks_response_macro_steps,
+                   "macro-steps (100 DEM steps each) of the timed dynamic response of a growing bed (0: none)")
+      ->check(CLI::Range(0, 1000000));
   c.bench_thermal = bench->add_subcommand("thermal", "work-precision of the thermal integrators");
   c.bench_thermal->add_option("--sizes", c.thermal_options.sizes, "settled-bed sizes")->delimiter(',');
   c.bench_thermal->add_option("--stiff-sizes", c.thermal_options.stiff_sizes, "coarse grains of the stiff beds")->delimiter(',');
@@ -190,7 +195,8 @@ int dispatch(Commands& c) {
   if (*c.bench_thermal) return tpd::bench::run_thermal_bench(c.thermal_options);
   if (*c.bench_heat_ranks) return tpd::bench::run_heat_ranks_bench(c.heat_ranks_size, c.heat_ranks_rtols);
   if (*c.bench_mechanics_ranks) return tpd::bench::run_mechanics_ranks_bench(c.mechanics_ranks_sizes, c.mechanics_ranks_steps,
-                                                                                c.mechanics_ranks_relax_substeps);
+                                                                                c.mechanics_ranks_relax_substeps,
+                                                                                c.mechanics_ranks_response_macro_steps);
   if (*c.bench_scene) return tpd::bench::run_scene_bench(c.scene_particles, c.scene_steps);
   return 2;
 }

@@ -295,7 +295,7 @@ int run_case_here(const RunOptions& options) {
   std::vector<coupling::StageResult> results;
   if (ranks.shared() && !options.quiet)
     std::fprintf(stderr,
-                 "%s: on %d MPI ranks: the mechanics stages decomposed in space, the heat solve shared, the outputs "
+                 "%s: on %d MPI ranks: the mechanics decomposed in space, the heat solve shared, the outputs "
                  "from rank 0\n",
                  c.name.c_str(), ranks.ranks);
   if (resuming && !options.quiet)

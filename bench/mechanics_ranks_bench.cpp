@@ -7,6 +7,8 @@
 #include <cstdio>
 
 #include "bench/settled_bed.hpp"
+#include "mechanics/contact_graph.hpp"
+#include "mechanics/domain_advance.hpp"
 #include "mechanics/domain_mechanics.hpp"
 #include "mechanics/domain_relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
@@ -56,9 +58,41 @@ RelaxTiming time_relaxation(const mechanics::MechanicsSystem& bed, std::size_t s
   return t;
 }
 
+// A heat stage's dynamic response as tpd run makes it (coupling/operator_split.cpp): `macro_steps` macro-steps
+// of 100 DEM steps, the grains growing by 3e-5 of their radius over each (mechanics/radius_ramp.hpp), and after
+// each the contact graph the heat side reads built from the whole bed (on ranks: from the motion gathered by
+// mechanics::DynamicsOnRanks, the decomposition kept; at the end the whole completed). Its wall time [s], the
+// slowest rank's.
+double time_response(const mechanics::MechanicsSystem& bed, std::size_t macro_steps, bool on_ranks) {
+  constexpr std::uint64_t steps_per_macro_step = 100;
+  mechanics::MechanicsSystem s = bed;
+  mechanics::RadiusRamp ramp;
+  ramp.from.resize(s.particles.mobile);
+  ramp.to.resize(s.particles.mobile);
+  mechanics::DynamicsOnRanks dynamics;
+  std::size_t contacts = 0;
+  barrier();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t m = 0; m < macro_steps; ++m) {
+    const mechanics::Particles& p = s.particles;
+    for (std::size_t i = 0; i < p.mobile; ++i) {
+      ramp.from[p.id[i]] = p.radius[i];
+      ramp.to[p.id[i]] = (1.0 + 3e-5) * p.radius[i];
+    }
+    if (on_ranks) dynamics.advance(s, steps_per_macro_step, &ramp);
+    else mechanics::advance_ramped(s, ramp, steps_per_macro_step);
+    contacts += mechanics::current_contacts(s).size();
+  }
+  dynamics.complete(s);
+  barrier();
+  if (contacts == 0) std::printf("#   (no contacts: the bed fell apart)\n");
+  return seconds_since(t0);
+}
+
 }  // namespace
 
-int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t steps, std::size_t relax_substeps) {
+int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t steps, std::size_t relax_substeps,
+                              std::size_t response_macro_steps) {
   if (numerics::launched_by_mpirun()) numerics::ensure_mpi();
   const int rank = numerics::world_rank(), ranks = numerics::world_size();
   if (rank == 0) {
@@ -114,6 +148,18 @@ int run_mechanics_ranks_bench(const std::vector<std::size_t>& sizes, std::size_t
                   "frame, a sample or a checkpoint, %.3f s; its motion alone, as for a progress line, %.3f s)\n",
                   build, gather, motion);
       std::fflush(stdout);
+    }
+    if (response_macro_steps > 0) {
+      auto response_row = [&](const char* method, double t) {
+        if (rank == 0)
+          std::printf("#   %s: %d rank%s, N %zu: %.3f s for %zu macro-steps of 100 DEM steps, %.3e particle-steps/s\n", method,
+                      ranks, ranks == 1 ? "" : "s", n, t, response_macro_steps,
+                      static_cast<double>(n) * 100.0 * static_cast<double>(response_macro_steps) / t);
+        std::fflush(stdout);
+      };
+      if (ranks == 1) response_row("serial dynamic response", time_response(bed, response_macro_steps, false));
+      response_row("dynamic response on ranks (decomposed once, motion gathered per macro-step)",
+                   time_response(bed, response_macro_steps, true));
     }
     if (relax_substeps == 0) continue;
     auto relax_row = [&](const char* method, const RelaxTiming& t) {

@@ -62,7 +62,8 @@ struct Scene {
   std::optional<CouplingState> coupling;  // the operator split of [coupling]: exactly when effect expansion is on
   // A run on several MPI ranks (app/run_ranks.hpp): its mechanics stages advance the bed decomposed in space
   // (mechanics/domain_mechanics.hpp), each rank its part (coupling/stages.cpp says when the whole is
-  // gathered); every other part of the run holds and advances the whole bed on every rank.
+  // gathered), and so do its heat stages' relaxations and dynamic responses (coupling/operator_split.cpp);
+  // every other part of the run holds and advances the whole bed on every rank.
   bool decomposed = false;
 };
 
