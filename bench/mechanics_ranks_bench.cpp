@@ -8,7 +8,7 @@
 
 #include "bench/settled_bed.hpp"
 #include "mechanics/contact_graph.hpp"
-#include "mechanics/domain_advance.hpp"
+#include "mechanics/stage_decomposition.hpp"
 #include "mechanics/domain_mechanics.hpp"
 #include "mechanics/domain_relaxation.hpp"
 #include "mechanics/verlet_stepper.hpp"
@@ -61,7 +61,7 @@ RelaxTiming time_relaxation(const mechanics::MechanicsSystem& bed, std::size_t s
 // A heat stage's dynamic response as tpd run makes it (coupling/operator_split.cpp): `macro_steps` macro-steps
 // of 100 DEM steps, the grains growing by 3e-5 of their radius over each (mechanics/radius_ramp.hpp), and after
 // each the contact graph the heat side reads built from the whole bed (on ranks: from the motion gathered by
-// mechanics::DynamicsOnRanks, the decomposition kept; at the end the whole completed). Its wall time [s], the
+// mechanics::StageDecomposition, the decomposition kept; at the end the whole completed). Its wall time [s], the
 // slowest rank's.
 double time_response(const mechanics::MechanicsSystem& bed, std::size_t macro_steps, bool on_ranks) {
   constexpr std::uint64_t steps_per_macro_step = 100;
@@ -69,7 +69,7 @@ double time_response(const mechanics::MechanicsSystem& bed, std::size_t macro_st
   mechanics::RadiusRamp ramp;
   ramp.from.resize(s.particles.mobile);
   ramp.to.resize(s.particles.mobile);
-  mechanics::DynamicsOnRanks dynamics;
+  mechanics::StageDecomposition dynamics;
   std::size_t contacts = 0;
   barrier();
   const auto t0 = std::chrono::steady_clock::now();

@@ -3,7 +3,7 @@
 // per second, the halo (ghosts, messages, bytes, time), one gather of the whole bed and of its motion; then a
 // relaxation of the bed grown by 3e-4 in radius (mechanics/domain_relaxation.hpp: FIRE with density scaling),
 // cut at `relax_substeps` substeps so that its rate is what is timed; and `response_macro_steps` macro-steps
-// of a heat stage's dynamic response (100 DEM steps each, the grains growing; mechanics/domain_advance.hpp).
+// of a heat stage's dynamic response (100 DEM steps each, the grains growing; mechanics/stage_decomposition.hpp).
 // On one rank also the serial stepper, relaxation and response on the same bed.
 #pragma once
 #include <cstddef>

@@ -11,9 +11,9 @@
 #include "coupling/expansion.hpp"
 #include "coupling/scene_order.hpp"
 #include "coupling/stop_request.hpp"
-#include "mechanics/domain_advance.hpp"
 #include "mechanics/domain_relaxation.hpp"
 #include "mechanics/relaxation.hpp"
+#include "mechanics/stage_decomposition.hpp"
 #include "mechanics/verlet_stepper.hpp"
 
 namespace tpd::coupling {
@@ -66,9 +66,10 @@ void expand(Scene& scene, const Eigen::VectorXd& T) {
   scene.mechanics.forces_valid = false;
 }
 
-// The mechanics' answer to the new radii over a macro-step of h [s]; returns the substeps. `on_ranks`: a
-// heat stage's dynamics shared out over the ranks (Scene::decomposed), kept from macro-step to macro-step.
-long respond(Scene& scene, double h, mechanics::DynamicsOnRanks* on_ranks) {
+// The mechanics' answer to the new radii over a macro-step of h [s]; returns the substeps. `on_ranks`: the
+// heat stage's decomposition over the ranks (Scene::decomposed), kept from macro-step to macro-step; null
+// before the stage (its first relaxation is cut from the whole and gathered back).
+long respond(Scene& scene, double h, mechanics::StageDecomposition* on_ranks) {
   mechanics::MechanicsSystem& s = scene.mechanics;
   CouplingState& e = *scene.coupling;
   long substeps = 0;
@@ -84,8 +85,10 @@ long respond(Scene& scene, double h, mechanics::DynamicsOnRanks* on_ranks) {
     o.contact_step_fraction = e.spec.relaxation_step_fraction;
     o.stop = &stop_requested;
     // On several ranks the relaxation is shared out over them (the bed decomposed in space), and every rank
-    // gets the relaxed whole back.
-    const mechanics::RelaxResult r = scene.decomposed ? mechanics::relax_on_ranks(s, o) : mechanics::relax(s, o);
+    // gets the relaxed grains back.
+    const mechanics::RelaxResult r = !scene.decomposed ? mechanics::relax(s, o)
+                                     : on_ranks        ? on_ranks->relax(s, o)
+                                                       : mechanics::relax_on_ranks(s, o);
     substeps = static_cast<long>(r.substeps);
     ++e.stats.relaxations;
     e.stats.iterations += static_cast<long>(r.iterations);
@@ -120,7 +123,7 @@ long respond(Scene& scene, double h, mechanics::DynamicsOnRanks* on_ranks) {
 
 // One macro-step [t, t + h]: the schedule's operators in its order.
 void macro_step(Scene& scene, double t, double h, Eigen::VectorXd& predicted, std::vector<double>& scratch,
-                mechanics::DynamicsOnRanks& on_ranks) {
+                mechanics::StageDecomposition& on_ranks) {
   thermal::ThermalState& th = *scene.thermal;
   const Eigen::VectorXd* expand_to = &th.temperature;  // the temperatures the radii follow
   double graph_time = t + h;                           // [s] wall temperatures of the updated graph
@@ -234,10 +237,16 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   std::vector<double> q(th.op.walls());
   Eigen::VectorXd before, predicted;
   std::vector<double> scratch;
-  // The stage's dynamic response on several ranks: one decomposition, whose forces and springs the whole
-  // gets only where the outputs, the checks and the stage's end read them.
-  mechanics::DynamicsOnRanks on_ranks;
-  auto complete = [&] { on_ranks.complete(s); };
+  // The stage's mechanics on several ranks (dynamic responses or relaxations): one decomposition, whose forces
+  // and springs the whole gets only where the outputs, the checks and the stage's end read them.
+  mechanics::StageDecomposition on_ranks;
+  auto complete = [&] {
+    // The heat network was built (graph_update, after every response) from the whole's motion at this same
+    // geometry: the completed whole is the one it follows, so a later follow() need not rebuild it (a rebuild
+    // would tell the integrator that the network changed where the serial run's does not).
+    const bool followed = th.op_revision == ~std::uint64_t{0};
+    if (on_ranks.complete(s) && followed) th.op_revision = s.state_revision;
+  };
   while (s.time < end * (1.0 - 1e-15)) {
     const double t = s.time;
     double step_time = 0.0;
@@ -269,8 +278,10 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       if (s.time >= end * (1.0 - 1e-15)) break;
       // A restart point: the integrator starts afresh from the state here in every run, so that a run
       // resumed from this checkpoint goes on exactly as the original did (CVODE's history cannot be saved).
-      // The grains are put back in spatial order here too, when due (only the relaxations move them).
-      sort_if_due(scene);
+      // The grains are put back in spatial order here too, when due (only the relaxations move them). Not on
+      // ranks: a new order of the whole would make the stage's decomposition cut again (the ranks' parts
+      // keep their own order, as in a decomposed mechanics stage).
+      if (!scene.decomposed) sort_if_due(scene);
       th.integrator->changed(thermal::Change::state);
       account();
       const bool stop = stop_requested();  // one check (collective on several ranks)

@@ -325,6 +325,16 @@ void DomainMechanics::advance(std::uint64_t count, const StepOptions& options) {
   mechanics::advance(local_, count, options, this);
 }
 
+void DomainMechanics::take_radii(const MechanicsSystem& whole) {
+  slots_by_id(whole.particles, slot_of_);
+  Particles& lp = local_.particles;
+  for (std::size_t i = 0; i < lp.mobile; ++i) {
+    const double r = whole.particles.radius[slot_of_.at(lp.id[i])];  // [m]
+    if (lp.radius[i] != r) lp.set_radius(i, r);
+  }
+  local_.forces_valid = false;
+}
+
 void DomainMechanics::advance_ramped(const RadiusRamp& ramp, std::uint64_t n) { mechanics::advance_ramped(local_, ramp, n, this); }
 
 RelaxResult DomainMechanics::relax(const RelaxOptions& options) {

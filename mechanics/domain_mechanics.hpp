@@ -46,6 +46,9 @@ class DomainMechanics final : public StepHalo {
   // The clock [s] and the time step [s] (a heat stage's macro-step sets both for its DEM steps); no
   // communication (every rank sets the same).
   void set_clock(double time, double dt) { local_.time = time, local_.dt = dt; }
+  // The radii of the whole's grains (a quasi-static expansion sets them there) on the rank's owned grains and
+  // ghosts, by id; its forces are then stale. No communication (every rank holds the same whole).
+  void take_radii(const MechanicsSystem& whole);
   // `count` steps of the rank's part; collective.
   void advance(std::uint64_t count, const StepOptions& options = {});
   // n steps with the radii of a dynamic expansion response (mechanics/radius_ramp.hpp) ramped on the rank's

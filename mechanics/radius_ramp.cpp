@@ -16,6 +16,8 @@ void RadiusRamp::apply(Particles& p, std::uint64_t k, std::uint64_t n) const {
 void advance_ramped(MechanicsSystem& s, const RadiusRamp& ramp, std::uint64_t n, StepHalo* halo) {
   if (ramp.from.size() != ramp.to.size())
     throw std::logic_error("advance_ramped: the ramp's start and end radii differ in count");
+  for (std::size_t i = 0; i < s.particles.mobile; ++i)
+    if (s.particles.id[i] >= ramp.to.size()) throw std::logic_error("advance_ramped: a moving grain's id is past the ramp's radii");
   for (std::uint64_t k = 1; k <= n; ++k) {
     ramp.apply(s.particles, k, n);
     advance(s, 1, {}, halo);

@@ -2,9 +2,11 @@
 """The time-per-macro-step model of docs/scaling.md: tpd's decomposed mechanics and shared heat solve at
 N grains on R ranks, from the per-grain costs measured here (scripts/bench-mechanics-ranks,
 scripts/bench-heat-ranks) and stated cluster figures. Prints the two tables docs/scaling.md quotes: a macro-step
-with the dynamic response (DEM steps), and one with a quasi-static relaxation (FIRE substeps, the bed cut
-from the whole and gathered back).
-Usage: scripts/scaling_model.py [--dem-ns 73] [--heat-ns 460] [--fire-ns 125] [--whole-ns 4400] [--latency-us 2] [--bandwidth-gbs 2]"""
+with the dynamic response (DEM steps), and one with a quasi-static relaxation (FIRE substeps; the stage's one
+decomposition, the grains' motion and radii gathered onto every rank after each relaxation; beside it what
+cutting the bed from the whole and gathering it back at every macro-step cost before).
+Usage: scripts/scaling_model.py [--dem-ns 73] [--heat-ns 460] [--fire-ns 125] [--whole-ns 4400] [--motion-ns 600]
+                                [--latency-us 2] [--bandwidth-gbs 2]"""
 import argparse
 import math
 
@@ -20,6 +22,8 @@ p.add_argument("--fire-ns", type=float, default=125.0, help="[ns] per grain per 
 p.add_argument("--relax-substeps", type=int, default=3000, help="FIRE substeps per relaxation (the 3D cycling runs: 2700-5800)")
 p.add_argument("--whole-ns", type=float, default=4400.0, help="[ns] per grain of the whole bed and rank, per relaxation: "
                "cutting it and gathering it back (1e5 bed, 2 ranks)")
+p.add_argument("--motion-ns", type=float, default=600.0, help="[ns] per grain of the whole bed and rank, per macro-step: "
+               "gathering the grains' motion and radii (1e5 bed, 2 ranks: 0.06 s)")
 a = p.parse_args()
 alpha, beta = a.latency_us * 1e-6, a.bandwidth_gbs * 1e9
 rho = 1.41  # [1/d^3] grain centres per d^3 at packing fraction 0.74 (the hcp bench bed)
@@ -79,17 +83,25 @@ def whole_bed(N, ranks):
     return a.whole_ns * 1e-9 * N + 130.0 * N / beta
 
 
+def motion_back(N, ranks):
+    # The stage's one decomposition: after each relaxation the grains' motion and radii (88 B a grain) into
+    # every rank, and the whole's lists checked; O(N) on every rank still.
+    return a.motion_ns * 1e-9 * N + 88.0 * N / beta
+
+
 print()
-print(f"| N | ranks | FIRE substep [ms] (compute / halo / reductions) | cut + gather [s] | CVODE step [ms] | macro-step [s] "
-      f"({a.relax_substeps} substeps + {a.cvode_steps} CVODE steps) | parallel efficiency | without the cut and gather |")
-print("|---|---|---|---|---|---|---|---|")
+print(f"| N | ranks | FIRE substep [ms] (compute / halo / reductions) | motion gather [s] | CVODE step [ms] | macro-step [s] "
+      f"({a.relax_substeps} substeps + {a.cvode_steps} CVODE steps) | parallel efficiency | with a cut + gather per macro-step (before) "
+      f"| without any gather |")
+print("|---|---|---|---|---|---|---|---|---|")
 for N in (1e7, 1e8):
     for R in (64, 256, 1024):
         n = N / R
         fc, fh, fr = fire_substep(n, R)
         hc, hh, hr = cvode_step(n, R)
-        whole = whole_bed(N, R)
+        whole, motion = whole_bed(N, R), motion_back(N, R)
         local = a.relax_substeps * (fc + fh + fr) + a.cvode_steps * (hc + hh + hr)
         ideal = a.relax_substeps * a.fire_ns * 1e-9 * N / R + a.cvode_steps * a.heat_ns * 1e-9 * N / R
-        print(f"| {N:.0e} | {R} | {1e3*(fc+fh+fr):.3g} ({1e3*fc:.3g} / {1e3*fh:.2g} / {1e3*fr:.2g}) | {whole:.3g} | "
-              f"{1e3*(hc+hh+hr):.3g} | {local + whole:.3g} | {ideal/(local + whole):.2f} | {ideal/local:.2f} |")
+        print(f"| {N:.0e} | {R} | {1e3*(fc+fh+fr):.3g} ({1e3*fc:.3g} / {1e3*fh:.2g} / {1e3*fr:.2g}) | {motion:.3g} | "
+              f"{1e3*(hc+hh+hr):.3g} | {local + motion:.3g} | {ideal/(local + motion):.2f} | {ideal/(local + whole):.2f} | "
+              f"{ideal/local:.2f} |")
