@@ -2,7 +2,8 @@
 // moving grains [0, owned), ghosts [owned, mobile) grouped by owner, then every glued grain. Per step: one
 // message of ghost state (x, v, w, r: 80 B per ghost) to and from each rank within reach, an MPI_Allreduce
 // of the rebuild test (3 doubles), an MPI_Allgather of the walls' forces (24 B per wall); at a rebuild, four
-// MPI_Alltoallv (migrants, their grain and wall springs, ghosts) and a few small collectives.
+// MPI_Alltoallv (migrants, their grain and wall springs, ghosts) and a few small collectives. The gathers
+// back into the whole bed are mechanics/domain_gather.cpp.
 #include "mechanics/domain_mechanics.hpp"
 
 #include <algorithm>
@@ -17,7 +18,6 @@
 #include "mechanics/contact_forces.hpp"
 #include "mechanics/domain_springs.hpp"
 #include "mechanics/grain_ids.hpp"
-#include "mechanics/observables.hpp"
 #include "numerics/fnv_digest.hpp"
 #include "numerics/mpi_session.hpp"
 #include "numerics/rank_collectives.hpp"
@@ -37,11 +37,6 @@ using numerics::all_to_all;
 using numerics::max_over_ranks_in_place;
 using numerics::PerRank;
 
-
-Grain grain_of(const Particles& p, std::size_t i) {
-  return Grain{p.position[i],    p.velocity[i],  p.angular_velocity[i], p.radius[i], p.reference_radius[i],
-               p.mass[i],        p.inv_mass[i],  p.inv_inertia[i],      p.id[i],     p.material[i]};
-}
 
 void push(Particles& p, const Grain& g) {
   p.position.push_back(g.position);
@@ -87,6 +82,11 @@ std::uint64_t state_digest(const Particles& p) {
 
 }  // namespace
 
+DomainMechanics::Grain DomainMechanics::Grain::of(const Particles& p, std::size_t i) {
+  return Grain{p.position[i],    p.velocity[i],  p.angular_velocity[i], p.radius[i], p.reference_radius[i],
+               p.mass[i],        p.inv_mass[i],  p.inv_inertia[i],      p.id[i],     p.material[i]};
+}
+
 DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions options)
     : options_(options), local_(without_grains(whole)) {
   if (!whole.model.contact) throw std::logic_error("DomainMechanics: a bed without effect contact has nothing to decompose");
@@ -101,7 +101,7 @@ DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions opt
     throw std::logic_error("DomainMechanics: the ranks' copies of the whole bed differ (positions or radii); "
                            "every rank must hold the same bed to cut it");
   // The glued grains: the same on every rank, after the moving ones.
-  for (std::size_t i = p.mobile; i < p.size(); ++i) push(glued_, grain_of(p, i));
+  for (std::size_t i = p.mobile; i < p.size(); ++i) push(glued_, Grain::of(p, i));
   glued_.glued_wall = p.glued_wall;
   // The first cuts, from every moving grain (every rank holds the same whole bed).
   std::vector<Vec3> x(p.position.begin(), p.position.begin() + static_cast<long>(p.mobile));
@@ -109,7 +109,7 @@ DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions opt
   std::vector<Grain> mine;
   std::vector<char> mine_flag(p.size(), 0);  // slot -> owned here
   for (std::size_t i = 0; i < p.mobile; ++i)
-    if (bisection_.owner(p.position[i]) == rank_) mine.push_back(grain_of(p, i)), mine_flag[i] = 1;
+    if (bisection_.owner(p.position[i]) == rank_) mine.push_back(Grain::of(p, i)), mine_flag[i] = 1;
   // The whole's springs of the grains this rank owns (it has them all: no migration this time).
   std::vector<Spring> springs, wall_springs;
   collect_springs(whole, p.mobile, [&](std::size_t i) { return mine_flag[i] != 0; }, springs, wall_springs);
@@ -137,7 +137,7 @@ DomainMechanics::DomainMechanics(const MechanicsSystem& whole, DomainOptions opt
 std::vector<Grain> DomainMechanics::owned_grains() const {
   std::vector<Grain> mine;
   mine.reserve(local_.owned);
-  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back(grain_of(local_.particles, i));
+  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back(Grain::of(local_.particles, i));
   return mine;
 }
 
@@ -220,7 +220,7 @@ void DomainMechanics::redistribute(std::vector<Grain> mine, std::vector<Spring> 
     for (const Grain& g : ghosts_in[q]) push(p, g);
   }
   p.mobile = p.size();
-  for (std::size_t i = 0; i < glued_.size(); ++i) push(p, grain_of(glued_, i));
+  for (std::size_t i = 0; i < glued_.size(); ++i) push(p, Grain::of(glued_, i));
   p.glued_wall = glued_.glued_wall;
   local_.particles = std::move(p);
   local_.owned = stay.size();
@@ -348,99 +348,6 @@ RelaxResult DomainMechanics::relax(const RelaxOptions& options) {
 void DomainMechanics::sum_over_ranks(std::span<double> values) { numerics::sum_over_ranks_in_place(values, ranks_); }
 
 void DomainMechanics::max_over_ranks(std::span<double> values) { numerics::max_over_ranks_in_place(values, ranks_); }
-
-void DomainMechanics::gather(MechanicsSystem& whole) const {
-  struct State {
-    Grain grain;
-    Vec3 force, torque;  // [N], [N m]
-  };
-  Particles& p = whole.particles;
-  if (p.size() - p.mobile != glued_.size())
-    throw std::logic_error("DomainMechanics::gather: not the system it was made from");
-  std::vector<State> mine;
-  const Particles& lp = local_.particles;
-  mine.reserve(local_.owned);
-  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({grain_of(lp, i), lp.force[i], lp.torque[i]});
-  std::vector<Spring> springs, wall_springs;
-  owned_springs(springs, wall_springs);
-  // A glued grain's force and torque: every rank's share, summed in rank order.
-  std::vector<Vec3> glued_load(lp.force.begin() + static_cast<long>(lp.mobile), lp.force.end());
-  glued_load.insert(glued_load.end(), lp.torque.begin() + static_cast<long>(lp.mobile), lp.torque.end());
-  std::vector<std::uint32_t>& slot = slot_of_;  // id -> the whole's slot
-  slots_by_id(p, slot);
-  std::size_t received = 0;
-  for (const State& st : all_gather(mine, ranks_)) {
-    const std::uint32_t i = slot.at(st.grain.id);
-    p.position[i] = st.grain.position;
-    p.velocity[i] = st.grain.velocity;
-    p.angular_velocity[i] = st.grain.angular_velocity;
-    p.radius[i] = st.grain.radius;
-    p.inv_mass[i] = st.grain.inv_mass;
-    p.inv_inertia[i] = st.grain.inv_inertia;
-    p.force[i] = st.force;
-    p.torque[i] = st.torque;
-    ++received;
-    }
-  if (received != p.mobile) throw std::logic_error("DomainMechanics::gather: the ranks hold " + std::to_string(received) +
-                                                   " moving grains, the whole bed " + std::to_string(p.mobile));
-  for (std::size_t g = p.mobile; g < p.size(); ++g) p.force[g] = Vec3{}, p.torque[g] = Vec3{};
-  const std::size_t glued = lp.size() - lp.mobile;
-  const std::vector<Vec3> loads = all_gather_equal(glued_load, ranks_);  // rank q's: [2 q glued, 2 (q + 1) glued)
-  for (std::size_t q = 0; q < static_cast<std::size_t>(ranks_); ++q)
-    for (std::size_t g = 0; g < glued; ++g) {
-      const std::uint32_t i = slot.at(lp.id[lp.mobile + g]);
-      p.force[i] += loads[2 * q * glued + g];
-      p.torque[i] += loads[2 * q * glued + glued + g];
-    }
-  const std::vector<Spring> all_springs = all_gather(springs, ranks_), all_walls = all_gather(wall_springs, ranks_);
-  whole.walls = local_.walls;
-  whole.time = local_.time;
-  whole.steps = local_.steps;
-  install_springs(whole, p.size(), all_springs, all_walls, slot_of_);
-  refresh_contact_lists(whole);  // the pair constants of the new list
-  whole.forces_valid = local_.forces_valid;
-  whole.forces_started = false;
-  ++whole.state_revision;
-}
-
-void DomainMechanics::gather_motion(MechanicsSystem& whole) const {
-  struct Motion {
-    Vec3 position, velocity, angular_velocity;  // [m], [m/s], [rad/s]
-    double radius;                              // [m] (a dynamic expansion response grows it)
-    std::uint32_t id;
-  };
-  Particles& p = whole.particles;
-  const Particles& lp = local_.particles;
-  std::vector<Motion> mine;
-  mine.reserve(local_.owned);
-  for (std::size_t i = 0; i < local_.owned; ++i) mine.push_back({lp.position[i], lp.velocity[i], lp.angular_velocity[i], lp.radius[i], lp.id[i]});
-  std::vector<std::uint32_t>& slot = slot_of_;  // id -> the whole's slot
-  slots_by_id(p, slot);
-  for (const Motion& m : all_gather(mine, ranks_)) {
-    const std::uint32_t i = slot.at(m.id);
-    p.position[i] = m.position;
-    p.velocity[i] = m.velocity;
-    p.angular_velocity[i] = m.angular_velocity;
-    if (p.radius[i] != m.radius) p.set_radius(i, m.radius);
-  }
-  gather_clock(whole);
-}
-
-void DomainMechanics::gather_clock(MechanicsSystem& whole) const {
-  whole.walls = local_.walls;
-  whole.time = local_.time;
-  whole.steps = local_.steps;
-  whole.forces_valid = false;
-  whole.forces_started = false;
-  ++whole.state_revision;
-}
-
-double DomainMechanics::kinetic_energy() const {
-  const double e = mechanics::kinetic_energy(local_.particles, local_.owned);  // [J] this rank's grains
-  double total = 0.0;
-  for (double part : all_gather_equal(std::vector<double>{e}, ranks_)) total += part;  // rank order
-  return total;
-}
 
 DomainStats DomainMechanics::stats() const { return stats_; }
 

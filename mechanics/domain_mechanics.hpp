@@ -93,6 +93,8 @@ class DomainMechanics final : public StepHalo {
     double mass, inv_mass, inv_inertia;  // [kg], [1/kg], [1/(kg m^2)]
     std::uint32_t id;
     std::uint16_t material;
+
+    static Grain of(const Particles& p, std::size_t i);  // grain i of p
   };
   using Spring = KeyedSpring;  // mechanics/domain_springs.hpp
 
