@@ -51,7 +51,17 @@ if(TPD_MPI)
                          PROCESSORS 2)
   endforeach()
 endif()
-# A heat stage's dynamic response decomposed in space: on one rank, and on 2 and 3 ranks (3 oversubscribed).
+# The quasi-static relaxation shared out over the ranks: on one rank, and on 2, 3 and 4 ranks.
+tpd_test(test_domain_relaxation sanitize)
+if(TPD_MPI)
+  set_tests_properties(test_domain_relaxation PROPERTIES ENVIRONMENT "${tpd_mpi_environment}")
+  foreach(ranks 2 3 4)
+    add_test(NAME test_domain_relaxation_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} -np ${ranks} $<TARGET_FILE:test_domain_relaxation>)
+    set_tests_properties(test_domain_relaxation_${ranks} PROPERTIES LABELS "sanitize;mpi" ENVIRONMENT "${tpd_mpi_environment}"
+                         PROCESSORS 2)
+  endforeach()
+endif()
+# A heat stage's mechanics decomposed in space: on one rank, and on 2 and 3 ranks (3 oversubscribed).
 tpd_test(test_domain_response sanitize)
 if(TPD_MPI)
   set_tests_properties(test_domain_response PROPERTIES ENVIRONMENT "${tpd_mpi_environment}")

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "coupling/checkpoint.hpp"
+#include "domain_bed_support.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 #include "mechanics/contact_forces.hpp"
@@ -26,8 +27,6 @@
 
 namespace tpd::test {
 namespace {
-
-using mechanics::Vec3;
 
 struct Heated {
   std::vector<Vec3> position;      // [m] by grain id
@@ -76,18 +75,6 @@ Heated heat(const io::Case& c, const Settled& settled, bool decomposed) {
   h.substeps = scene.coupling->stats.substeps;
   h.macro_steps = scene.coupling->stats.macro_steps;
   return h;
-}
-
-double largest_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  double m = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max({m, std::abs(a[i].x - b[i].x), std::abs(a[i].y - b[i].y), std::abs(a[i].z - b[i].z)});
-  return m;
-}
-
-double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
 }
 
 // The heat stages' mechanics on ranks against the serial run's: a case, its overrides, and what the
