@@ -84,8 +84,8 @@ long respond(Scene& scene, double h, mechanics::StageDecomposition* on_ranks) {
     o.local_damping = e.spec.local_damping;
     o.contact_step_fraction = e.spec.relaxation_step_fraction;
     o.stop = &stop_requested;
-    // On several ranks the relaxation is shared out over them (the bed decomposed in space), and every rank
-    // gets the relaxed grains back.
+    // On several ranks the relaxation is shared out over them (the stage's decomposition; before the stage
+    // a decomposition of its own, gathered back whole), and every rank gets the relaxed grains back.
     const mechanics::RelaxResult r = !scene.decomposed ? mechanics::relax(s, o)
                                      : on_ranks        ? on_ranks->relax(s, o)
                                                        : mechanics::relax_on_ranks(s, o);
@@ -105,7 +105,7 @@ long respond(Scene& scene, double h, mechanics::StageDecomposition* on_ranks) {
     const double dt = s.dt;
     s.dt = h / static_cast<double>(n);
     // The macro-step's expansion ramped over its steps (mechanics/radius_ramp.hpp); on several ranks the
-    // steps are shared out over them (the bed decomposed in space), and every rank gets the whole back.
+    // steps are shared out over them (the stage's decomposition), and every rank gets the grains' motion back.
     const mechanics::RadiusRamp* growth = e.growth.empty() ? nullptr : &e.growth;
     if (scene.decomposed && on_ranks) on_ranks->advance(s, n, growth);
     else if (growth) mechanics::advance_ramped(s, *growth, n);
@@ -241,10 +241,10 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
   // and springs the whole gets only where the outputs, the checks and the stage's end read them.
   mechanics::StageDecomposition on_ranks;
   auto complete = [&] {
-    // The heat network was built (graph_update, after every response) from the whole's motion at this same
-    // geometry: the completed whole is the one it follows, so a later follow() need not rebuild it (a rebuild
-    // would tell the integrator that the network changed where the serial run's does not).
-    const bool followed = th.op_revision == ~std::uint64_t{0};
+    // A heat network built (graph_update, after every response) from the whole's motion at this same
+    // geometry is the completed whole's too, so a later follow() need not rebuild it (a rebuild would tell
+    // the integrator that the network changed where the serial run's does not).
+    const bool followed = th.network_revision == on_ranks.motion_revision();
     if (on_ranks.complete(s) && followed) th.op_revision = s.state_revision;
   };
   while (s.time < end * (1.0 - 1e-15)) {
@@ -278,10 +278,11 @@ void run_heat_stage(Scene& scene, const io::Case& c, const io::StageSpec& stage,
       if (s.time >= end * (1.0 - 1e-15)) break;
       // A restart point: the integrator starts afresh from the state here in every run, so that a run
       // resumed from this checkpoint goes on exactly as the original did (CVODE's history cannot be saved).
-      // The grains are put back in spatial order here too, when due (only the relaxations move them). Not on
-      // ranks: a new order of the whole would make the stage's decomposition cut again (the ranks' parts
-      // keep their own order, as in a decomposed mechanics stage).
-      if (!scene.decomposed) sort_if_due(scene);
+      // The grains are put back in spatial order here too, when due. On ranks the whole is complete here and
+      // a new order makes the stage's decomposition cut again at the next macro-step: once at the first
+      // sort, then only when the order changed (grains move little in a heat stage); it keeps the heat
+      // solve's row blocks slabs of the bed (thermal/cvode_ranks_integrator.cpp).
+      sort_if_due(scene);
       th.integrator->changed(thermal::Change::state);
       account();
       const bool stop = stop_requested();  // one check (collective on several ranks)

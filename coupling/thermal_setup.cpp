@@ -58,6 +58,7 @@ thermal::ThermalState make_thermal_state(const io::Case& c, const mechanics::Mec
   thermal::build_network(mechanics::current_contacts(s), s.particles.material, th.conductivity, th.wall_conduction, th.network);
   th.op = thermal::HeatOperator(th.network, th.capacity, th.wall_temperatures(s.time));
   th.op_revision = s.forces_valid ? s.state_revision : ~std::uint64_t{0};
+  th.network_revision = s.state_revision;
   th.wall_energy.assign(names.size(), 0.0);
   th.initial_energy = th.capacity.dot(th.temperature);
   return th;

@@ -1,6 +1,8 @@
 // The ranks' parts gathered back into the whole bed on every rank (mechanics/domain_mechanics.hpp): every
 // grain's state and springs (gather), or only its motion (gather_motion), or the clock and walls alone
 // (gather_clock); and the kinetic energy summed over the ranks in rank order.
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "mechanics/contact_forces.hpp"
@@ -46,7 +48,7 @@ void DomainMechanics::gather(MechanicsSystem& whole) const {
     p.force[i] = st.force;
     p.torque[i] = st.torque;
     ++received;
-    }
+  }
   if (received != p.mobile) throw std::logic_error("DomainMechanics::gather: the ranks hold " + std::to_string(received) +
                                                    " moving grains, the whole bed " + std::to_string(p.mobile));
   for (std::size_t g = p.mobile; g < p.size(); ++g) p.force[g] = Vec3{}, p.torque[g] = Vec3{};

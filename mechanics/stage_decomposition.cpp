@@ -43,6 +43,7 @@ void StageDecomposition::advance(MechanicsSystem& whole, std::uint64_t n, const 
 RelaxResult StageDecomposition::relax(MechanicsSystem& whole, const RelaxOptions& options) {
   if (!whole.model.contact) return mechanics::relax(whole, options);
   if (options.method == RelaxMethod::newton) {
+    if (stale_) domain_->take_radii(whole);  // the expansion's radii, which the gather would overwrite
     complete(whole);
     domain_.reset();
     return relax_on_ranks(whole, options);

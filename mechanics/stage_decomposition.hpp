@@ -33,6 +33,9 @@ class StageDecomposition {
   // sample, a frame, a checkpoint or the end of the stage reads. The whole's clock is kept. Returns whether
   // it gathered (the whole's positions and radii are the same as before; its state_revision is new).
   bool complete(MechanicsSystem& whole);
+  // The whole's state_revision while it holds only the grains' motion from the last call (what a contact
+  // graph built from it was built from); ~0 when the whole is complete.
+  std::uint64_t motion_revision() const { return stale_ ? gathered_at_ : ~std::uint64_t{0}; }
   // [-] how many times the ranks' parts were cut from the whole (1 for a stage whose whole nobody else touched).
   std::size_t cuts() const { return cuts_; }
 

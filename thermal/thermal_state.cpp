@@ -27,6 +27,7 @@ void ThermalState::follow(const mechanics::MechanicsSystem& s, double t) {
     build_network(mechanics::current_contacts(s), s.particles.material, conductivity, wall_conduction, network);
     integrator->changed(op.set_network(network));
     op_revision = s.forces_valid ? s.state_revision : ~std::uint64_t{0};
+    network_revision = s.state_revision;
   }
   wall_temperatures(t, wall_scratch);
   integrator->changed(op.set_wall_temperatures(wall_scratch));

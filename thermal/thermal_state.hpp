@@ -42,6 +42,9 @@ struct ThermalState {
   HeatOperator op;
   ConductanceNetwork network;
   std::uint64_t op_revision = ~std::uint64_t{0};  // MechanicsSystem::state_revision that `op` follows
+  // The state_revision the network was last built from, forces valid or not (a run on ranks builds it from
+  // the grains' motion alone: coupling/operator_split.cpp then declares it the completed state's).
+  std::uint64_t network_revision = ~std::uint64_t{0};
 
   std::vector<double> wall_temperatures(double t) const;  // [K] per wall at run time t
   void wall_temperatures(double t, std::vector<double>& out) const;  // the same into a buffer

@@ -61,7 +61,7 @@ Heated heat(const io::Case& c, const Settled& settled, bool decomposed) {
   at_heat.start_time = scene.mechanics.time;
   Heated h;
   h.results = coupling::run_stages(scene, c, coupling::silent_observer(), &at_heat, settled.results);
-  // By grain id: a serial run may have put the grains in a new order at a check (a run on ranks does not).
+  // By grain id (the slots' order is each run's own).
   const mechanics::Particles& p = scene.mechanics.particles;
   const Eigen::VectorXd& T = scene.thermal->temperature;
   h.position.resize(p.size());
@@ -85,7 +85,6 @@ struct StageCase {
   double position, radius, temperature;  // [m], [m], [K]
   double growth;                         // [m] the least growth of the largest grain's radius: the response happened
   bool same_substeps;  // dynamic: the macro-steps' DEM steps; a relaxation's substeps depend on its sums' order
-  bool bits_on_one_rank = true;  // false where the serial run sorts the grains at a check (a run on ranks does not)
 };
 
 std::ostream& operator<<(std::ostream& os, const StageCase& c) { return os << c.name; }
@@ -133,7 +132,7 @@ TEST_P(DomainResponse, HeatStagesOnRanksGiveTheSerialRun) {
     std::printf("%s, %d ranks: growth %.3g m, %ld DEM steps or substeps; positions %.3g m, radii %.3g m, temperatures %.3g K apart\n",
                 sc.name.c_str(), numerics::world_size(), growth, serial.substeps, dx, dr, dT);
   EXPECT_GT(growth, sc.growth);
-  if (numerics::world_size() == 1 && sc.bits_on_one_rank) {
+  if (numerics::world_size() == 1) {
     EXPECT_EQ(dx, 0.0);
     EXPECT_EQ(dr, 0.0);
     EXPECT_EQ(dT, 0.0);
@@ -161,11 +160,11 @@ INSTANTIATE_TEST_SUITE_P(
         // every macro-step, and under Strang alone, with CVODE carrying on). Held to 10 times that.
         StageCase{"dynamic_strang_reinit", "heat_2d_dynamic_small.toml",
                   {"coupling.splitting=strang", "coupling.cvode_after_rebuild=reinit"}, 2e-8, 3e-9, 0.12, 1e-7, true},
-        // Checks every 1 ms (checkpoints offered, the serial run sorting its grains, which makes its sums
-        // differ from one rank's by round-off: 2.2e-15 m).
-
+        // Checks every 1 ms: the whole completed there, the grains put in spatial order when due (serially
+        // and on the ranks alike, where a new order makes the decomposition cut again). Measured: the same
+        // bits on 1 and 2 ranks, 1.8e-15 m on 3.
         StageCase{"dynamic_checked", "heat_2d_dynamic_small.toml", {"stages.1.check_interval=1e-3"}, 1e-12, 1e-13, 5e-6,
-                  1e-7, true, false},
+                  1e-7, true},
         // The column's relaxation (FIRE with density scaling to 1e-9 of every grain's load) at each of 4
         // macro-steps, and the damped method's. Measured on 2-4 ranks: FIRE 1.9e-15 to 2.9e-15 m, 3e-17 to
         // 3e-16 m, 3.5e-9 to 3.5e-8 K (its substeps differ from the serial ones); damped the same bits. Held to
@@ -204,10 +203,14 @@ TEST(StageDecomposition, KeepsOneCutOverAStagesRelaxationsAndSteps) {
     EXPECT_LE(largest_difference(serial.particles.position, whole.particles.position), 1e-12) << k;
     EXPECT_EQ(whole.particles.radius, serial.particles.radius) << k;
   }
-  mechanics::RadiusRamp ramp;
-  ramp.from.assign(serial.particles.radius.begin(), serial.particles.radius.begin() + static_cast<long>(serial.particles.mobile));
-  ramp.to = ramp.from;
-  for (double& r : ramp.to) r *= 1.0 + 1e-5;
+  mechanics::RadiusRamp ramp;  // by grain id
+  const mechanics::Particles& sp = serial.particles;
+  ramp.from.resize(sp.mobile);
+  ramp.to.resize(sp.mobile);
+  for (std::size_t i = 0; i < sp.mobile; ++i) {
+    ramp.from[sp.id[i]] = sp.radius[i];
+    ramp.to[sp.id[i]] = (1.0 + 1e-5) * sp.radius[i];
+  }
   mechanics::advance_ramped(serial, ramp, 200);
   ranks.advance(whole, 200, &ramp);
   EXPECT_EQ(ranks.cuts(), 1u);
