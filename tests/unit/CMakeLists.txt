@@ -30,47 +30,39 @@ tpd_test(test_hypre_solver sanitize)
 # Open MPI's start-up leaks by design and from modules it unloads (no symbols to suppress): leak checking is
 # off for the one test that starts MPI; AddressSanitizer's other checks and UBSan stay on.
 set_tests_properties(test_hypre_solver PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-# The heat solve on MPI ranks: on one rank as it is, and on 2 and 3 ranks (3 oversubscribed on 2 cores).
+# MPI's environment for the tests that start it: Open MPI's start-up leaks by design (leak checking off), and
+# root may run it, oversubscribed past the 2 cores.
+set(tpd_mpi_environment "ASAN_OPTIONS=detect_leaks=0;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+# Test `name` (made by tpd_test) on one rank as it is and, in an MPI build, under mpirun on each count of
+# RANKS (label mpi); PROCESSORS: what ctest reserves for each of those (default: its ranks).
+function(tpd_ranks_test name)
+  cmake_parse_arguments(arg "" "PROCESSORS" "RANKS" ${ARGN})
+  if(NOT TPD_MPI)
+    return()
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${tpd_mpi_environment}")
+  foreach(ranks ${arg_RANKS})
+    set(processors ${ranks})
+    if(arg_PROCESSORS)
+      set(processors ${arg_PROCESSORS})
+    endif()
+    add_test(NAME ${name}_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} -np ${ranks} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}_${ranks} PROPERTIES LABELS "sanitize;mpi" ENVIRONMENT "${tpd_mpi_environment}"
+                         PROCESSORS ${processors})
+  endforeach()
+endfunction()
+# The heat solve on MPI ranks: on 2 and 3 ranks (3 oversubscribed on 2 cores).
 tpd_test(test_heat_ranks sanitize)
-if(TPD_MPI)
-  set(tpd_mpi_environment "ASAN_OPTIONS=detect_leaks=0;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
-  set_tests_properties(test_heat_ranks PROPERTIES ENVIRONMENT "${tpd_mpi_environment}")
-  foreach(ranks 2 3)
-    add_test(NAME test_heat_ranks_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} -np ${ranks} $<TARGET_FILE:test_heat_ranks>)
-    set_tests_properties(test_heat_ranks_${ranks} PROPERTIES LABELS "sanitize;mpi" ENVIRONMENT "${tpd_mpi_environment}"
-                         PROCESSORS ${ranks})
-  endforeach()
-endif()
-# The mechanics decomposed in space: on one rank as it is, and on 2, 3 and 4 ranks (3 and 4 oversubscribed).
+tpd_ranks_test(test_heat_ranks RANKS 2 3)
+# The mechanics decomposed in space: on 2, 3 and 4 ranks (3 and 4 oversubscribed).
 tpd_test(test_domain_mechanics sanitize)
-if(TPD_MPI)
-  set_tests_properties(test_domain_mechanics PROPERTIES ENVIRONMENT "${tpd_mpi_environment}")
-  foreach(ranks 2 3 4)
-    add_test(NAME test_domain_mechanics_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} -np ${ranks} $<TARGET_FILE:test_domain_mechanics>)
-    set_tests_properties(test_domain_mechanics_${ranks} PROPERTIES LABELS "sanitize;mpi" ENVIRONMENT "${tpd_mpi_environment}"
-                         PROCESSORS 2)
-  endforeach()
-endif()
-# The quasi-static relaxation shared out over the ranks: on one rank, and on 2, 3 and 4 ranks.
+tpd_ranks_test(test_domain_mechanics RANKS 2 3 4 PROCESSORS 2)
+# The quasi-static relaxation shared out over the ranks: on 2, 3 and 4 ranks.
 tpd_test(test_domain_relaxation sanitize)
-if(TPD_MPI)
-  set_tests_properties(test_domain_relaxation PROPERTIES ENVIRONMENT "${tpd_mpi_environment}")
-  foreach(ranks 2 3 4)
-    add_test(NAME test_domain_relaxation_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} -np ${ranks} $<TARGET_FILE:test_domain_relaxation>)
-    set_tests_properties(test_domain_relaxation_${ranks} PROPERTIES LABELS "sanitize;mpi" ENVIRONMENT "${tpd_mpi_environment}"
-                         PROCESSORS 2)
-  endforeach()
-endif()
-# A heat stage's mechanics decomposed in space: on one rank, and on 2 and 3 ranks (3 oversubscribed).
+tpd_ranks_test(test_domain_relaxation RANKS 2 3 4 PROCESSORS 2)
+# A heat stage's mechanics decomposed in space: on 2 and 3 ranks.
 tpd_test(test_domain_response sanitize)
-if(TPD_MPI)
-  set_tests_properties(test_domain_response PROPERTIES ENVIRONMENT "${tpd_mpi_environment}")
-  foreach(ranks 2 3)
-    add_test(NAME test_domain_response_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} -np ${ranks} $<TARGET_FILE:test_domain_response>)
-    set_tests_properties(test_domain_response_${ranks} PROPERTIES LABELS "sanitize;mpi" ENVIRONMENT "${tpd_mpi_environment}"
-                         PROCESSORS 2)
-  endforeach()
-endif()
+tpd_ranks_test(test_domain_response RANKS 2 3 PROCESSORS 2)
 tpd_test(test_heat_scene sanitize)
 tpd_test(test_coupling sanitize)
 tpd_test(test_relaxation sanitize)
