@@ -1,7 +1,7 @@
 // The `tpd` command line (CLI11): run, check, analyze, fit, study and bench.
 #include <CLI/CLI.hpp>
 
-#include <H5Cpp.h>
+#include "io/h5.hpp"
 
 #include <iostream>
 #include <new>
@@ -233,8 +233,8 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory (the run needs more than this machine has)\n";
     return fail(2);
-  } catch (const H5::Exception& e) {
-    std::cerr << "error: HDF5: " << e.getDetailMsg() << '\n';
+  } catch (const tpd::io::h5::Error& e) {
+    std::cerr << "error: HDF5: " << e.detail() << '\n';
     return fail(2);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';

@@ -11,10 +11,10 @@
 #include <optional>
 #include <sstream>
 
-#include <H5Cpp.h>
 #include <nlohmann/json.hpp>
 
 #include "app/interrupt_handler.hpp"
+#include "app/run_checkpoint.hpp"
 #include "app/run_ranks.hpp"
 #include "app/run_recorder.hpp"
 #include "app/run_summary.hpp"
@@ -26,6 +26,7 @@
 #include "io/case_error.hpp"
 #include "io/checkpoint_archive.hpp"
 #include "io/checkpoint_file.hpp"
+#include "io/h5.hpp"
 #include "io/write_error.hpp"
 #include "numerics/mpi_session.hpp"
 
@@ -226,16 +227,28 @@ int end_alone(int code, const RankRun& ranks) {
   return code;
 }
 
-// A rank other than 0: the same stages with nothing recorded. A divergence is every rank's (the state is
+// A rank other than 0: the same stages, writing its share of each frame and checkpoint (collective writes:
+// app/run_frames.hpp, app/run_checkpoint.hpp) and nothing else. A divergence is every rank's (the state is
 // the same everywhere) and rank 0 reports it; any other failure here may be this rank's alone.
-int follow_run(coupling::Scene& scene, const io::Case& c, LoadedRun& run, const RankRun& ranks) {
+int follow_run(coupling::Scene& scene, const io::Case& c, LoadedRun& run, const RankRun& ranks,
+               const std::filesystem::path& out, RunFrames& frames) {
+  const io::RankShare share{ranks.rank, ranks.ranks};
   try {
+    coupling::StageObserver observer = coupling::silent_observer();
+    observer.frame = [&frames](const coupling::Scene& sc) { frames.write(sc); };
+    observer.checkpoint = [&](const coupling::Scene& sc, const coupling::StageCursor& cursor,
+                              const std::vector<coupling::StageResult>& done, bool) {
+      if (checkpoint_now(false, share)) write_run_checkpoint(out, sc, cursor, done, {}, share);  // rank 0 decides
+    };
     const std::vector<coupling::StageResult> results =
-        coupling::run_stages(scene, c, coupling::silent_observer(), run.cursor ? &*run.cursor : nullptr,
+        coupling::run_stages(scene, c, observer, run.cursor ? &*run.cursor : nullptr,
                              run.resuming ? run.results : std::vector<coupling::StageResult>{});
     return !results.empty() && results.back().ended_by == coupling::StageEnd::interrupted ? 130 : 0;
   } catch (const coupling::Diverged&) {
     return 3;
+  } catch (const io::WriteError& e) {
+    std::cerr << "error on rank " << ranks.rank << ": " << e.what() << '\n';
+    return end_alone(2, ranks);
   } catch (const std::runtime_error&) {
     return 1;  // a solver failure: every rank's (CVODE's and hypre's tests are global), rank 0 says it
   } catch (const std::exception& e) {
@@ -278,25 +291,41 @@ int run_case_here(const RunOptions& options) {
   // Rank 0 alone touches the output folder and records the run; the others follow it silently.
   if (const int code = agree_on(ranks.records() ? prepare_output_folder(out, options, resuming) : 0, ranks)) return code;
   install_interrupt_handler();
+  const io::RankShare share = ranks.shared() ? io::RankShare{ranks.rank, ranks.ranks} : io::RankShare{};
   std::optional<RunRecorder> recorder_slot;
   int recorder_code = 0;
   if (ranks.records()) {
     try {
-      recorder_slot.emplace(c, scene, out, options, run.identity, resuming ? &*run.recorder_state : nullptr);
+      recorder_slot.emplace(c, scene, out, options, run.identity, resuming ? &*run.recorder_state : nullptr, share);
     } catch (const std::exception& e) {  // files that do not fit the checkpoint
       std::cerr << "error: " << out.string() << ": " << e.what() << '\n';
       recorder_code = 2;
     }
   }
   if (const int code = agree_on(recorder_code, ranks)) return code;
-  if (!ranks.records()) return follow_run(scene, c, run, ranks);
+  // frames.h5: every rank opens it at once, for its collective writes on several ranks.
+  RunFrames follower_frames;
+  int frames_code = 0;
+  try {
+    if (ranks.records())
+      recorder_slot->open_frames(scene);
+    else
+      follower_frames.open(out, scene, resuming ? std::optional<std::int64_t>(run.recorder_state->frames) : std::nullopt,
+                           share);
+  } catch (const std::exception& e) {  // a frames.h5 that does not fit the checkpoint, or none
+    if (ranks.records()) std::cerr << "error: " << out.string() << ": " << e.what() << '\n';
+    frames_code = 2;
+  }
+  if (ranks.shared()) frames_code = numerics::max_over_ranks({frames_code}).front();
+  if (frames_code) return frames_code;
+  if (!ranks.records()) return follow_run(scene, c, run, ranks, out, follower_frames);
   RunRecorder& recorder = *recorder_slot;
 
   std::vector<coupling::StageResult> results;
   if (ranks.shared() && !options.quiet)
     std::fprintf(stderr,
-                 "%s: on %d MPI ranks: the mechanics decomposed in space, the heat solve shared, the outputs "
-                 "from rank 0\n",
+                 "%s: on %d MPI ranks: the mechanics decomposed in space, the heat solve shared, frames.h5 "
+                 "written by every rank, the other outputs by rank 0\n",
                  c.name.c_str(), ranks.ranks);
   if (resuming && !options.quiet)
     std::fprintf(stderr, "%s: resuming at t = %.6g s, stage %zu of %zu%s\n", c.name.c_str(), s.time, resumed_cursor->stage + 1,
@@ -321,8 +350,8 @@ int run_case_here(const RunOptions& options) {
     // A solver failure: say what failed and when; what was written so far stays.
     std::cerr << "error: " << e.what() << '\n';
     return end_alone(1, ranks);
-  } catch (const H5::Exception& e) {
-    std::cerr << "error: writing the outputs in " << out.string() << " failed: " << e.getDetailMsg() << '\n';
+  } catch (const io::h5::Error& e) {
+    std::cerr << "error: writing the outputs in " << out.string() << " failed: " << e.detail() << '\n';
     return end_alone(2, ranks);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
@@ -356,8 +385,8 @@ int run_case(const RunOptions& options) {
   } catch (const io::WriteError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return end_alone(2, ranks);
-  } catch (const H5::Exception& e) {
-    std::cerr << "error: writing the outputs failed: " << e.getDetailMsg() << '\n';
+  } catch (const io::h5::Error& e) {
+    std::cerr << "error: writing the outputs failed: " << e.detail() << '\n';
     return end_alone(2, ranks);
   } catch (const std::filesystem::filesystem_error& e) {
     std::cerr << "error: " << e.what() << '\n';

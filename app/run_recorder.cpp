@@ -8,6 +8,7 @@
 
 #include "analysis/cylinder_packing.hpp"
 #include "app/bed_study_output.hpp"
+#include "app/run_checkpoint.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/stop_request.hpp"
 #include "io/checkpoint_archive.hpp"
@@ -116,7 +117,8 @@ std::string format_seconds(double s) {
 }
 
 RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::filesystem::path out,
-                         const RunOptions& options, RunIdentity identity, const RecorderState* resumed)
+                         const RunOptions& options, RunIdentity identity, const RecorderState* resumed,
+                         const io::RankShare& share)
     : c_(c),
       out_(std::move(out)),
       series_table_(series_table(scene, c.output.analysis.has_value(), c.output.packing.has_value())),
@@ -125,6 +127,7 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
       identity_(std::move(identity)),
       analysis_(c.output.analysis.has_value()),
       packing_(c.output.packing.has_value()),
+      share_(share),
       study_(analysis_ ? c.output.analysis->force_distribution_times : std::vector<double>{},
              analysis_ ? c.output.analysis->bins : 2) {
   const MechanicsSystem& s = scene.mechanics;
@@ -156,15 +159,15 @@ RunRecorder::RunRecorder(const io::Case& c, const coupling::Scene& scene, std::f
         study_.add(snap, analysis::measure_bed(snap));
       }
     }
-    frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, scene.thermal.has_value(),
-                    static_cast<std::size_t>(resumed->frames));
+    resumed_frames_ = resumed->frames;
   } else {
     series_.emplace((out_ / "series.csv").string(), series_table_.headers());
     if (packing_ && has_cycles) cycles_.emplace((out_ / "cycles.csv").string(), cycle_table_.headers());
-    frames_.emplace((out_ / "frames.h5").string(), (out_ / "frames.xmf").string(), s, scene.thermal.has_value());
   }
   start_ = last_print_ = stage_clock_ = last_checkpoint_ = Clock::now();
 }
+
+void RunRecorder::open_frames(const coupling::Scene& scene) { frames_.open(out_, scene, resumed_frames_, share_); }
 
 double RunRecorder::wall_seconds() const {
   return wall_before_ + std::chrono::duration<double>(Clock::now() - start_).count();
@@ -254,15 +257,9 @@ void RunRecorder::sample(const coupling::Scene& sc) {
 }
 
 void RunRecorder::frame(const coupling::Scene& sc) {
-  const mechanics::ContactGraph& contacts = mechanics::current_contacts(sc.mechanics);
-  if (sc.thermal) {
-    const io::FrameHeat heat = coupling::frame_heat(sc, contacts, frame_heat_);
-    frames_->write(sc.mechanics, contacts, &heat);
-  } else {
-    frames_->write(sc.mechanics, contacts);
-  }
+  frames_.write(sc);
   if (analysis_) {
-    const auto [snap, bed] = measure(sc, contacts);
+    const auto [snap, bed] = measure(sc, mechanics::current_contacts(sc.mechanics));
     study_.add(snap, bed);
   }
 }
@@ -300,11 +297,10 @@ void RunRecorder::checkpoint(const coupling::Scene& sc, const coupling::StageCur
                              const std::vector<coupling::StageResult>& done, bool urgent) {
   const auto now = Clock::now();
   const bool mechanics_stage = cursor.mid_stage && c_.stages[cursor.stage].type != io::StageSpec::Type::heat;
-  if (mechanics_stage && !urgent && std::chrono::duration<double>(now - last_checkpoint_).count() < options_.checkpoint_seconds)
-    return;
-  io::CheckpointData d;
-  coupling::capture_scene(sc, d);
-  coupling::capture_progress(cursor, done, d);
+  const bool throttled =
+      mechanics_stage && !urgent && std::chrono::duration<double>(now - last_checkpoint_).count() < options_.checkpoint_seconds;
+  if (!checkpoint_now(!throttled, share_)) return;  // on several ranks, every rank hears rank 0's answer
+  io::CheckpointData d;  // the recorder's entries; the scene's and the progress's are write_run_checkpoint's
   d.texts["case_file"] = identity_.case_file;
   d.texts["case_text"] = identity_.case_text;
   d.texts["from_frames_digest"] = c_.particles.frame_digest;
@@ -314,11 +310,11 @@ void RunRecorder::checkpoint(const coupling::Scene& sc, const coupling::StageCur
   state_.study_origin = study_.origin();
   state_.wall_seconds = wall_before_ + std::chrono::duration<double>(now - start_).count();
   state_.series_rows = static_cast<std::int64_t>(series_->rows());
-  state_.frames = static_cast<std::int64_t>(frames_->frames());
+  state_.frames = static_cast<std::int64_t>(frames_.frames());
   state_.cycle_rows = static_cast<std::int64_t>(cycles_ ? cycles_->rows() : 0);
   io::SaveArchive archive(d);
   checkpoint_fields(archive, state_);
-  io::write_checkpoint((out_ / "checkpoint.h5").string(), d);
+  write_run_checkpoint(out_, sc, cursor, done, std::move(d), share_);
   last_checkpoint_ = now;
   last_checkpoint_time_ = sc.mechanics.time;
   if (options_.stop_after_checkpoints > 0 && ++checkpoints_ == options_.stop_after_checkpoints) coupling::request_stop();
@@ -326,7 +322,7 @@ void RunRecorder::checkpoint(const coupling::Scene& sc, const coupling::StageCur
 
 nlohmann::json RunRecorder::outputs_json() const {
   return {{"series", "series.csv"}, {"series_rows", series_->rows()}, {"frames", "frames.h5"},
-          {"frame_count", frames_->frames()}, {"xdmf", "frames.xmf"}, {"checkpoint", "checkpoint.h5"}};
+          {"frame_count", frames_.frames()}, {"xdmf", "frames.xmf"}, {"checkpoint", "checkpoint.h5"}};
 }
 
 void RunRecorder::add_to_summary(nlohmann::json& j, const coupling::Scene& scene) const {

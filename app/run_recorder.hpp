@@ -16,12 +16,11 @@
 #include "analysis/cylinder_packing.hpp"
 #include "app/bed_study_output.hpp"
 #include "app/column_table.hpp"
+#include "app/run_frames.hpp"
 #include "app/run_command.hpp"
-#include "coupling/frame_heat.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/stages.hpp"
 #include "io/checkpoint_file.hpp"
-#include "io/frames_writer.hpp"
 #include "io/series_writer.hpp"
 
 namespace tpd::app {
@@ -82,10 +81,14 @@ std::string format_seconds(double s);
 class RunRecorder {
  public:
   using Clock = std::chrono::steady_clock;
-  // Opens (or, resuming, reopens at the checkpoint's counts) the outputs in `out`; throws what the files
-  // do not fit. `resumed`: the state at the checkpoint a resumed run goes on from (null for a new run).
+  // Opens (or, resuming, reopens at the checkpoint's counts) the outputs in `out` but frames.h5; throws
+  // what the files do not fit. `resumed`: the state at the checkpoint a resumed run goes on from (null for
+  // a new run). `share`: rank 0 of a run on several MPI ranks, whose other ranks write frames.h5 and
+  // checkpoint.h5 with it (app/run_frames.hpp, app/run_checkpoint.hpp).
   RunRecorder(const io::Case& c, const coupling::Scene& scene, std::filesystem::path out, const RunOptions& options,
-              RunIdentity identity, const RecorderState* resumed);
+              RunIdentity identity, const RecorderState* resumed, const io::RankShare& share = {});
+  // Then frames.h5, on several ranks with the others at once; before observer().
+  void open_frames(const coupling::Scene& scene);
 
   // The observer the stage loop calls; it refers to this recorder, which must outlive the run.
   coupling::StageObserver observer();
@@ -117,8 +120,9 @@ class RunRecorder {
   bool analysis_ = false, packing_ = false, has_heat_stage_ = false;
   std::optional<io::SeriesWriter> series_;
   std::optional<io::SeriesWriter> cycles_;  // one row per completed thermal cycle (and cycle 0), with [output.packing]
-  std::optional<io::FramesWriter> frames_;
-  coupling::FrameHeatBuffers frame_heat_;  // a frame's heat side (runs with conduction)
+  io::RankShare share_;
+  RunFrames frames_;
+  std::optional<std::int64_t> resumed_frames_;  // resuming: the frames the checkpoint counted
   nlohmann::json cycle_rows_ = nlohmann::json::array();
   analysis::HeatingStudy study_;  // counts from the start of the first heat stage, or of the run
   // The run's checkpointed state; its study origin and counts are the study's and the writers' own.

@@ -1,12 +1,11 @@
-// HDF5 (C++ API): groups /reals, /integers (1-D datasets) and /texts (string attributes of /texts).
+// HDF5 (io/h5.hpp): groups /reals, /integers (1-D datasets) and /texts (string attributes of /texts).
 #include "io/checkpoint_file.hpp"
-
-#include <H5Cpp.h>
 
 #include <cstdio>
 #include <filesystem>
 
 #include "io/case_error.hpp"
+#include "io/h5.hpp"
 #include "io/write_error.hpp"
 
 namespace tpd::io {
@@ -29,28 +28,24 @@ const std::string& CheckpointData::text(const std::string& name) const {
 
 namespace {
 
+// A list, whole or (several ranks) this rank's block of it: rows [n r / R, n (r + 1) / R).
 template <class T>
-void write_array(H5::Group& g, const std::string& name, const std::vector<T>& v, const H5::PredType& type) {
-  hsize_t dims[1] = {v.size()};
-  H5::DataSet set = g.createDataSet(name, type, H5::DataSpace(1, dims));
-  if (!v.empty()) set.write(v.data(), type);
+void write_array(hid_t g, const std::string& name, const std::vector<T>& v, const RankShare& share, hid_t transfer) {
+  const h5::Handle set = h5::create_dataset(g, name, h5::native<T>(), {v.size()});
+  if (v.empty()) return;
+  const auto n = static_cast<hsize_t>(v.size()), r = static_cast<hsize_t>(share.rank), R = static_cast<hsize_t>(share.ranks);
+  const hsize_t first = n * r / R, last = n * (r + 1) / R;
+  h5::write_rows(set, h5::native<T>(), v.data() + first, first, last - first, transfer);
 }
 
 template <class T>
-std::vector<T> read_array(H5::Group& g, const std::string& name, const H5::PredType& type, const std::string& path) {
-  H5::DataSet set = g.openDataSet(name);
-  if (set.getSpace().getSimpleExtentNdims() != 1) throw CaseError(path + ": the checkpoint's " + name + " is not a list");
-  hsize_t n = 0;
-  set.getSpace().getSimpleExtentDims(&n);
-  std::vector<T> v(n);
-  if (n) set.read(v.data(), type);
+std::vector<T> read_array(hid_t g, const std::string& name, const std::string& path) {
+  const h5::Handle set = h5::open_dataset(g, name);
+  const std::vector<hsize_t> dims = h5::dims_of(set);
+  if (dims.size() != 1) throw CaseError(path + ": the checkpoint's " + name + " is not a list");
+  std::vector<T> v(dims[0]);
+  if (!v.empty()) h5::read_all(set, h5::native<T>(), v.data());
   return v;
-}
-
-std::vector<std::string> members(H5::Group& g) {
-  std::vector<std::string> out;
-  for (hsize_t k = 0; k < g.getNumObjs(); ++k) out.push_back(g.getObjnameByIdx(k));
-  return out;
 }
 
 // Entry names may contain '/', which HDF5 reads as a path: stored with ':' instead.
@@ -67,49 +62,42 @@ std::string loaded(std::string name) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const CheckpointData& data) {
+void write_checkpoint(const std::string& path, const CheckpointData& data, const RankShare& share) {
   const std::string tmp = path + ".tmp";
   try {
-    H5::Exception::dontPrint();
     {
-      H5::H5File file(tmp, H5F_ACC_TRUNC);
-      H5::Group reals = file.createGroup("reals"), integers = file.createGroup("integers"),
-                texts = file.createGroup("texts");
-      for (const auto& [name, v] : data.reals) write_array(reals, stored(name), v, H5::PredType::NATIVE_DOUBLE);
-      for (const auto& [name, v] : data.integers) write_array(integers, stored(name), v, H5::PredType::NATIVE_INT64);
-      for (const auto& [name, s] : data.texts) {
-        H5::StrType type(H5::PredType::C_S1, std::max<std::size_t>(1, s.size()));
-        texts.createAttribute(stored(name), type, H5::DataSpace(H5S_SCALAR)).write(type, s.empty() ? std::string(1, '\0') : s);
-      }
-      file.flush(H5F_SCOPE_GLOBAL);
-    }
-    std::filesystem::rename(tmp, path);
-  } catch (const H5::Exception& e) {
+      h5::Handle access, transfer;  // MPI-IO and collective writes on several ranks
+      if (share.shared()) access = h5::parallel_access(), transfer = h5::collective_transfer();
+      const hid_t transfer_list = transfer.valid() ? transfer.id() : H5P_DEFAULT;
+      const h5::Handle file = h5::create_file(tmp, access.valid() ? access.id() : H5P_DEFAULT);
+      const h5::Handle reals = h5::create_group(file.id(), "reals"), integers = h5::create_group(file.id(), "integers"),
+                       texts = h5::create_group(file.id(), "texts");
+      for (const auto& [name, v] : data.reals) write_array(reals.id(), stored(name), v, share, transfer_list);
+      for (const auto& [name, v] : data.integers) write_array(integers.id(), stored(name), v, share, transfer_list);
+      for (const auto& [name, s] : data.texts) h5::write_text_attribute(texts.id(), stored(name), s);
+      h5::flush(file);
+    }  // closed on every rank (collectively on several) before rank 0 renames it
+    if (share.rank == 0) std::filesystem::rename(tmp, path);
+  } catch (const h5::Error& e) {
     std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw WriteError("cannot write the checkpoint " + path + " (is the disk full?): " + e.getDetailMsg());
+    if (share.rank == 0) std::filesystem::remove(tmp, ec);
+    throw WriteError("cannot write the checkpoint " + path + " (is the disk full?): " + e.detail());
   }
 }
 
 CheckpointData read_checkpoint(const std::string& path) {
   CheckpointData data;
   try {
-    H5::Exception::dontPrint();
-    H5::H5File file(path, H5F_ACC_RDONLY);
-    H5::Group reals = file.openGroup("reals"), integers = file.openGroup("integers"), texts = file.openGroup("texts");
-    for (const std::string& name : members(reals))
-      data.reals[loaded(name)] = read_array<double>(reals, name, H5::PredType::NATIVE_DOUBLE, path);
-    for (const std::string& name : members(integers))
-      data.integers[loaded(name)] = read_array<std::int64_t>(integers, name, H5::PredType::NATIVE_INT64, path);
-    for (int k = 0; k < texts.getNumAttrs(); ++k) {
-      H5::Attribute a = texts.openAttribute(static_cast<unsigned>(k));
-      std::string s;
-      a.read(a.getStrType(), s);
-      if (s.size() == 1 && s[0] == '\0') s.clear();
-      data.texts[loaded(a.getName())] = s;
-    }
-  } catch (const H5::Exception& e) {
-    throw CaseError(path + ": cannot read the checkpoint (" + e.getDetailMsg() + ")");
+    const h5::Handle file = h5::open_file(path, false);
+    const h5::Handle reals = h5::open_group(file.id(), "reals"), integers = h5::open_group(file.id(), "integers"),
+                     texts = h5::open_group(file.id(), "texts");
+    for (const std::string& name : h5::members(reals.id()))
+      data.reals[loaded(name)] = read_array<double>(reals.id(), name, path);
+    for (const std::string& name : h5::members(integers.id()))
+      data.integers[loaded(name)] = read_array<std::int64_t>(integers.id(), name, path);
+    for (auto& [name, text] : h5::text_attributes(texts.id())) data.texts[loaded(name)] = text;
+  } catch (const h5::Error& e) {
+    throw CaseError(path + ": cannot read the checkpoint (" + e.detail() + ")");
   }
   return data;
 }

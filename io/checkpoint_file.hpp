@@ -1,12 +1,15 @@
 // checkpoint.h5: a run's whole state as named flat arrays (doubles, 64-bit integers) and texts, written
 // atomically (to checkpoint.h5.tmp, then renamed over the old one) so that a kill at any moment leaves
 // the previous checkpoint or the new one, never half of one. What the names mean is the writer's
-// business (coupling/checkpoint.cpp); this file only stores them.
+// business (coupling/checkpoint.cpp); this file only stores them. On several MPI ranks every rank writes
+// its block of each list into the one file (parallel HDF5); the file is the one a serial run writes.
 #pragma once
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "io/rank_share.hpp"
 
 namespace tpd::io {
 
@@ -21,7 +24,9 @@ struct CheckpointData {
   const std::string& text(const std::string& name) const;
 };
 
-void write_checkpoint(const std::string& path, const CheckpointData& data);
+// share.ranks > 1: every rank calls it at once with the same data (names, sizes and values); rank 0
+// renames the file into place once every rank has written its part.
+void write_checkpoint(const std::string& path, const CheckpointData& data, const RankShare& share = {});
 CheckpointData read_checkpoint(const std::string& path);  // throws CaseError naming the file
 
 }  // namespace tpd::io

@@ -1,7 +1,5 @@
-// HDF5 hyperslab reads of one frame.
+// HDF5 hyperslab reads of one frame (io/h5.hpp).
 #include "io/frames_reader.hpp"
-
-#include <H5Cpp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -9,37 +7,22 @@
 #include <string>
 
 #include "io/case_error.hpp"
+#include "io/h5.hpp"
 #include "numerics/fnv_digest.hpp"
 
 namespace tpd::io {
 namespace {
 
 // Reads row `frame` of a dataset shaped (F, ...) into out (resized to the row's size).
-void read_row(H5::DataSet set, hsize_t frame, std::vector<double>& out) {
-  H5::DataSpace space = set.getSpace();
-  const int rank = space.getSimpleExtentNdims();
-  std::vector<hsize_t> dims(rank), start(rank, 0), count(rank);
-  space.getSimpleExtentDims(dims.data());
-  count = dims;
-  count[0] = 1;
-  start[0] = frame;
+void read_row(const h5::Handle& set, hsize_t frame, std::vector<double>& out) {
+  const std::vector<hsize_t> dims = h5::dims_of(set);
   hsize_t size = 1;
-  for (int k = 1; k < rank; ++k) size *= dims[k];
+  for (std::size_t k = 1; k < dims.size(); ++k) size *= dims[k];
   out.resize(size);
-  space.selectHyperslab(H5S_SELECT_SET, count.data(), start.data());
-  H5::DataSpace memory(rank, count.data());
-  set.read(out.data(), H5::PredType::NATIVE_DOUBLE, memory, space);
+  h5::read_rows(set, H5T_NATIVE_DOUBLE, out.data(), frame, 1);
 }
 
-// Rows of a dataset along axis 0.
-hsize_t rows_of(const H5::DataSet& set) {
-  H5::DataSpace space = set.getSpace();
-  const int rank = space.getSimpleExtentNdims();
-  if (rank < 1) return 0;
-  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
-  space.getSimpleExtentDims(dims.data());
-  return dims[0];
-}
+using h5::rows_of;
 
 // What is wrong with a frame's contents, or "": shapes that agree, finite positions, positive radii and
 // temperatures, contact rows inside their datasets and naming existing grains.
@@ -78,41 +61,40 @@ std::vector<mechanics::Vec3> as_vectors(const std::vector<double>& flat) {
 }
 
 // /time: one entry per frame [s].
-std::vector<double> times_of(H5::H5File& file, const std::string& path) {
-  H5::DataSet time = file.openDataSet("time");
-  if (time.getSpace().getSimpleExtentNdims() != 1) throw CaseError(path + ": /time is not a list of times");
-  hsize_t frames = 0;
-  time.getSpace().getSimpleExtentDims(&frames);
-  std::vector<double> t(frames);
-  if (frames) time.read(t.data(), H5::PredType::NATIVE_DOUBLE);
+std::vector<double> times_of(const h5::Handle& file, const std::string& path) {
+  const h5::Handle time = h5::open_dataset(file.id(), "time");
+  const std::vector<hsize_t> dims = h5::dims_of(time);
+  if (dims.size() != 1) throw CaseError(path + ": /time is not a list of times");
+  std::vector<double> t(dims[0]);
+  if (!t.empty()) h5::read_all(time, H5T_NATIVE_DOUBLE, t.data());
   return t;
 }
 
 // A static table of 3 values per row (/wall_normal, /cylinder); empty when the file has none.
-std::vector<mechanics::Vec3> table_of_three(H5::H5File& file, const std::string& path, const char* name, const char* row) {
-  if (!file.nameExists(name)) return {};
-  H5::DataSet set = file.openDataSet(name);
-  hsize_t dims[2] = {0, 0};
-  if (set.getSpace().getSimpleExtentNdims() != 2) throw CaseError(path + ": /" + name + " is not a table");
-  set.getSpace().getSimpleExtentDims(dims);
+std::vector<mechanics::Vec3> table_of_three(const h5::Handle& file, const std::string& path, const char* name,
+                                            const char* row) {
+  if (!h5::exists(file.id(), name)) return {};
+  const h5::Handle set = h5::open_dataset(file.id(), name);
+  const std::vector<hsize_t> dims = h5::dims_of(set);
+  if (dims.size() != 2) throw CaseError(path + ": /" + name + " is not a table");
   if (dims[1] != 3) throw CaseError(path + ": /" + name + " does not hold " + row);
   std::vector<double> flat(dims[0] * dims[1]);
-  if (!flat.empty()) set.read(flat.data(), H5::PredType::NATIVE_DOUBLE);
+  if (!flat.empty()) h5::read_all(set, H5T_NATIVE_DOUBLE, flat.data());
   return as_vectors(flat);
 }
 
 // The walls' static data: the planes' normals, the cylinders and the rough walls' glued grains.
-void read_wall_tables(H5::H5File& file, const std::string& path, Frame& f) {
+void read_wall_tables(const h5::Handle& file, const std::string& path, Frame& f) {
   f.wall_normal = table_of_three(file, path, "wall_normal", "3 components per wall");
   f.cylinder = table_of_three(file, path, "cylinder", "(axis x, axis y, radius) per cylinder");
-  if (!file.nameExists("glued_wall")) return;
-  H5::DataSet gd = file.openDataSet("glued_wall");  // the wall of each of the last grains
-  if (gd.getSpace().getSimpleExtentNdims() != 1) throw CaseError(path + ": /glued_wall is not a list of walls");
+  if (!h5::exists(file.id(), "glued_wall")) return;
+  const h5::Handle gd = h5::open_dataset(file.id(), "glued_wall");  // the wall of each of the last grains
+  if (h5::dims_of(gd).size() != 1) throw CaseError(path + ": /glued_wall is not a list of walls");
   f.glued_wall.resize(rows_of(gd));
   if (f.glued_wall.size() > f.position.size())
     throw CaseError(path + ": /glued_wall lists " + std::to_string(f.glued_wall.size()) + " glued grains of " +
                     std::to_string(f.position.size()));
-  if (!f.glued_wall.empty()) gd.read(f.glued_wall.data(), H5::PredType::NATIVE_UINT32);
+  if (!f.glued_wall.empty()) h5::read_all(gd, H5T_NATIVE_UINT32, f.glued_wall.data());
   const std::size_t walls = f.wall_normal.size() + f.cylinder.size();
   for (std::uint32_t w : f.glued_wall)
     if (w >= walls) throw CaseError(path + ": /glued_wall names wall " + std::to_string(w) + "; the file has " + std::to_string(walls));
@@ -133,8 +115,9 @@ Frame read_frame(const std::string& path, long frame) {
   std::size_t values_per_position = 0;  // of the frame's row of /position
   require_regular_file(path);
   try {
-    H5::Exception::dontPrint();
-    H5::H5File file(path, H5F_ACC_RDONLY);
+    const h5::Handle file = h5::open_file(path, false);
+    const hid_t root = file.id();
+    auto open = [&](const char* name) { return h5::open_dataset(root, name); };
     const std::vector<double> times = times_of(file, path);
     const hsize_t frames = times.size();
     f.frame_count = static_cast<long>(frames);
@@ -145,40 +128,39 @@ Frame read_frame(const std::string& path, long frame) {
     std::vector<double> row;
     f.time = times[static_cast<std::size_t>(index)];
     for (const char* name : {"position", "radius"})
-      if (rows_of(file.openDataSet(name)) != frames)
-        throw CaseError(path + ": /" + name + " holds " + std::to_string(rows_of(file.openDataSet(name))) + " frames, /time " +
+      if (rows_of(open(name)) != frames)
+        throw CaseError(path + ": /" + name + " holds " + std::to_string(rows_of(open(name))) + " frames, /time " +
                         std::to_string(frames));
-    read_row(file.openDataSet("position"), static_cast<hsize_t>(index), row);
+    read_row(open("position"), static_cast<hsize_t>(index), row);
     values_per_position = row.size();
     f.position = as_vectors(row);
-    read_row(file.openDataSet("radius"), static_cast<hsize_t>(index), f.radius);
+    read_row(open("radius"), static_cast<hsize_t>(index), f.radius);
     for (const char* name : {"wall_point", "temperature"})
-      if (file.nameExists(name) && rows_of(file.openDataSet(name)) != frames)
-        throw CaseError(path + ": /" + name + " holds " + std::to_string(rows_of(file.openDataSet(name))) + " frames, /time " +
+      if (h5::exists(root, name) && rows_of(open(name)) != frames)
+        throw CaseError(path + ": /" + name + " holds " + std::to_string(rows_of(open(name))) + " frames, /time " +
                         std::to_string(frames));
-    if (file.nameExists("wall_point")) {
-      read_row(file.openDataSet("wall_point"), static_cast<hsize_t>(index), row);
+    if (h5::exists(root, "wall_point")) {
+      read_row(open("wall_point"), static_cast<hsize_t>(index), row);
       f.wall_point = as_vectors(row);
     }
-    if (file.nameExists("temperature")) read_row(file.openDataSet("temperature"), static_cast<hsize_t>(index), f.temperature);
+    if (h5::exists(root, "temperature")) read_row(open("temperature"), static_cast<hsize_t>(index), f.temperature);
     read_wall_tables(file, path, f);
-    file.openGroup("/").openAttribute("dimension").read(H5::PredType::NATIVE_INT, &f.dimension);
-    if (file.openGroup("/").attrExists("gravity"))
-      file.openGroup("/").openAttribute("gravity").read(H5::PredType::NATIVE_DOUBLE, &f.gravity.x);
-    if (file.nameExists("mass") && rows_of(file.openDataSet("mass")) == f.position.size()) {
+    h5::read_attribute(root, "dimension", H5T_NATIVE_INT, &f.dimension);
+    if (h5::has_attribute(root, "gravity")) h5::read_attribute(root, "gravity", H5T_NATIVE_DOUBLE, &f.gravity.x);
+    if (h5::exists(root, "mass") && rows_of(open("mass")) == f.position.size()) {
       f.mass.resize(f.position.size());
-      if (!f.mass.empty()) file.openDataSet("mass").read(f.mass.data(), H5::PredType::NATIVE_DOUBLE);
+      if (!f.mass.empty()) h5::read_all(open("mass"), H5T_NATIVE_DOUBLE, f.mass.data());
     }
     // Contacts of this frame: rows offset[index] .. offset[index + 1] of /contacts/pair and normal_force.
-    H5::DataSet offset = file.openDataSet("contacts/offset");
-    if (rows_of(offset) != frames + 1 || offset.getSpace().getSimpleExtentNdims() != 1)
+    const h5::Handle offset = open("contacts/offset");
+    if (rows_of(offset) != frames + 1 || h5::dims_of(offset).size() != 1)
       throw CaseError(path + ": /contacts/offset holds " + std::to_string(rows_of(offset)) + " entries; " +
                       std::to_string(frames) + " frames need " + std::to_string(frames + 1));
     std::vector<std::uint64_t> off(frames + 1);
-    offset.read(off.data(), H5::PredType::NATIVE_UINT64);
+    h5::read_all(offset, H5T_NATIVE_UINT64, off.data());
     const hsize_t first = off[static_cast<std::size_t>(index)], last = off[static_cast<std::size_t>(index) + 1];
-    const hsize_t pair_rows = rows_of(file.openDataSet("contacts/pair")),
-                  force_rows = rows_of(file.openDataSet("contacts/normal_force"));
+    const h5::Handle pair = open("contacts/pair"), force = open("contacts/normal_force");
+    const hsize_t pair_rows = rows_of(pair), force_rows = rows_of(force);
     if (last < first || last > pair_rows || last > force_rows)
       throw CaseError(path + ": frame " + std::to_string(index) + ": /contacts/offset points at rows " + std::to_string(first) +
                       " to " + std::to_string(last) + ", outside /contacts/pair (" + std::to_string(pair_rows) +
@@ -187,20 +169,15 @@ Frame read_frame(const std::string& path, long frame) {
     f.contact_pair.resize(count);
     f.contact_force.resize(count);
     if (count > 0) {
-      H5::DataSet pair = file.openDataSet("contacts/pair");
-      H5::DataSpace space = pair.getSpace();
-      hsize_t start[2] = {first, 0}, size[2] = {count, 2};
-      space.selectHyperslab(H5S_SELECT_SET, size, start);
+      if (h5::dims_of(pair).size() != 2 || h5::dims_of(pair)[1] != 2)
+        throw CaseError(path + ": /contacts/pair does not hold 2 grains per contact");
       std::vector<std::int64_t> flat(2 * count);
-      pair.read(flat.data(), H5::PredType::NATIVE_INT64, H5::DataSpace(2, size), space);
+      h5::read_rows(pair, H5T_NATIVE_INT64, flat.data(), first, count);
       for (hsize_t k = 0; k < count; ++k) f.contact_pair[k] = {flat[2 * k], flat[2 * k + 1]};
-      H5::DataSet force = file.openDataSet("contacts/normal_force");
-      H5::DataSpace fspace = force.getSpace();
-      fspace.selectHyperslab(H5S_SELECT_SET, &count, &first);
-      force.read(f.contact_force.data(), H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, &count), fspace);
+      h5::read_rows(force, H5T_NATIVE_DOUBLE, f.contact_force.data(), first, count);
     }
-  } catch (const H5::Exception& e) {
-    throw CaseError(path + ": cannot read frames (" + e.getDetailMsg() + ")");
+  } catch (const h5::Error& e) {
+    throw CaseError(path + ": cannot read frames (" + e.detail() + ")");
   }
   if (const std::string problem = problem_of(f, values_per_position); !problem.empty())
     throw CaseError(path + ": frame " + std::to_string(frame) + ": " + problem);
@@ -223,11 +200,9 @@ std::string frame_digest(const Frame& f) {
 std::vector<double> read_frame_times(const std::string& path) {
   require_regular_file(path);
   try {
-    H5::Exception::dontPrint();
-    H5::H5File file(path, H5F_ACC_RDONLY);
-    return times_of(file, path);
-  } catch (const H5::Exception& e) {
-    throw CaseError(path + ": cannot read frames (" + e.getDetailMsg() + ")");
+    return times_of(h5::open_file(path, false), path);
+  } catch (const h5::Error& e) {
+    throw CaseError(path + ": cannot read frames (" + e.detail() + ")");
   }
 }
 

@@ -18,6 +18,7 @@
 
 #include "mechanics/mechanics_system.hpp"
 #include "mechanics/contact_graph.hpp"
+#include "io/rank_share.hpp"
 
 namespace tpd::io {
 
@@ -28,14 +29,20 @@ struct FrameHeat {
   const std::vector<double>* wall_temperature = nullptr; // [K] per wall at the frame's time
 };
 
+// A run on several MPI ranks writes frames.h5 collectively (parallel HDF5, MPI-IO): every rank makes the
+// same writer and calls write() at the same frames with the same whole bed, and each writes its block of
+// the frame's rows (grains by id and contacts in canonical order, split evenly over the ranks); rank 0
+// alone fills the small tables (times, offsets, walls) and writes the XDMF index. The file is the one a
+// serial run writes, byte for byte in its datasets.
+
 class FramesWriter {
  public:
   FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
-               bool with_temperature);
+               bool with_temperature, const RankShare& share = {});
   // Goes on with an existing frames.h5 (a resumed run): keeps its first keep_frames frames and drops
   // any written after the checkpoint.
   FramesWriter(const std::string& h5_path, const std::string& xmf_path, const mechanics::MechanicsSystem& s,
-               bool with_temperature, std::size_t keep_frames);
+               bool with_temperature, std::size_t keep_frames, const RankShare& share = {});
   ~FramesWriter();
   FramesWriter(const FramesWriter&) = delete;
   FramesWriter& operator=(const FramesWriter&) = delete;

@@ -1,6 +1,6 @@
 // Collectives over the ranks of MPI_COMM_WORLD for trivially copyable values, in rank order and the same on
-// every rank: all-to-all of per-rank lists, all-gather of lists (any or equal sizes), element-wise maximum
-// and sum, a barrier.
+// every rank: all-to-all of per-rank lists, all-gather of lists (any or equal sizes), rank 0's list to all,
+// element-wise maximum and sum, a barrier.
 // With one rank (or without MPI) each is the identity; counts travel as elements of T, never as bytes.
 #pragma once
 #include <algorithm>
@@ -101,6 +101,19 @@ std::vector<T> all_gather_equal(const std::vector<T>& mine, int ranks) {
                 element_type<T>(), MPI_COMM_WORLD);
 #endif
   return all;
+}
+
+// Rank 0's `v` (its size and its values) on every rank, in place.
+template <class T>
+void broadcast_from_zero(std::vector<T>& v, int ranks) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  if (ranks == 1) return;
+#ifdef TPD_HAVE_MPI
+  unsigned long long size = v.size();
+  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  v.resize(static_cast<std::size_t>(size));
+  MPI_Bcast(v.data(), element_count(v.size()), element_type<T>(), 0, MPI_COMM_WORLD);
+#endif
 }
 
 // Every rank waits here for the others (what timings are taken between).

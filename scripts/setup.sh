@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libsundials-dev libeigen3-dev libboost-dev libhdf5-dev libtomlplusplus-dev
   libcli11-dev nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev libsuitesparse-dev
-  libopenmpi-dev openmpi-bin libhypre-dev
+  libopenmpi-dev openmpi-bin libhypre-dev libhdf5-openmpi-dev
   python3-h5py python3-matplotlib python3-numpy
 )
 missing=()

@@ -63,6 +63,9 @@ tpd_ranks_test(test_domain_relaxation RANKS 2 3 4 PROCESSORS 2)
 # A heat stage's mechanics decomposed in space: on 2 and 3 ranks.
 tpd_test(test_domain_response sanitize)
 tpd_ranks_test(test_domain_response RANKS 2 3 PROCESSORS 2)
+# frames.h5 and checkpoint.h5 written collectively (parallel HDF5): on 2 and 3 ranks.
+tpd_test(test_output_ranks sanitize)
+tpd_ranks_test(test_output_ranks RANKS 2 3 PROCESSORS 2)
 tpd_test(test_heat_scene sanitize)
 tpd_test(test_coupling sanitize)
 tpd_test(test_relaxation sanitize)

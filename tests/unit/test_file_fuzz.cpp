@@ -5,7 +5,7 @@
 // crash, an abort or any other exception fails, and under ASan/UBSan so does any out-of-bounds access.
 #include <gtest/gtest.h>
 
-#include <H5Cpp.h>
+#include "io/h5.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -66,42 +66,41 @@ void mutate_frames(const fs::path& file, std::mt19937_64& rng) {
   static const char* sets[] = {"time", "position", "velocity", "radius", "wall_point", "contacts/offset",
                                "contacts/pair", "contacts/normal_force"};
   const std::string name = sets[pick(rng, std::size(sets))];
-  H5::H5File f(file.string(), H5F_ACC_RDWR);
-  H5::DataSet d = f.openDataSet(name);
-  H5::DataSpace space = d.getSpace();
-  const int rank = space.getSimpleExtentNdims();
-  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
-  space.getSimpleExtentDims(dims.data());
-  const hsize_t count = static_cast<hsize_t>(space.getSimpleExtentNpoints());
+  namespace h5 = io::h5;
+  const h5::Handle f = h5::open_file(file.string(), true);
+  h5::Handle d = h5::open_dataset(f.id(), name);
+  const std::vector<hsize_t> dims = h5::dims_of(d);
+  const int rank = static_cast<int>(dims.size());
+  hsize_t count = 1;
+  for (hsize_t n : dims) count *= n;
   switch (pick(rng, 3)) {
     case 0: {  // one value
       if (count == 0) return;
       const bool integer = name == "contacts/offset" || name == "contacts/pair";
       std::vector<double> all(count);
-      d.read(all.data(), H5::PredType::NATIVE_DOUBLE);
+      h5::read_all(d, H5T_NATIVE_DOUBLE, all.data());
       const double v = bad_value(rng);
       all[pick(rng, count)] = integer && !std::isfinite(v) ? 1e12 : v;
-      d.write(all.data(), H5::PredType::NATIVE_DOUBLE);
+      h5::write_all(d, H5T_NATIVE_DOUBLE, all.data());
       return;
     }
     case 1: {  // a dimension shorter or longer (the chunked datasets allow it along their unlimited axis)
       const std::size_t axis = pick(rng, static_cast<std::size_t>(rank));
       std::vector<hsize_t> grown = dims;
       grown[axis] = pick(rng, 2) ? dims[axis] + 1 + pick(rng, 5) : dims[axis] / 2;
-      try {
-        d.extend(grown.data());
-      } catch (const H5::Exception&) {
-      }
+      H5Dset_extent(d.id(), grown.data());  // refused beyond a fixed axis: then the file stays as it was
+      H5Eclear2(H5E_DEFAULT);
       return;
     }
     default:  // gone
-      f.unlink(name);
+      d.reset();
+      H5Ldelete(f.id(), name.c_str(), H5P_DEFAULT);
       return;
   }
 }
 
 TEST_F(FileFuzz, MutatedFramesAreReadOrRefusedWithTheFileNamed) {
-  H5::Exception::dontPrint();
+  io::h5::quiet();
   std::mt19937_64 rng(2021);
   int refused = 0, read = 0;
   for (int k = 0; k < 120; ++k) {

@@ -4,7 +4,7 @@
 // closed, temperatures between the wall temperatures, and temperatures written to series and frames.
 #include <gtest/gtest.h>
 
-#include <H5Cpp.h>
+#include "io/h5.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -110,9 +110,9 @@ TEST(HeatScene, HeatsTheBedOfAnEarlierRunFromItsFrames) {
   std::getline(series, header);
   for (const char* col : {"mean_temperature [K]", "bottom_heat_rate [W]", "top_heat [J]", "energy_balance_residual [J]"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
-  H5::H5File f((dir / "heat" / "frames.h5").string(), H5F_ACC_RDONLY);
-  hsize_t dims[2];
-  f.openDataSet("temperature").getSpace().getSimpleExtentDims(dims);
+  const io::h5::Handle f = io::h5::open_file((dir / "heat" / "frames.h5").string(), false);
+  const std::vector<hsize_t> dims = io::h5::dims_of(io::h5::open_dataset(f.id(), "temperature"));
+  ASSERT_EQ(dims.size(), 2u);
   EXPECT_EQ(dims[1], 100u);
   fs::remove_all(dir);
 }

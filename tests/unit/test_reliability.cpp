@@ -5,7 +5,7 @@
 // (test_bad_arguments: names, grain counts, other subcommands' arguments, folders and FIFOs as cases).
 #include <gtest/gtest.h>
 
-#include <H5Cpp.h>
+#include "io/h5.hpp"
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -67,17 +67,19 @@ class Reliability : public ::testing::Test {
   }
   // Edits the last frame's row of a (frames, grains, width) dataset of a frames file.
   static void edit_last_row(const fs::path& file, const char* set, const std::function<void(std::vector<double>&)>& edit) {
-    H5::H5File f(file.string(), H5F_ACC_RDWR);
-    H5::DataSet d = f.openDataSet(set);
-    std::vector<double> all(static_cast<std::size_t>(d.getSpace().getSimpleExtentNpoints()));
-    d.read(all.data(), H5::PredType::NATIVE_DOUBLE);
-    hsize_t frames = 0;
-    f.openDataSet("time").getSpace().getSimpleExtentDims(&frames);
+    namespace h5 = tpd::io::h5;
+    const h5::Handle f = h5::open_file(file.string(), true);
+    const h5::Handle d = h5::open_dataset(f.id(), set);
+    std::size_t values = 1;
+    for (hsize_t n : h5::dims_of(d)) values *= n;
+    std::vector<double> all(values);
+    h5::read_all(d, H5T_NATIVE_DOUBLE, all.data());
+    const hsize_t frames = h5::rows_of(h5::open_dataset(f.id(), "time"));
     const std::size_t row = all.size() / frames;
     std::vector<double> last(all.end() - static_cast<long>(row), all.end());
     edit(last);
     std::copy(last.begin(), last.end(), all.end() - static_cast<long>(row));
-    d.write(all.data(), H5::PredType::NATIVE_DOUBLE);
+    h5::write_all(d, H5T_NATIVE_DOUBLE, all.data());
   }
 };
 
@@ -135,22 +137,18 @@ TEST_F(Reliability, DamagedFramesAreRefusedWithWhatIsWrong) {
        "grain 7: its radius"},
       {"short_radius",
        [](const fs::path& f) {
-         H5::H5File h(f.string(), H5F_ACC_RDWR);
-         H5::DataSet d = h.openDataSet("radius");
-         hsize_t dims[2];
-         d.getSpace().getSimpleExtentDims(dims);
+         const io::h5::Handle h = io::h5::open_file(f.string(), true);
+         const io::h5::Handle d = io::h5::open_dataset(h.id(), "radius");
+         std::vector<hsize_t> dims = io::h5::dims_of(d);
          dims[1] -= 1;
-         d.extend(dims);
+         ASSERT_GE(H5Dset_extent(d.id(), dims.data()), 0);
        },
        "/radius holds 99 values for 100 grains"},
       {"long_offset",
        [](const fs::path& f) {
-         H5::H5File h(f.string(), H5F_ACC_RDWR);
-         H5::DataSet d = h.openDataSet("contacts/offset");
-         hsize_t n = 0;
-         d.getSpace().getSimpleExtentDims(&n);
-         n += 5;
-         d.extend(&n);
+         const io::h5::Handle h = io::h5::open_file(f.string(), true);
+         const io::h5::Handle d = io::h5::open_dataset(h.id(), "contacts/offset");
+         io::h5::set_rows(d, io::h5::rows_of(d) + 5);
        },
        "/contacts/offset holds"},
   };

@@ -3,7 +3,7 @@
 // a run stopped by Ctrl-C keeps what it wrote, says so in summary.json and exits with 130.
 #include <gtest/gtest.h>
 
-#include <H5Cpp.h>
+#include "io/h5.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -56,19 +56,18 @@ TEST(RunOutput, WritesSummarySeriesAndFrames) {
   EXPECT_EQ(rows[1].rfind("0,", 0), 0u);
   EXPECT_NEAR(std::stod(rows.back()), j["simulated_time"].get<double>(), 1e-12);
 
-  H5::H5File f((out / "frames.h5").string(), H5F_ACC_RDONLY);
-  hsize_t dims[3];
-  f.openDataSet("position").getSpace().getSimpleExtentDims(dims);
+  const io::h5::Handle f = io::h5::open_file((out / "frames.h5").string(), false);
+  const std::vector<hsize_t> dims = io::h5::dims_of(io::h5::open_dataset(f.id(), "position"));
+  ASSERT_EQ(dims.size(), 3u);
   // t = 0, every 5 ms, and the end of each stage.
   EXPECT_GE(dims[0], 4u);
   EXPECT_LE(dims[0], 5u);
   EXPECT_EQ(dims[1], 100u);
   EXPECT_EQ(dims[2], 3u);
-  hsize_t offsets = 0;
-  f.openDataSet("contacts/offset").getSpace().getSimpleExtentDims(&offsets);
+  const hsize_t offsets = io::h5::rows_of(io::h5::open_dataset(f.id(), "contacts/offset"));
   EXPECT_EQ(offsets, dims[0] + 1);
   std::vector<std::uint64_t> off(offsets);
-  f.openDataSet("contacts/offset").read(off.data(), H5::PredType::NATIVE_UINT64);
+  io::h5::read_all(io::h5::open_dataset(f.id(), "contacts/offset"), H5T_NATIVE_UINT64, off.data());
   EXPECT_GT(off.back(), off[1]);  // the settled frames have contacts
   const auto xmf = lines(out / "frames.xmf");
   std::size_t grains = 0, contacts = 0;  // per frame one grid of grains and one of contact lines

@@ -11,7 +11,7 @@
 // contact's forces and heat flow (they balance every grain's C dT/dt) and are the same lines when the
 // grains are shuffled.
 #include <gtest/gtest.h>
-#include <H5Cpp.h>
+#include "io/h5.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -229,11 +229,12 @@ TEST(SceneOrder, AShuffledSceneRestoresBitForBit) {
 // Reads a whole dataset of doubles (or int64s) from an HDF5 file.
 template <class T>
 std::vector<T> read_set(const fs::path& file, const std::string& name) {
-  H5::H5File f(file.string(), H5F_ACC_RDONLY);
-  H5::DataSet set = f.openDataSet(name);
-  const hssize_t count = set.getSpace().getSimpleExtentNpoints();
-  std::vector<T> out(static_cast<std::size_t>(count));
-  if (count) set.read(out.data(), std::is_same_v<T, double> ? H5::PredType::NATIVE_DOUBLE : H5::PredType::NATIVE_INT64);
+  const io::h5::Handle f = io::h5::open_file(file.string(), false);
+  const io::h5::Handle set = io::h5::open_dataset(f.id(), name);
+  std::size_t count = 1;
+  for (hsize_t n : io::h5::dims_of(set)) count *= n;
+  std::vector<T> out(count);
+  if (count) io::h5::read_all(set, io::h5::native<T>(), out.data());
   return out;
 }
 
