@@ -14,6 +14,7 @@
 #include "app/version.hpp"
 #include "bench/heat_ranks_bench.hpp"
 #include "bench/mechanics_ranks_bench.hpp"
+#include "bench/output_ranks_bench.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/thermal_bench.hpp"
 #include "io/case_error.hpp"
@@ -38,13 +39,16 @@ struct Commands {
   std::size_t scene_particles = 4000, scene_steps = 5000;  // bench scene
   CLI::App *run = nullptr, *check = nullptr, *analyze = nullptr, *fit = nullptr, *study = nullptr;
   CLI::App *bench_mechanics = nullptr, *bench_scene = nullptr, *bench_thermal = nullptr, *bench_heat_ranks = nullptr,
-           *bench_mechanics_ranks = nullptr;
+           *bench_mechanics_ranks = nullptr, *bench_output = nullptr;
   std::size_t heat_ranks_size = 100000;  // bench heat-ranks
   std::vector<double> heat_ranks_rtols = {1e-4, 1e-6};
   std::vector<std::size_t> mechanics_ranks_sizes = {100000};  // bench mechanics-ranks
   std::size_t mechanics_ranks_steps = 500;
   std::size_t mechanics_ranks_relax_substeps = 1000;
   std::size_t mechanics_ranks_response_macro_steps = 10;
+  std::vector<std::size_t> output_sizes = {100000};  // bench output
+  std::size_t output_frames = 5;
+  std::string output_folder = "/tmp";
 };
 
 void add_run_commands(CLI::App& app, Commands& c) {
@@ -132,6 +136,12 @@ void add_bench_commands(CLI::App& app, Commands& c) {
       ->add_option("--response-macro-steps", c.mechanics_ranks_response_macro_steps,
                    "macro-steps (100 DEM steps each) of the timed dynamic response of a growing bed (0: none)")
       ->check(CLI::Range(0, 1000000));
+  c.bench_output = bench->add_subcommand(
+      "output", "frames.h5 and checkpoint.h5 written by one rank or by all at once (mpirun -np R tpd bench output)");
+  c.bench_output->add_option("--sizes", c.output_sizes, "grains of the settled beds")->delimiter(',');
+  c.bench_output->add_option("--frames", c.output_frames, "frames per size")->check(CLI::Range(1, 100000));
+  c.bench_output->add_option("--folder", c.output_folder, "where the scratch files go (removed after)")
+      ->check(CLI::ExistingDirectory);
   c.bench_thermal = bench->add_subcommand("thermal", "work-precision of the thermal integrators");
   c.bench_thermal->add_option("--sizes", c.thermal_options.sizes, "settled-bed sizes")->delimiter(',');
   c.bench_thermal->add_option("--stiff-sizes", c.thermal_options.stiff_sizes, "coarse grains of the stiff beds")->delimiter(',');
@@ -155,7 +165,9 @@ int check_ranks(const Commands& c) {
     return 2;
   }
   tpd::numerics::ensure_mpi();
-  if (tpd::numerics::world_size() == 1 || *c.run || *c.study || *c.bench_heat_ranks || *c.bench_mechanics_ranks) return -1;
+  if (tpd::numerics::world_size() == 1 || *c.run || *c.study || *c.bench_heat_ranks || *c.bench_mechanics_ranks ||
+      *c.bench_output)
+    return -1;
   if (tpd::numerics::world_rank() == 0)
     std::cerr << "tpd: only `tpd run` (the heat solve shared), `tpd study` (one run per rank at a time), `tpd bench "
               << "heat-ranks` and `tpd bench mechanics-ranks` share their work between MPI ranks; this command runs on "
@@ -197,6 +209,7 @@ int dispatch(Commands& c) {
   if (*c.bench_mechanics_ranks) return tpd::bench::run_mechanics_ranks_bench(c.mechanics_ranks_sizes, c.mechanics_ranks_steps,
                                                                                 c.mechanics_ranks_relax_substeps,
                                                                                 c.mechanics_ranks_response_macro_steps);
+  if (*c.bench_output) return tpd::bench::run_output_bench(c.output_sizes, c.output_frames, c.output_folder);
   if (*c.bench_scene) return tpd::bench::run_scene_bench(c.scene_particles, c.scene_steps);
   return 2;
 }
