@@ -105,7 +105,7 @@ std::vector<T> all_gather_equal(const std::vector<T>& mine, int ranks) {
 
 // Rank 0's `v` (its size and its values) on every rank, in place.
 template <class T>
-void broadcast_from_zero(std::vector<T>& v, int ranks) {
+void broadcast_from_zero([[maybe_unused]] std::vector<T>& v, int ranks) {
   static_assert(std::is_trivially_copyable_v<T>);
   if (ranks == 1) return;
 #ifdef TPD_HAVE_MPI
@@ -125,7 +125,7 @@ inline void barrier(int ranks) {
 }
 
 // Element-wise maximum over the ranks, in place.
-inline void max_over_ranks_in_place(std::span<double> v, int ranks) {
+inline void max_over_ranks_in_place([[maybe_unused]] std::span<double> v, int ranks) {
   if (ranks == 1) return;
 #ifdef TPD_HAVE_MPI
   MPI_Allreduce(MPI_IN_PLACE, v.data(), element_count(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
