@@ -306,6 +306,7 @@ int run_case_here(const RunOptions& options) {
   // frames.h5: every rank opens it at once, for its collective writes on several ranks.
   RunFrames follower_frames;
   int frames_code = 0;
+  std::string frames_error;
   try {
     if (ranks.records())
       recorder_slot->open_frames(scene);
@@ -313,10 +314,18 @@ int run_case_here(const RunOptions& options) {
       follower_frames.open(out, scene, resuming ? std::optional<std::int64_t>(run.recorder_state->frames) : std::nullopt,
                            share);
   } catch (const std::exception& e) {  // a frames.h5 that does not fit the checkpoint, or none
-    if (ranks.records()) std::cerr << "error: " << out.string() << ": " << e.what() << '\n';
+    frames_error = out.string() + ": " + e.what();
     frames_code = 2;
   }
-  if (ranks.shared()) frames_code = numerics::max_over_ranks({frames_code}).front();
+  if (ranks.records() && frames_code) std::cerr << "error: " << frames_error << '\n';
+  if (ranks.shared()) {
+    // HDF5's collective calls fail on every rank alike, and rank 0 says why; a rank that failed alone
+    // says it itself.
+    const int zero = numerics::from_rank_zero(frames_code);
+    const int worst = numerics::max_over_ranks({frames_code}).front();
+    if (frames_code && !zero) std::cerr << "error on rank " << ranks.rank << ": " << frames_error << '\n';
+    frames_code = worst;
+  }
   if (frames_code) return frames_code;
   if (!ranks.records()) return follow_run(scene, c, run, ranks, out, follower_frames);
   RunRecorder& recorder = *recorder_slot;

@@ -212,6 +212,11 @@ FramesWriter::FramesWriter(const std::string& h5_path, const std::string& xmf_pa
         m.heat_flow = h5::open_dataset(root, "contacts/heat_flow");
       }
     }
+    if (share.shared())
+      for (const h5::Handle* set : {&m.time, &m.position, &m.velocity, &m.radius, &m.wall_point, &m.offset, &m.pair})
+        if (!h5::allocated_early(*set))
+          throw std::runtime_error("it was written on one rank by a tpd older than its MPI-IO writes (2026-12-18), "
+                                   "which MPI-IO cannot go on with: resume it on one rank (tpd run --resume without mpirun)");
     const hsize_t keep = keep_frames;
     for (const h5::Handle* set : {&m.time, &m.position, &m.velocity, &m.radius, &m.wall_point}) shrink(*set, keep);
     if (with_temperature_) shrink(m.temperature, keep);

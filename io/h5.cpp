@@ -152,10 +152,6 @@ std::vector<std::string> members(hid_t group) {
 Handle create_dataset(hid_t where, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
                       const std::vector<hsize_t>& chunk) {
   Handle props(checked(H5Pcreate(H5P_DATASET_CREATE), "cannot make dataset properties"), H5Pclose);
-  // tpd writes every element of every dataset (whole rows of the extendible ones): fill values would be
-  // written and then overwritten, which parallel HDF5 does for every chunk it allocates (0.13 s of a 0.67 s
-  // frame of 4e5 grains on 2 ranks here).
-  checked_call(H5Pset_fill_time(props.id(), H5D_FILL_TIME_NEVER), "cannot set the fill time of " + name);
   Handle space;
   if (chunk.empty()) {
     space = simple_space(dims);
@@ -164,7 +160,17 @@ Handle create_dataset(hid_t where, const std::string& name, hid_t type, const st
     max[0] = H5S_UNLIMITED;
     space = simple_space(dims, &max);
     checked_call(H5Pset_chunk(props.id(), static_cast<int>(chunk.size()), chunk.data()), "cannot chunk " + name);
+    // Space for every chunk when the dataset grows, as parallel HDF5 needs it: a file a serial run wrote
+    // with HDF5's default (a chunk's space when it is first written) fails when a run resumed on several
+    // ranks goes on writing it (Open MPI's pwritev: Invalid argument, here with HDF5 1.10.8).
+    checked_call(H5Pset_alloc_time(props.id(), H5D_ALLOC_TIME_EARLY), "cannot set the allocation time of " + name);
   }
+  // No fill values: tpd writes every element of every dataset (whole rows of the extendible ones), so
+  // HDF5 would fill each chunk it allocates and then overwrite it (0.13 s of a 0.67 s frame of 4e5 grains
+  // on 2 ranks here; serially, with the early allocation, 0.46 s against 0.28 s). A chunk's unused tail
+  // past the extent is read from the file's new space (zeros), never taken from the heap: the chunks are
+  // allocated before they are written.
+  checked_call(H5Pset_fill_time(props.id(), H5D_FILL_TIME_NEVER), "cannot set the fill time of " + name);
   return Handle(checked(H5Dcreate2(where, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(), H5P_DEFAULT),
                         "cannot create dataset " + name),
                 H5Dclose);
@@ -172,6 +178,13 @@ Handle create_dataset(hid_t where, const std::string& name, hid_t type, const st
 
 Handle open_dataset(hid_t where, const std::string& name) {
   return Handle(checked(H5Dopen2(where, name.c_str(), H5P_DEFAULT), "cannot open dataset " + name), H5Dclose);
+}
+
+bool allocated_early(const Handle& set) {
+  const Handle props(checked(H5Dget_create_plist(set.id()), "cannot read a dataset's properties"), H5Pclose);
+  H5D_alloc_time_t when = H5D_ALLOC_TIME_DEFAULT;
+  checked_call(H5Pget_alloc_time(props.id(), &when), "cannot read a dataset's allocation time");
+  return when == H5D_ALLOC_TIME_EARLY;
 }
 
 std::vector<hsize_t> dims_of(const Handle& set) {
@@ -257,26 +270,29 @@ void write_text_attribute(hid_t where, const std::string& name, const std::strin
   write_attribute(where, name, type.id(), stored.data());
 }
 
+namespace {
+
+herr_t collect_name(hid_t, const char* name, const H5A_info_t*, void* names) {
+  static_cast<std::vector<std::string>*>(names)->push_back(name);
+  return 0;
+}
+
+}  // namespace
+
 std::vector<std::pair<std::string, std::string>> text_attributes(hid_t where) {
-  H5O_info_t info;
-  checked_call(H5Oget_info2(where, &info, H5O_INFO_NUM_ATTRS), "cannot count attributes");
+  std::vector<std::string> names;
+  hsize_t at = 0;
+  checked_call(H5Aiterate2(where, H5_INDEX_NAME, H5_ITER_INC, &at, collect_name, &names), "cannot list attributes");
   std::vector<std::pair<std::string, std::string>> out;
-  for (hsize_t k = 0; k < info.num_attrs; ++k) {
-    Handle attr(checked(H5Aopen_by_idx(where, ".", H5_INDEX_NAME, H5_ITER_INC, k, H5P_DEFAULT, H5P_DEFAULT),
-                        "cannot open an attribute"),
-                H5Aclose);
-    const ssize_t name_size = H5Aget_name(attr.id(), 0, nullptr);
-    if (name_size < 0) fail("cannot read an attribute's name");
-    std::string name(static_cast<std::size_t>(name_size) + 1, '\0');
-    H5Aget_name(attr.id(), name.size(), name.data());
-    name.resize(static_cast<std::size_t>(name_size));
-    Handle type(checked(H5Aget_type(attr.id()), "cannot read attribute " + name + "'s type"), H5Tclose);
-    if (H5Tget_class(type.id()) != H5T_STRING || H5Tis_variable_str(type.id()) > 0) continue;
+  for (const std::string& name : names) {
+    const Handle attr(checked(H5Aopen(where, name.c_str(), H5P_DEFAULT), "cannot open attribute " + name), H5Aclose);
+    const Handle type(checked(H5Aget_type(attr.id()), "cannot read attribute " + name + "'s type"), H5Tclose);
+    if (H5Tget_class(type.id()) != H5T_STRING || H5Tis_variable_str(type.id()) > 0) continue;  // not a text
     const std::size_t size = H5Tget_size(type.id());
     std::string text(size, '\0');
     checked_call(H5Aread(attr.id(), type.id(), text.data()), "cannot read attribute " + name);
     text.resize(strnlen(text.data(), size));
-    out.emplace_back(std::move(name), std::move(text));
+    out.emplace_back(name, std::move(text));
   }
   return out;
 }

@@ -94,6 +94,9 @@ std::vector<std::string> members(hid_t group);
 Handle create_dataset(hid_t where, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
                       const std::vector<hsize_t>& chunk = {});
 Handle open_dataset(hid_t where, const std::string& name);
+// Whether a chunked dataset gets its chunks' space as it grows (create_dataset's), which writing it from
+// several ranks needs; HDF5's default, and the frames.h5 of tpd before 2026-12-18, allocate on first write.
+bool allocated_early(const Handle& set);
 std::vector<hsize_t> dims_of(const Handle& set);
 // Rows along axis 0 (0 for a scalar).
 hsize_t rows_of(const Handle& set);
@@ -115,7 +118,7 @@ void write_attribute(hid_t where, const std::string& name, hid_t type, const voi
 void read_attribute(hid_t where, const std::string& name, hid_t type, void* data);
 bool has_attribute(hid_t where, const std::string& name);
 void write_text_attribute(hid_t where, const std::string& name, const std::string& text);
-// Every attribute of `where` that is a string: (name, text), in HDF5's order.
+// Every attribute of `where` that is a fixed-length string: (name, text), in name order.
 std::vector<std::pair<std::string, std::string>> text_attributes(hid_t where);
 
 }  // namespace tpd::io::h5

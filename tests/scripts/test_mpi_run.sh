@@ -8,7 +8,8 @@ set -euo pipefail
 #   relaxations) and settle_2d_steel_small.toml shortened to a settle and a pressing stage (mechanics stages,
 #   decomposed in space) on 2 and 3 ranks (3 oversubscribed) give the serial run's frames: temperatures
 #   within 1e-6 K (the cases' CVODE tolerances are 1e-8 and 1e-6), positions and radii within 1e-12 m, the
-#   same datasets and shapes; summary.json says the ranks.
+#   same datasets and shapes, the same contact pairs (written by every rank: parallel HDF5) with forces and
+#   heat flows within 1e-4 of the largest; summary.json says the ranks.
 # - A case that asks for a one-rank linear solver is refused on 2 ranks (exit 2, said once, naming the key).
 # - SIGINT to one rank only (rank 1, then rank 0) stops every rank at the same check (exit 130, an
 #   interrupted summary and a checkpoint), and the run resumes on 3 ranks from there; SIGINT to mpirun
@@ -66,6 +67,19 @@ for k, t in tol.items():
     d = float(np.max(np.abs(a[k][()] - b[k][()])))
     assert d <= t, f"{k}: {d:.3g} apart, more than {t:g}"
     print(f"  {k}: {d:.2g} apart (<= {t:g})")
+# The contacts, which every rank writes its block of: the same pairs and offsets, their lines' ends
+# within the positions' bound, forces and heat flows within 1e-4 of the largest.
+for k in ("contacts/offset", "contacts/pair", "contacts/line_index"):
+    assert np.array_equal(a[k][()], b[k][()]), f"{k} differs"
+d = float(np.max(np.abs(a["contacts/line_point"][()] - b["contacts/line_point"][()]), initial=0.0))
+assert d <= 1e-12, f"contacts/line_point: {d:.3g} m apart"
+for k in ("contacts/normal_force", "contacts/tangential_force", "contacts/heat_flow"):
+    if k not in a:
+        continue
+    x, y = a[k][()], b[k][()]
+    d = float(np.max(np.abs(x - y), initial=0.0)) / max(float(np.max(np.abs(x), initial=0.0)), 1e-300)
+    assert d <= 1e-4, f"{k}: {d:.3g} of the largest apart"
+print(f"  contacts: {a['contacts/pair'].shape[0]} rows, the same pairs")
 s = json.load(open(sys.argv[2] + "/summary.json"))
 assert s["ranks"] == ranks and s["status"] == "done", (s.get("ranks"), s.get("status"))
 PY

@@ -47,8 +47,9 @@ function(tpd_ranks_test name)
       set(processors ${arg_PROCESSORS})
     endif()
     add_test(NAME ${name}_${ranks} COMMAND ${MPIEXEC_EXECUTABLE} -np ${ranks} $<TARGET_FILE:${name}>)
+    # A failure on one rank can leave the others waiting in a collective: a timeout ends that.
     set_tests_properties(${name}_${ranks} PROPERTIES LABELS "sanitize;mpi" ENVIRONMENT "${tpd_mpi_environment}"
-                         PROCESSORS ${processors})
+                         PROCESSORS ${processors} TIMEOUT 900)
   endforeach()
 endfunction()
 # The heat solve on MPI ranks: on 2 and 3 ranks (3 oversubscribed on 2 cores).

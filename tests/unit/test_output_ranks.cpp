@@ -1,12 +1,15 @@
 // frames.h5 and checkpoint.h5 written collectively from MPI ranks (io/frames_writer.hpp,
 // app/run_checkpoint.hpp, parallel HDF5), run by ctest on 1-3 ranks: tests/cases/heat_2d_dynamic_small.toml's
 // bed (100 grains, friction, conduction, expansion) is settled and heated on every rank alike, and each
-// frame is written by all ranks together into one file and by rank 0 alone into another; then both are
-// reopened at a checkpoint's count (a resume: the last frame dropped) and one more frame is appended. Every
-// dataset of the two files holds the same bytes, the same shapes and the same attributes, and their XDMF
-// indexes are the same text but for the file's name. The checkpoint of that bed written by all ranks is
-// the one rank 0 writes alone, byte for byte, with rank 0's own entries on every rank; it reads back as
-// what was captured; and ranks whose states differ refuse to write one.
+// frame is written by all ranks together into one file and by rank 0 alone into another; then both, and a
+// copy of the serial one on all ranks (a run begun on one rank resumed on R), are reopened at a
+// checkpoint's count (a resume: the last frame dropped) and one more frame is appended. Every dataset of
+// the three files holds the same bytes in the same shapes, the attributes agree, and the XDMF indexes are
+// the same text but for the file's name. The checkpoint of that bed written by all ranks is the one rank
+// 0 writes alone, byte for byte; rank 0's own lists (run/*) reach every rank, which writes its block of
+// them (its texts are attributes, which parallel HDF5 takes from rank 0 anyway); it reads back as what was
+// captured; and ranks whose states differ refuse to write one. On one rank (and without MPI) both writers
+// take the serial path: that checks the resume and the files' contents, not the collective writes.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -122,18 +125,30 @@ TEST(FramesOnRanks, TheCollectiveFileIsTheSerialOneByteForByte) {
   EXPECT_GT(mechanics::current_contacts(scene.mechanics).size(), 100u);  // a bed's contacts to split
   w.shared.reset();
   w.alone.reset();
+  // The serial file, resumed on all ranks (a run stopped on one rank goes on on R): a copy of it.
+  if (rank == 0) fs::copy_file(path("alone", ".h5"), path("from_one", ".h5"));
+  numerics::max_over_ranks({0});
   // A resume at the checkpoint before the last frame: that frame goes, and the bed's last state follows.
   w.shared.emplace(path("shared", ".h5"), path("shared", ".xmf"), scene.mechanics, true, frames - 1, share);
+  std::optional<io::FramesWriter> from_one;
+  from_one.emplace(path("from_one", ".h5"), path("from_one", ".xmf"), scene.mechanics, true, frames - 1, share);
   if (rank == 0) w.alone.emplace(path("alone", ".h5"), path("alone", ".xmf"), scene.mechanics, true, frames - 1);
   scene.mechanics.time += 1e-3;  // [s] a later frame of the same bed
   w.write(scene);
+  {
+    const mechanics::ContactGraph& g = mechanics::current_contacts(scene.mechanics);
+    const io::FrameHeat heat = coupling::frame_heat(scene, g, w.buffers);
+    from_one->write(scene.mechanics, g, &heat);
+  }
   EXPECT_EQ(w.shared->frames(), frames);
   w.shared.reset();
   w.alone.reset();
-  numerics::max_over_ranks({0});  // every rank has closed the shared file
+  from_one.reset();
+  numerics::max_over_ranks({0});  // every rank has closed the shared files
   if (rank != 0) return;
 
-  const h5::Handle a = h5::open_file(path("alone", ".h5"), false), b = h5::open_file(path("shared", ".h5"), false);
+  const h5::Handle a = h5::open_file(path("alone", ".h5"), false), b = h5::open_file(path("shared", ".h5"), false),
+                   one = h5::open_file(path("from_one", ".h5"), false);
   EXPECT_EQ(h5::members(a.id()), h5::members(b.id()));
   const h5::Handle ac = h5::open_group(a.id(), "contacts"), bc = h5::open_group(b.id(), "contacts");
   EXPECT_EQ(h5::members(ac.id()), h5::members(bc.id()));
@@ -147,6 +162,9 @@ TEST(FramesOnRanks, TheCollectiveFileIsTheSerialOneByteForByte) {
     const auto [y, ydims] = bytes_of(b, name);
     EXPECT_EQ(xdims, ydims) << name;
     EXPECT_TRUE(x == y) << name << " holds other bytes when written from " << ranks << " ranks";
+    const auto [z, zdims] = bytes_of(one, name);
+    EXPECT_EQ(xdims, zdims) << name;
+    EXPECT_TRUE(x == z) << name << " holds other bytes when a serial file is resumed on " << ranks << " ranks";
   }
   EXPECT_EQ(h5::rows_of(h5::open_dataset(b.id(), "time")), frames);
   EXPECT_EQ(h5::text_attributes(a.id()), h5::text_attributes(b.id()));
@@ -163,6 +181,24 @@ TEST(FramesOnRanks, TheCollectiveFileIsTheSerialOneByteForByte) {
     index.replace(at, 9, "alone.h5");
   EXPECT_EQ(index, text_of(path("alone", ".xmf")));
   fs::remove_all(dir);
+}
+
+// tpd's chunked datasets get their space as they grow (what writes from several ranks need); HDF5's
+// default, which older frames.h5 files have, is refused by a resume on several ranks.
+TEST(H5Datasets, AreAllocatedEarly) {
+  const fs::path file = fs::temp_directory_path() / ("tpd_alloc_" + std::to_string(numerics::world_rank()) + ".h5");
+  {
+    const h5::Handle f = h5::create_file(file.string());
+    EXPECT_TRUE(h5::allocated_early(h5::create_dataset(f.id(), "ours", H5T_NATIVE_DOUBLE, {0, 3}, {64, 3})));
+    const h5::Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    const hsize_t dims[2] = {0, 3}, max[2] = {H5S_UNLIMITED, 3}, chunk[2] = {64, 3};
+    H5Pset_chunk(props.id(), 2, chunk);
+    const h5::Handle space(H5Screate_simple(2, dims, max), H5Sclose);
+    const h5::Handle plain(H5Dcreate2(f.id(), "plain", H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, props.id(), H5P_DEFAULT),
+                           H5Dclose);
+    EXPECT_FALSE(h5::allocated_early(plain));
+  }
+  fs::remove(file);
 }
 
 // What rank 0 sends the others: every entry back as it was, and the digest is the bytes'.
