@@ -40,7 +40,7 @@ struct Reader {
   std::size_t at = 0;
   void take(void* to, std::size_t size) {
     if (size > in.size() - at) throw std::invalid_argument("checkpoint bytes end inside an entry");
-    std::memcpy(to, in.data() + at, size);
+    if (size > 0) std::memcpy(to, in.data() + at, size);  // an empty list's data() may be null
     at += size;
   }
   std::size_t count() {
