@@ -1,4 +1,4 @@
-add_library(tpd_app run_command.cpp run_checkpoint.cpp run_frames.cpp run_ranks.cpp interrupt_handler.cpp run_recorder.cpp run_summary.cpp analyze_command.cpp bed_study_output.cpp fit_command.cpp run_comparison.cpp study_command.cpp study_tables.cpp version.cpp)
+add_library(tpd_app run_command.cpp check_command.cpp run_checkpoint.cpp run_frames.cpp run_ranks.cpp interrupt_handler.cpp run_recorder.cpp run_summary.cpp analyze_command.cpp bed_study_output.cpp fit_command.cpp run_comparison.cpp study_command.cpp study_tables.cpp version.cpp)
 # tpd study draws its figure with scripts/plot_study.py from the source tree.
 target_compile_definitions(tpd_app PRIVATE TPD_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(tpd_app PUBLIC tpd_coupling tpd_analysis PRIVATE CLI11::CLI11)

@@ -67,41 +67,6 @@ int prepare_output_folder(const std::filesystem::path& out, const RunOptions& op
   return 0;
 }
 
-}  // namespace
-
-int check_case(const RunOptions& options) {
-  try {
-    const io::Case c = io::load_case(options.case_file, options.overrides);
-    const coupling::Scene scene = coupling::build_scene(c);
-    const MechanicsSystem& s = scene.mechanics;
-    std::string effects;
-    for (std::size_t k = 0; k < static_cast<std::size_t>(model::Effect::count_); ++k)
-      if (c.effects.test(k)) effects += (effects.empty() ? "" : ", ") + std::string(model::effect_name(static_cast<model::Effect>(k)));
-    std::cout << options.case_file << ": ok\n  case " << c.name << ", " << c.dimension << "D, effects: " << effects
-              << "\n  " << s.particles.size() << " particles"
-              << (s.particles.glued() ? " (" + std::to_string(s.particles.glued()) + " glued to rough walls)" : std::string())
-              << ", " << s.walls.count() << " walls, " << c.stages.size()
-              << " stages, dt = " << s.dt << " s\n";
-    if (c.particles.materials.size() > 1) {
-      std::cout << "  materials:";
-      for (std::size_t m = 0; m < c.particles.materials.size(); ++m)
-        std::cout << (m ? "," : "") << " " << c.particles.materials[m] << " "
-                  << std::count(s.particles.material.begin(), s.particles.material.end(), m);
-      std::cout << " grains\n";
-    }
-    if (scene.thermal) {
-      std::cout << "  conduction: " << scene.thermal->integrator->describe() << ", "
-                << scene.thermal->network.edges.size() << " conducting contacts now\n";
-    }
-    return 0;
-  } catch (const io::CaseError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  }
-}
-
-namespace {
-
 // What a run starts from: its case (read from the file, or as a resumed run read it), the scene, and for a
 // resumed run the checkpoint with the stage cursor and the results so far.
 struct LoadedRun {
@@ -232,7 +197,7 @@ int end_alone(int code, const RankRun& ranks) {
 // the same everywhere) and rank 0 reports it; any other failure here may be this rank's alone.
 int follow_run(coupling::Scene& scene, const io::Case& c, LoadedRun& run, const RankRun& ranks,
                const std::filesystem::path& out, RunFrames& frames) {
-  const io::RankShare share{ranks.rank, ranks.ranks};
+  const io::RankShare& share = ranks;
   try {
     coupling::StageObserver observer = coupling::silent_observer();
     observer.frame = [&frames](const coupling::Scene& sc) { frames.write(sc); };
@@ -291,7 +256,7 @@ int run_case_here(const RunOptions& options) {
   // Rank 0 alone touches the output folder and records the run; the others follow it silently.
   if (const int code = agree_on(ranks.records() ? prepare_output_folder(out, options, resuming) : 0, ranks)) return code;
   install_interrupt_handler();
-  const io::RankShare share = ranks.shared() ? io::RankShare{ranks.rank, ranks.ranks} : io::RankShare{};
+  const io::RankShare& share = ranks;
   std::optional<RunRecorder> recorder_slot;
   int recorder_code = 0;
   if (ranks.records()) {

@@ -13,7 +13,7 @@
 namespace tpd::app {
 
 RankRun ranks_of(bool alone) {
-  return alone ? RankRun{} : RankRun{numerics::world_rank(), numerics::world_size()};
+  return alone ? RankRun{} : RankRun{{numerics::world_rank(), numerics::world_size()}};
 }
 
 RankRun join_ranks(bool alone) {

@@ -1,19 +1,18 @@
-// `tpd run` on the R ranks of MPI_COMM_WORLD: every rank builds the same scene and advances the same
-// mechanics (replicated, deterministic: the same bits on every rank), the cvode heat solve is shared
-// between the ranks (thermal/cvode_ranks_integrator.hpp), stops are agreed at every check, and rank 0
-// alone writes the outputs. On one rank, or without MPI, nothing here changes what a run does.
+// `tpd run` on the R ranks of MPI_COMM_WORLD: every rank builds the same scene, the mechanics are
+// decomposed in space, the cvode heat solve is shared between the ranks (thermal/cvode_ranks_integrator.hpp),
+// stops are agreed at every check, every rank writes its share of frames.h5 and checkpoint.h5, and rank 0
+// alone the other outputs. On one rank, or without MPI, nothing here changes what a run does.
 #pragma once
 #include <cstdio>
 #include <string>
 
 #include "io/case_file.hpp"
+#include "io/rank_share.hpp"
 
 namespace tpd::app {
 
-struct RankRun {
-  int rank = 0;
-  int ranks = 1;
-  bool shared() const { return ranks > 1; }
+// This process's place among the run's ranks (io::RankShare: rank, ranks, shared()).
+struct RankRun : io::RankShare {
   bool records() const { return rank == 0; }  // the rank that writes the outputs and the progress lines
 };
 
